@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.25)
+project(fbchart VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
+endif()
+
+find_package(pugixml REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+
+# engine: model, loader, compiler, scheduler. Knows no block type by name.
+file(GLOB ENGINE_SOURCES CONFIGURE_DEPENDS engine/*.cpp)
+add_library(engine STATIC ${ENGINE_SOURCES})
+target_include_directories(engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(engine PUBLIC fmt::fmt PRIVATE pugixml::pugixml)
+target_compile_definitions(engine PUBLIC FBCHART_VERSION="${PROJECT_VERSION}")
+
+# blocks: every block type registers itself from its own file, so this is an
+# OBJECT library: a static archive would let the linker drop the registrations.
+file(GLOB_RECURSE BLOCK_SOURCES CONFIGURE_DEPENDS blocks/*.cpp)
+add_library(blocks OBJECT ${BLOCK_SOURCES})
+target_link_libraries(blocks PUBLIC engine Eigen3::Eigen)
+
+# runtime: traces, reports and the CLI's commands, shared by fbchart and the tests.
+file(GLOB RUNTIME_SOURCES CONFIGURE_DEPENDS runtime/*.cpp)
+list(FILTER RUNTIME_SOURCES EXCLUDE REGEX "runtime/main\\.cpp$")
+add_library(runtime STATIC ${RUNTIME_SOURCES})
+target_link_libraries(runtime PUBLIC engine CLI11::CLI11)
+
+add_executable(fbchart runtime/main.cpp)
+target_link_libraries(fbchart PRIVATE runtime blocks)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

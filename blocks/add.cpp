@@ -1,0 +1,23 @@
+// ADD: sum of four REAL inputs.
+#include "blocks/real_guard.hpp"
+#include "engine/block_type.hpp"
+
+namespace fbc::blocks {
+namespace {
+
+enum : int { X1, X2, X3, X4, Y };
+
+void step(BlockIo& io) { io.set_real(Y, finite(io.real(X1) + io.real(X2) + io.real(X3) + io.real(X4))); }
+
+const BlockRegistration reg{stateless<step>({
+    .name = "ADD",
+    .family = "arithmetic",
+    .summary = "Adder: Y = X1 + X2 + X3 + X4",
+    .algorithm = "Y = X1 + X2 + X3 + X4 in REAL (float32), summed left to right; overflow saturates at ±3.40282e38.",
+    .pins = {in("X1", DataType::REAL, 0, "", "summand 1"), in("X2", DataType::REAL, 0, "", "summand 2"),
+             in("X3", DataType::REAL, 0, "", "summand 3"), in("X4", DataType::REAL, 0, "", "summand 4"),
+             out("Y", DataType::REAL, "", "sum")},
+})};
+
+}  // namespace
+}  // namespace fbc::blocks

@@ -1,0 +1,61 @@
+// INT: integrator with limits and setting (the SINAMICS free block's algorithm).
+#include <algorithm>
+#include <limits>
+
+#include "blocks/real_guard.hpp"
+#include "engine/block_type.hpp"
+
+namespace fbc::blocks {
+namespace {
+
+enum : int { X, LU, LL, TI, SV, S, Y, QU, QL };
+constexpr double kRealMax = std::numeric_limits<float>::max();
+
+struct State {
+  float y;
+};
+
+void reset(BlockIo&, State& s) { s.y = 0.0f; }
+
+void step(BlockIo& io, State& s) {
+  const float ta = io.ta();
+  const float ti = std::max(io.real(TI), ta);  // TI >= TA internally
+  float y = io.boolean(S) ? io.real(SV) : finite(s.y + (ta / ti) * io.real(X));
+  const float lu = io.real(LU), ll = io.real(LL);
+  bool qu = false, ql = false;
+  if (ll >= lu) {
+    y = lu;
+    qu = ql = true;
+  } else if (y >= lu) {
+    y = lu;
+    qu = true;
+  } else if (y <= ll) {
+    y = ll;
+    ql = true;
+  }
+  s.y = y;
+  io.set_real(Y, y);
+  io.set_bool(QU, qu);
+  io.set_bool(QL, ql);
+}
+
+const BlockRegistration reg{with_state<State, reset, step>({
+    .name = "INT",
+    .family = "closed-loop",
+    .summary = "Integrator with limits and setting",
+    .algorithm = "Y(n) = Y(n-1) + (TA/TI)·X(n) in REAL, TI limited to TI >= TA. S = 1 sets Y = SV (tracking while "
+                 "S stays 1, integrating from SV when S falls). Y is limited to LL <= Y <= LU; QU / QL are 1 while "
+                 "Y is at LU / LL. If LL >= LU then Y = LU and both flags are 1. Y(-1) = 0 after reset.",
+    .pins = {in("X", DataType::REAL, 0, "", "input"),
+             in("LU", DataType::REAL, kRealMax, "", "upper limit"),
+             in("LL", DataType::REAL, -kRealMax, "", "lower limit"),
+             in("TI", DataType::REAL, 1, "s", "integration time constant, limited to TI >= TA").range(0, kRealMax),
+             in("SV", DataType::REAL, 0, "", "setting value"),
+             in("S", DataType::BOOL, 0, "", "set: 1 sets Y = SV"),
+             out("Y", DataType::REAL, "", "output"),
+             out("QU", DataType::BOOL, "", "Y is at the upper limit"),
+             out("QL", DataType::BOOL, "", "Y is at the lower limit")},
+})};
+
+}  // namespace
+}  // namespace fbc::blocks

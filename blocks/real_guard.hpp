@@ -1,0 +1,18 @@
+// The DCC rule for REAL outputs: never NaN, never ±INF.
+#pragma once
+
+#include <cmath>
+#include <limits>
+
+namespace fbc::blocks {
+
+// Overflow saturates at the largest finite float; NaN becomes the substitute.
+inline float finite(float v, float substitute = 0.0f) {
+  if (std::isnan(v)) return substitute;
+  constexpr float kMax = std::numeric_limits<float>::max();
+  if (v > kMax) return kMax;
+  if (v < -kMax) return -kMax;
+  return v;
+}
+
+}  // namespace fbc::blocks

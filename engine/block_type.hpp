@@ -1,0 +1,123 @@
+// A block type: its interface as data (connectors, types, defaults, units, docs)
+// and its periodic update. Block types register themselves with the registry;
+// the engine knows none of them by name.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <new>
+#include <string_view>
+#include <type_traits>
+#include <vector>
+
+#include "engine/signals.hpp"
+#include "engine/types.hpp"
+
+namespace fbc {
+
+enum class PinDir : std::uint8_t { In, Out };
+
+struct PinSpec {
+  std::string_view name;
+  PinDir dir = PinDir::In;
+  DataType type = DataType::REAL;
+  double init = 0;             // default of an input, initial value of an output
+  std::string_view unit;       // physical unit of the value ("s", "rad/s", "N·m"), empty if none
+  std::string_view doc;
+  double min = -std::numeric_limits<double>::infinity();  // range a constant on this input must lie in
+  double max = std::numeric_limits<double>::infinity();
+  bool required = false;       // an input that has no sensible default and must be wired or set
+
+  constexpr PinSpec range(double lo, double hi) const { PinSpec p = *this; p.min = lo; p.max = hi; return p; }
+  constexpr PinSpec need() const { PinSpec p = *this; p.required = true; return p; }
+};
+
+constexpr PinSpec in(std::string_view name, DataType t, double def, std::string_view unit, std::string_view doc) {
+  return PinSpec{name, PinDir::In, t, def, unit, doc};
+}
+constexpr PinSpec out(std::string_view name, DataType t, std::string_view unit, std::string_view doc, double init = 0) {
+  return PinSpec{name, PinDir::Out, t, init, unit, doc};
+}
+
+// What a block sees when it runs: its connectors (by declaration index), its
+// state and TA, the sampling time of its runtime group. Reads and writes go
+// straight to the signal arrays; nothing here allocates or looks anything up.
+class BlockIo {
+ public:
+  BlockIo(const SignalArrays& a, const std::uint32_t* pins, void* state, double ta)
+      : a_(a), pins_(pins), state_(state), ta_(ta) {}
+
+  bool boolean(int p) const { return a_.b[pins_[p]] != 0; }
+  std::int16_t int16(int p) const { return a_.i[pins_[p]]; }
+  std::int32_t dint(int p) const { return a_.d[pins_[p]]; }
+  float real(int p) const { return a_.r[pins_[p]]; }
+  double lreal(int p) const { return a_.lr[pins_[p]]; }
+
+  void set_bool(int p, bool v) const { a_.b[pins_[p]] = v ? 1 : 0; }
+  void set_int(int p, std::int16_t v) const { a_.i[pins_[p]] = v; }
+  void set_dint(int p, std::int32_t v) const { a_.d[pins_[p]] = v; }
+  void set_real(int p, float v) const { a_.r[pins_[p]] = v; }
+  void set_lreal(int p, double v) const { a_.lr[pins_[p]] = v; }
+
+  float ta() const { return static_cast<float>(ta_); }  // s, as REAL: free blocks compute in float
+  double ta_lreal() const { return ta_; }              // s, for the plant models
+
+  template <class S> S& state() const { return *static_cast<S*>(state_); }
+
+ private:
+  const SignalArrays& a_;
+  const std::uint32_t* pins_;
+  void* state_;
+  double ta_;
+};
+
+using BlockFn = void (*)(BlockIo&);
+
+struct BlockType {
+  std::string_view name;        // DCC type name: "INT", "ADD_I", ...
+  std::string_view family;      // "arithmetic", "closed-loop", "drive", ... (docs grouping)
+  std::string_view summary;     // one line
+  std::string_view algorithm;   // the discrete algorithm, and any assumption made
+  std::vector<PinSpec> pins;
+  bool dcc_standard = true;     // false: simulation only (the drive/plant set)
+  std::size_t state_size = 0;
+  std::size_t state_align = 1;
+  BlockFn init = nullptr;       // at reset, after the inputs hold their values
+  BlockFn step = nullptr;       // every execution of the block's runtime group
+
+  int pin_index(std::string_view pin) const {
+    for (std::size_t k = 0; k < pins.size(); ++k)
+      if (pins[k].name == pin) return static_cast<int>(k);
+    return -1;
+  }
+};
+
+// Binds a block's State struct and its reset/step functions into a BlockType.
+// State must be trivially copyable: the run state is plain memory, copied and
+// reset freely.
+template <class State, void (*Init)(BlockIo&, State&), void (*Step)(BlockIo&, State&)>
+BlockType with_state(BlockType t) {
+  static_assert(std::is_trivially_copyable_v<State> && std::is_trivially_destructible_v<State>);
+  t.state_size = sizeof(State);
+  t.state_align = alignof(State);
+  t.init = [](BlockIo& io) {
+    State& s = *::new (&io.state<State>()) State{};
+    Init(io, s);
+  };
+  t.step = [](BlockIo& io) { Step(io, io.state<State>()); };
+  return t;
+}
+
+template <void (*Step)(BlockIo&)>
+BlockType stateless(BlockType t) {
+  t.step = Step;
+  return t;
+}
+
+// A file-scope object of this type registers a block type at start-up.
+struct BlockRegistration {
+  explicit BlockRegistration(BlockType t);
+};
+
+}  // namespace fbc

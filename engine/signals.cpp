@@ -1,0 +1,31 @@
+#include "engine/signals.hpp"
+
+namespace fbc {
+
+SignalMemory::SignalMemory(const std::uint32_t (&counts)[kDataTypeCount])
+    : b_(counts[0]), i_(counts[1]), d_(counts[2]), r_(counts[3]), lr_(counts[4]) {
+  arrays_ = {b_.data(), i_.data(), d_.data(), r_.data(), lr_.data()};
+}
+
+double SignalMemory::get(Slot s) const {
+  switch (s.type) {
+    case DataType::BOOL: return b_[s.index];
+    case DataType::INT: return i_[s.index];
+    case DataType::DINT: return d_[s.index];
+    case DataType::REAL: return r_[s.index];
+    case DataType::LREAL: return lr_[s.index];
+  }
+  return 0;
+}
+
+void SignalMemory::set(Slot s, double v) {
+  switch (s.type) {
+    case DataType::BOOL: b_[s.index] = v != 0 ? 1 : 0; break;
+    case DataType::INT: i_[s.index] = static_cast<std::int16_t>(v); break;
+    case DataType::DINT: d_[s.index] = static_cast<std::int32_t>(v); break;
+    case DataType::REAL: r_[s.index] = static_cast<float>(v); break;
+    case DataType::LREAL: lr_[s.index] = v; break;
+  }
+}
+
+}  // namespace fbc

@@ -1,0 +1,58 @@
+#include "engine/text.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <numeric>
+
+namespace fbc {
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  std::iota(row.begin(), row.end(), 0);
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
+                        std::tolower(static_cast<unsigned char>(b[j - 1]));
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (same ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+std::vector<std::string> nearest_names(std::string_view name, const std::vector<std::string_view>& candidates,
+                                       std::size_t n) {
+  std::vector<std::pair<std::size_t, std::string_view>> scored;
+  const std::size_t limit = std::max<std::size_t>(2, name.size() / 2);
+  for (auto c : candidates) {
+    const std::size_t d = edit_distance(name, c);
+    if (d <= limit) scored.emplace_back(d, c);
+  }
+  std::stable_sort(scored.begin(), scored.end(), [](auto& x, auto& y) { return x.first < y.first; });
+  std::vector<std::string> out;
+  for (std::size_t k = 0; k < scored.size() && k < n; ++k) out.emplace_back(scored[k].second);
+  return out;
+}
+
+std::string join_quoted(const std::vector<std::string_view>& names, std::string_view sep) {
+  std::string s;
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    if (k) s += sep;
+    s += '\'';
+    s += names[k];
+    s += '\'';
+  }
+  return s;
+}
+
+std::string did_you_mean(std::string_view name, const std::vector<std::string_view>& candidates) {
+  const auto near = nearest_names(name, candidates);
+  if (near.empty()) return {};
+  std::vector<std::string_view> v(near.begin(), near.end());
+  return (v.size() == 1 ? "did you mean " : "did you mean one of ") + join_quoted(v) + "?";
+}
+
+}  // namespace fbc

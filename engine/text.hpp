@@ -1,0 +1,21 @@
+// Small text helpers for diagnostics.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace fbc {
+
+std::size_t edit_distance(std::string_view a, std::string_view b);  // case-insensitive Levenshtein
+
+// Up to n candidates closest to name, nearest first; only reasonably close ones.
+std::vector<std::string> nearest_names(std::string_view name, const std::vector<std::string_view>& candidates,
+                                       std::size_t n = 3);
+
+// "did you mean 'X'?" / "did you mean one of 'X', 'Y'?", or "" when nothing is close.
+std::string did_you_mean(std::string_view name, const std::vector<std::string_view>& candidates);
+
+std::string join_quoted(const std::vector<std::string_view>& names, std::string_view sep = ", ");
+
+}  // namespace fbc

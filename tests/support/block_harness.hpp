@@ -1,0 +1,72 @@
+// Runs one block type on its own, outside any chart: each connector gets its
+// own signal, inputs start at their defaults. For block unit tests.
+#pragma once
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "engine/block_type.hpp"
+#include "engine/registry.hpp"
+
+namespace fbc::testing {
+
+class BlockHarness {
+ public:
+  // ta: sampling time of the block's runtime group, in s.
+  BlockHarness(std::string_view type, double ta) : ta_(ta) {
+    type_ = BlockRegistry::global().find(type);
+    if (!type_) throw std::runtime_error("no block type " + std::string(type));
+    std::uint32_t counts[kDataTypeCount] = {};
+    for (const auto& p : type_->pins) {
+      slots_.push_back({p.type, counts[static_cast<int>(p.type)]++});
+    }
+    mem_ = std::make_unique<SignalMemory>(counts);
+    for (const auto& s : slots_) pins_.push_back(s.index);
+    state_.resize(type_->state_size + type_->state_align);
+    reset();
+  }
+
+  // Inputs back to their defaults, outputs to their initial values, state re-initialised.
+  void reset() {
+    for (std::size_t k = 0; k < slots_.size(); ++k) mem_->set(slots_[k], type_->pins[k].init);
+    if (type_->init) {
+      BlockIo io = make_io();
+      type_->init(io);
+    }
+  }
+
+  void set(std::string_view pin, double v) { mem_->set(slot(pin), v); }
+  double get(std::string_view pin) const { return mem_->get(slot(pin)); }
+
+  void step(int n = 1) {
+    BlockIo io = make_io();
+    for (int k = 0; k < n; ++k) type_->step(io);
+  }
+
+  const BlockType& type() const { return *type_; }
+
+ private:
+  Slot slot(std::string_view pin) const {
+    const int k = type_->pin_index(pin);
+    if (k < 0) throw std::runtime_error(std::string(type_->name) + " has no pin " + std::string(pin));
+    return slots_[static_cast<std::size_t>(k)];
+  }
+  BlockIo make_io() {
+    void* p = state_.data();
+    std::size_t space = state_.size();
+    void* aligned = std::align(type_->state_align, type_->state_size, p, space);
+    return BlockIo(mem_->arrays(), pins_.data(), aligned, ta_);
+  }
+
+  const BlockType* type_ = nullptr;
+  double ta_;
+  std::vector<Slot> slots_;
+  std::vector<std::uint32_t> pins_;
+  std::unique_ptr<SignalMemory> mem_;
+  std::vector<unsigned char> state_;
+};
+
+}  // namespace fbc::testing
