@@ -81,6 +81,10 @@ struct BlockType {
   std::string_view algorithm;   // the discrete algorithm, and any assumption made
   std::vector<PinSpec> pins;
   bool dcc_standard = true;     // false: simulation only (the drive/plant set)
+  // A plant model integrates its inputs over the cycle that just ended, so
+  // reading them as last written is its sampling (zero-order hold), not a
+  // one-cycle delay: loops closed through it are not reported as feedback.
+  bool plant = false;
   std::size_t state_size = 0;
   std::size_t state_align = 1;
   BlockFn init = nullptr;       // at reset, after the inputs hold their values
