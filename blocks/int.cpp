@@ -9,7 +9,6 @@ namespace fbc::blocks {
 namespace {
 
 enum : int { X, LU, LL, TI, SV, S, Y, QU, QL };
-constexpr double kRealMax = std::numeric_limits<float>::max();
 
 struct State {
   float y;

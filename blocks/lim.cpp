@@ -1,17 +1,14 @@
-// LIM: limiter.
-#include <limits>
-
-#include "engine/block_type.hpp"
+// LIM, LIM_I, LIM_D: limiter.
+#include "blocks/typed.hpp"
 
 namespace fbc::blocks {
 namespace {
 
 enum : int { X, LU, LL, Y, QU, QL };
-constexpr double kRealMax = std::numeric_limits<float>::max();
 
-void step(BlockIo& io) {
-  const float x = io.real(X), lu = io.real(LU), ll = io.real(LL);
-  float y = x;
+template <DataType T> void step(BlockIo& io) {
+  const value_t<T> x = get<T>(io, X), lu = get<T>(io, LU), ll = get<T>(io, LL);
+  value_t<T> y = x;
   bool qu = false, ql = false;
   if (ll >= lu) {
     y = lu;
@@ -23,22 +20,28 @@ void step(BlockIo& io) {
     y = ll;
     ql = true;
   }
-  io.set_real(Y, y);
+  put<T>(io, Y, y);
   io.set_bool(QU, qu);
   io.set_bool(QL, ql);
 }
 
-const BlockRegistration reg{stateless<step>({
-    .name = "LIM",
-    .family = "closed-loop",
-    .summary = "Limiter: Y = X limited to LL <= Y <= LU",
-    .algorithm = "Y = X if LL < X < LU; Y = LU and QU = 1 if X >= LU; Y = LL and QL = 1 if X <= LL. "
-                 "If LL >= LU then Y = LU and both flags are 1.",
-    .pins = {in("X", DataType::REAL, 0, "", "input"), in("LU", DataType::REAL, kRealMax, "", "upper limit"),
-             in("LL", DataType::REAL, -kRealMax, "", "lower limit"), out("Y", DataType::REAL, "", "output"),
-             out("QU", DataType::BOOL, "", "X is at or above LU"),
-             out("QL", DataType::BOOL, "", "X is at or below LL")},
-})};
+std::vector<PinSpec> pins(DataType t) {
+  return {in("X", t, 0, "", "input"), in("LU", t, type_max(t), "", "upper limit"),
+          in("LL", t, type_min(t), "", "lower limit"), out("Y", t, "", "output"),
+          out("QU", DataType::BOOL, "", "X is at or above LU"), out("QL", DataType::BOOL, "", "X is at or below LL")};
+}
+
+constexpr std::string_view kAlgo =
+    "Y = X if LL < X < LU; Y = LU and QU = 1 if X >= LU; Y = LL and QL = 1 if X <= LL. If LL >= LU then Y = LU "
+    "and both flags are 1.";
+
+const TypedRegistration reg{{"LIM", "LIM_I", "LIM_D"},
+                            {step<DataType::REAL>, step<DataType::INT>, step<DataType::DINT>},
+                            {.family = "closed-loop",
+                             .summary = "Limiter: Y = X limited to LL <= Y <= LU",
+                             .real_algorithm = kAlgo,
+                             .int_algorithm = kAlgo},
+                            pins};
 
 }  // namespace
 }  // namespace fbc::blocks

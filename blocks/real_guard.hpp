@@ -6,6 +6,9 @@
 
 namespace fbc::blocks {
 
+// Largest finite REAL, as a connector default or limit (pin defaults are double).
+inline constexpr double kRealMax = std::numeric_limits<float>::max();
+
 // Overflow saturates at the largest finite float; NaN becomes the substitute.
 inline float finite(float v, float substitute = 0.0f) {
   if (std::isnan(v)) return substitute;

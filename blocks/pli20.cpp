@@ -1,0 +1,61 @@
+// PLI20: polyline (characteristic) with 20 interpolation points.
+#include <array>
+
+#include "blocks/real_guard.hpp"
+#include "engine/block_type.hpp"
+
+namespace fbc::blocks {
+namespace {
+
+constexpr int kPoints = 20;
+enum : int { X = 0, A1 = 1, B1 = A1 + kPoints, Y = B1 + kPoints };
+
+constexpr std::array<std::string_view, kPoints> kA = {"A1",  "A2",  "A3",  "A4",  "A5",  "A6",  "A7",
+                                                      "A8",  "A9",  "A10", "A11", "A12", "A13", "A14",
+                                                      "A15", "A16", "A17", "A18", "A19", "A20"};
+constexpr std::array<std::string_view, kPoints> kB = {"B1",  "B2",  "B3",  "B4",  "B5",  "B6",  "B7",
+                                                      "B8",  "B9",  "B10", "B11", "B12", "B13", "B14",
+                                                      "B15", "B16", "B17", "B18", "B19", "B20"};
+
+void step(BlockIo& io) {
+  const float x = io.real(X);
+  float y = io.real(B1 + kPoints - 1);  // beyond the last point: hold B20
+  if (x <= io.real(A1)) {
+    y = io.real(B1);
+  } else {
+    for (int k = 0; k + 1 < kPoints; ++k) {
+      const float a0 = io.real(A1 + k), a1 = io.real(A1 + k + 1);
+      if (x < a1) {
+        // Halves keep the differences finite when the points span the whole REAL range;
+        // the weighted form keeps the result between B(k) and B(k+1).
+        const float t = (x * 0.5f - a0 * 0.5f) / (a1 * 0.5f - a0 * 0.5f);
+        y = io.real(B1 + k) * (1.0f - t) + io.real(B1 + k + 1) * t;
+        break;
+      }
+    }
+  }
+  io.set_real(Y, finite(y));
+}
+
+std::vector<PinSpec> pins() {
+  std::vector<PinSpec> p{in("X", DataType::REAL, 0, "", "input")};
+  for (auto a : kA) p.push_back(in(a, DataType::REAL, 0, "", "abscissa of an interpolation point"));
+  for (auto b : kB) p.push_back(in(b, DataType::REAL, 0, "", "ordinate of an interpolation point"));
+  p.push_back(out("Y", DataType::REAL, "", "output"));
+  return p;
+}
+
+const BlockRegistration reg{stateless<step>({
+    .name = "PLI20",
+    .family = "arithmetic",
+    .summary = "Polyline: Y = characteristic through the 20 points (A1, B1) .. (A20, B20)",
+    .algorithm = "The points must be ordered A1 <= A2 <= ... <= A20. X <= A1: Y = B1; X >= A20: Y = B20; "
+                 "otherwise, for the first k with X < A(k+1): Y = B(k) + (X - A(k))·(B(k+1) - B(k)) / "
+                 "(A(k+1) - A(k)), in REAL. Equal abscissas give a step. Assumption (no public text): the "
+                 "characteristic is held constant, not extrapolated, outside [A1, A20]; unordered points use "
+                 "the first segment that contains X.",
+    .pins = pins(),
+})};
+
+}  // namespace
+}  // namespace fbc::blocks

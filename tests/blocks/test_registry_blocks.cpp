@@ -1,0 +1,103 @@
+// Registry-wide checks of the free-block library: interface data is complete
+// and no REAL output is ever NaN or ±INF, whatever the inputs.
+#include <catch2/catch.hpp>
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <string>
+
+#include "engine/registry.hpp"
+#include "tests/support/block_harness.hpp"
+
+using fbc::BlockType;
+using fbc::DataType;
+using fbc::PinDir;
+using fbc::testing::BlockHarness;
+
+namespace {
+
+std::vector<const BlockType*> library() {
+  std::vector<const BlockType*> v;
+  for (const BlockType* t : fbc::BlockRegistry::global().all())
+    if (t->family != "drive" && t->family != "plant" && !t->plant) v.push_back(t);
+  return v;
+}
+
+// A value a constant on the pin may take: the wanted one, pulled into the pin's range.
+double in_range(const fbc::PinSpec& p, double v) {
+  const double lo = std::max(p.min, fbc::type_min(p.type)), hi = std::min(p.max, fbc::type_max(p.type));
+  return std::clamp(v, lo, hi);
+}
+
+void check_real_outputs(const BlockHarness& b, const std::string& what) {
+  for (const auto& p : b.type().pins) {
+    if (p.dir != PinDir::Out || (p.type != DataType::REAL && p.type != DataType::LREAL)) continue;
+    const double v = b.get(p.name);
+    INFO(std::string(b.type().name) << "." << p.name << " after " << what << " = " << v);
+    CHECK(std::isfinite(v));
+  }
+}
+
+}  // namespace
+
+TEST_CASE("Every library block type has unique pins, a summary and an algorithm", "[blocks][registry]") {
+  for (const BlockType* t : library()) {
+    INFO(std::string(t->name));
+    CHECK(!t->summary.empty());
+    CHECK(!t->algorithm.empty());
+    CHECK(!t->family.empty());
+    CHECK(t->step != nullptr);
+    std::set<std::string_view> names;
+    bool has_out = false;
+    for (const auto& p : t->pins) {
+      INFO(std::string(p.name));
+      CHECK(names.insert(p.name).second);
+      CHECK(!p.doc.empty());
+      has_out = has_out || p.dir == PinDir::Out;
+      if (p.dir == PinDir::In) {
+        CHECK(p.init >= std::max(p.min, fbc::type_min(p.type)));  // the default is a legal constant
+        CHECK(p.init <= std::min(p.max, fbc::type_max(p.type)));
+      }
+      // Time connectors are documented in seconds.
+      if (p.dir == PinDir::In && p.type == DataType::REAL &&
+          (p.name == "T" || p.name == "TI" || p.name == "TN" || p.name == "TD" || p.name == "T1" ||
+           p.name == "TU"))
+        CHECK(p.unit == "s");
+    }
+    CHECK(has_out);
+  }
+}
+
+TEST_CASE("No library block ever yields NaN or INF on a REAL output", "[blocks][registry]") {
+  const double kF = 3.4e38;
+  const std::vector<double> extremes = {kF, -kF, 0.0, 1e-38, -1e-38, 1e-45, 1e20, -1e20, 1.0, -1.0};
+  for (const BlockType* t : library()) {
+    BlockHarness b(t->name, 0.001);
+    b.step(3);
+    check_real_outputs(b, "defaults");
+    for (int binaries = 0; binaries < 2; ++binaries) {
+      for (double v : extremes) {
+        // every REAL input at once, then each REAL input alone
+        b.reset();
+        for (const auto& p : t->pins) {
+          if (p.dir != PinDir::In) continue;
+          if (p.type == DataType::BOOL) b.set(p.name, binaries);
+          if (p.type == DataType::REAL || p.type == DataType::LREAL) b.set(p.name, in_range(p, v));
+        }
+        b.step(3);
+        check_real_outputs(b, "all REAL inputs = " + std::to_string(v));
+        for (const auto& p : t->pins) {
+          if (p.dir != PinDir::In || p.type != DataType::REAL) continue;
+          b.reset();
+          for (const auto& q : t->pins)
+            if (q.dir == PinDir::In && q.type == DataType::BOOL) b.set(q.name, binaries);
+          b.set(p.name, in_range(p, v));
+          b.step(3);
+          b.set(p.name, in_range(p, -v));  // and a jump to the other end
+          b.step(2);
+          check_real_outputs(b, std::string(p.name) + " = " + std::to_string(v) + " then " + std::to_string(-v));
+        }
+      }
+    }
+  }
+}
