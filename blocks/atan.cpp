@@ -1,0 +1,22 @@
+// ATAN: Arc tangent: Y = arctan(X).
+#include <cmath>
+
+#include "blocks/unary.hpp"
+
+namespace fbc::blocks {
+namespace {
+
+float f(float x) { return std::atan(x); }
+
+const BlockRegistration reg{unary_type<f>({
+    .name = "ATAN",
+    .summary = "Arc tangent: Y = arctan(X)",
+    .algorithm = "Y = arctan(X) in REAL (float32), -π/2 < Y < π/2. Assumption (no public text): Y is in radians.",
+    .x_unit = "",
+    .x_doc = "input",
+    .y_unit = "rad",
+    .y_doc = "angle",
+})};
+
+}  // namespace
+}  // namespace fbc::blocks
