@@ -26,7 +26,8 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 std::vector<std::string> nearest_names(std::string_view name, const std::vector<std::string_view>& candidates,
                                        std::size_t n) {
   std::vector<std::pair<std::size_t, std::string_view>> scored;
-  const std::size_t limit = std::max<std::size_t>(2, name.size() / 2);
+  // Short names allow one edit, longer ones about one in three.
+  const std::size_t limit = std::max<std::size_t>(1, (name.size() + 1) / 3);
   for (auto c : candidates) {
     const std::size_t d = edit_distance(name, c);
     if (d <= limit) scored.emplace_back(d, c);

@@ -1,0 +1,74 @@
+// A compiled chart: flat, typed, immutable. Its run state lives in a Context,
+// so one compiled chart can be run, reset and swept many times.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "engine/block_type.hpp"
+#include "engine/diagnostics.hpp"
+#include "engine/signals.hpp"
+
+namespace fbc {
+
+struct CompiledBlock {
+  std::string name;  // qualified: "load.int1" inside sub-chart "load"
+  const BlockType* type = nullptr;
+  int group = 0;                // index into CompiledChart::groups
+  std::uint32_t pin_begin = 0;  // its connectors' slot indices start here in pin_slots
+  std::size_t state_offset = 0;
+  SourceLoc loc;
+};
+
+struct CompiledGroup {
+  int number = 0;
+  std::int64_t sampling_ns = 0;
+  std::int64_t period_ticks = 0;       // sampling time in base-clock ticks
+  std::vector<std::uint32_t> sequence;  // block indices, in run order
+};
+
+struct ParamInfo {
+  std::string name;  // qualified like blocks
+  DataType type = DataType::REAL;
+  std::string unit;
+  Slot slot;
+  double value = 0;  // compiled value (the chart's, or its override)
+  std::string doc;
+};
+
+// A name a user can trace or read: block connectors, interface inputs and outputs, parameters.
+struct SignalInfo {
+  std::string name;
+  Slot slot;
+  std::string unit;
+  int block = -1;  // writing block, or -1
+};
+
+struct InitialValue {
+  Slot slot;
+  double value = 0;
+};
+
+struct CompiledChart {
+  std::string name;
+  std::string path;
+  std::int64_t base_clock_ns = 0;
+  std::vector<CompiledGroup> groups;  // in the order they run within a tick
+  std::vector<CompiledBlock> blocks;
+  std::vector<std::uint32_t> pin_slots;
+  std::uint32_t slot_counts[kDataTypeCount] = {};
+  std::vector<InitialValue> initial;  // constants, input defaults, output initial values
+  std::vector<ParamInfo> params;
+  std::vector<SignalInfo> signals;    // sorted by name
+  std::vector<SignalInfo> inputs;     // the top chart's interface inputs
+  std::vector<SignalInfo> outputs;    // the top chart's interface outputs
+  std::size_t state_size = 0;
+
+  const SignalInfo* find_signal(std::string_view name) const;
+  const ParamInfo* find_param(std::string_view name) const;
+  Slot pin_slot(const CompiledBlock& b, int pin) const { return {b.type->pins[pin].type, pin_slots[b.pin_begin + pin]}; }
+};
+
+}  // namespace fbc

@@ -1,0 +1,805 @@
+#include "engine/compiler.hpp"
+
+#include <algorithm>
+#include <deque>
+#include <map>
+#include <optional>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "engine/loader.hpp"
+#include "engine/registry.hpp"
+#include "engine/text.hpp"
+#include "engine/units.hpp"
+
+namespace fbc {
+
+namespace {
+
+// A resolved value source: the slot a pin reads, and the block that writes it.
+struct Source {
+  Slot slot;
+  int owner = -1;
+  std::string unit;
+  std::string name;  // how the user named it, for messages
+  std::optional<double> value;  // known at compile time: a literal, default or parameter
+};
+
+struct Scope;
+
+struct FlatBlock {
+  const BlockDecl* decl = nullptr;
+  const BlockType* type = nullptr;
+  Scope* scope = nullptr;
+  int group_number = 0;
+  std::vector<std::uint32_t> slots;           // per pin
+  std::vector<int> owners;                    // per pin: the block writing the slot read, or -1
+  std::vector<const PinBinding*> bindings;    // per pin: where it was set, or null
+};
+
+struct Scope {
+  const ChartDoc* doc = nullptr;
+  std::string prefix;
+  Scope* parent = nullptr;
+  const SubchartDecl* inst = nullptr;
+  std::optional<int> group_override;
+  std::map<std::string, int> params;  // name -> index in CompiledChart::params
+  std::map<std::string, int> blocks;  // name -> flat block index
+  std::map<std::string, std::unique_ptr<Scope>> subs;
+  std::vector<std::variant<int, Scope*>> order;  // items in document order
+  std::map<std::string, std::optional<Source>> inputs, outputs;  // resolved on demand
+  std::set<std::string> resolving;                              // guards output chains
+};
+
+std::string location_of_set(const std::string& name) { return "--set " + name; }
+
+class Compiler {
+ public:
+  Compiler(const ChartDoc& doc, const CompileOptions& opt, Diagnostics& d) : doc_(doc), opt_(opt), diags_(d) {}
+
+  std::shared_ptr<const CompiledChart> run() {
+    out_ = std::make_shared<CompiledChart>();
+    out_->name = doc_.name;
+    out_->path = doc_.path;
+    const int errors_before = diags_.error_count();
+    if (!check_clock_and_groups()) return nullptr;
+    top_.doc = &doc_;
+    declare_top_inputs();
+    declare(top_);
+    for (const auto& [name, text] : opt_.overrides)
+      if (!used_overrides_.count(name)) {
+        std::vector<std::string_view> names;
+        for (const auto& p : out_->params) names.push_back(p.name);
+        diags_.error(cli_loc(name), fmt::format("--set {}: the chart has no parameter '{}'; {}", name, name,
+                                                 hint_or_list(name, names, "parameters")));
+      }
+    bind(top_);
+    bind_top_outputs();
+    if (diags_.error_count() > errors_before) return nullptr;
+    build_sequences();
+    if (diags_.error_count() > errors_before) return nullptr;
+    report_feedback();
+    finish();
+    return out_;
+  }
+
+ private:
+  // ---- clock and groups ----------------------------------------------------
+  bool check_clock_and_groups() {
+    if (!doc_.base_clock_ns) {
+      diags_.error(doc_.loc, "<chart>: missing attribute 'baseClock' (the drive's basic sampling time, e.g. 125us)");
+      return false;
+    }
+    out_->base_clock_ns = *doc_.base_clock_ns;
+    if (doc_.groups.empty()) {
+      diags_.error(doc_.loc, "<chart>: no runtime groups; add <runtimeGroups><group number=\"1\" sampling=\"1ms\"/>"
+                             "</runtimeGroups>");
+      return false;
+    }
+    bool ok = true;
+    for (const auto& g : doc_.groups) {
+      if (g.sampling_ns % out_->base_clock_ns != 0) {
+        const std::int64_t n = g.sampling_ns / out_->base_clock_ns;
+        diags_.error(g.sampling_loc,
+                     fmt::format("<group> {}: sampling time {} is not a multiple of the base clock {}; nearest: {} "
+                                 "or {}",
+                                 g.number, format_duration(g.sampling_ns), format_duration(out_->base_clock_ns),
+                                 format_duration(std::max<std::int64_t>(n, 1) * out_->base_clock_ns),
+                                 format_duration((n + 1) * out_->base_clock_ns)));
+        ok = false;
+        continue;
+      }
+      CompiledGroup cg;
+      cg.number = g.number;
+      cg.sampling_ns = g.sampling_ns;
+      cg.period_ticks = g.sampling_ns / out_->base_clock_ns;
+      out_->groups.push_back(cg);
+    }
+    // Within a tick the faster group runs first; equal sampling times in numerical order.
+    std::stable_sort(out_->groups.begin(), out_->groups.end(), [](const auto& a, const auto& b) {
+      return a.sampling_ns != b.sampling_ns ? a.sampling_ns < b.sampling_ns : a.number < b.number;
+    });
+    return ok;
+  }
+
+  int group_index(int number) const {
+    for (std::size_t k = 0; k < out_->groups.size(); ++k)
+      if (out_->groups[k].number == number) return static_cast<int>(k);
+    return -1;
+  }
+
+  std::string groups_list() const {
+    std::string s;
+    for (const auto& g : doc_.groups) {
+      if (!s.empty()) s += ", ";
+      s += fmt::format("{} ({})", g.number, format_duration(g.sampling_ns));
+    }
+    return s;
+  }
+
+  // ---- slots ---------------------------------------------------------------
+  Slot alloc(DataType t) { return {t, out_->slot_counts[static_cast<int>(t)]++}; }
+
+  Slot constant(DataType t, double v) {
+    const Slot s = alloc(t);
+    out_->initial.push_back({s, v});
+    return s;
+  }
+
+  SourceLoc cli_loc(const std::string& name) const {
+    return {std::make_shared<const std::string>(location_of_set(name)), 0, 0};
+  }
+
+  static std::string hint_or_list(std::string_view name, const std::vector<std::string_view>& names,
+                                  std::string_view what) {
+    std::string h = did_you_mean(name, names);
+    if (!h.empty()) return h;
+    if (names.empty()) return fmt::format("it has no {}", what);
+    if (names.size() > 12) return fmt::format("it has {} {}", names.size(), what);
+    return fmt::format("valid: {}", join_quoted(names));
+  }
+
+  // ---- declare: parameters, blocks and their outputs, sub-charts -----------
+  void declare_top_inputs() {
+    for (const auto& in : doc_.inputs) {
+      const Slot s = constant(in.type, in.default_value.value_or(0.0));
+      top_.inputs[in.name] = Source{s, -1, in.unit, in.name, std::nullopt};
+      out_->inputs.push_back({in.name, s, in.unit, -1});
+      out_->signals.push_back({in.name, s, in.unit, -1});
+    }
+  }
+
+  void declare_params(Scope& sc) {
+    for (const auto& p : sc.doc->params) {
+      const std::string qname = sc.prefix + p.name;
+      const ParamOverride* ov = nullptr;
+      if (sc.inst)
+        for (const auto& o : sc.inst->params)
+          if (o.name == p.name) ov = &o;
+      if (ov && ov->source.kind == PinSource::Kind::Param) {
+        // Bound to a parameter of the including chart: one value, set there.
+        const auto src = resolve_param(*sc.parent, ov->source, p.type, p.unit, fmt::format("<param> {}", qname));
+        if (src) sc.params[p.name] = param_index_of(src->slot);
+        if (opt_.overrides.count(qname)) {
+          used_overrides_.insert(qname);
+          diags_.error(cli_loc(qname), fmt::format("--set {}: '{}' is bound to parameter '{}' of the including "
+                                                   "chart; set that one",
+                                                   qname, qname, ov->source.text));
+        }
+        continue;
+      }
+      double value = p.value;
+      std::string why;
+      if (ov) {
+        if (auto v = parse_literal(ov->source.text, p.type, p.unit, &why)) value = *v;
+        else diags_.error(ov->source.loc, fmt::format("<param> {}: {}", qname, why));
+      }
+      if (auto it = opt_.overrides.find(qname); it != opt_.overrides.end()) {
+        used_overrides_.insert(qname);
+        if (auto v = parse_literal(it->second, p.type, p.unit, &why)) value = *v;
+        else diags_.error(cli_loc(qname), fmt::format("--set {}={}: {}", qname, it->second, why));
+      }
+      const Slot s = alloc(p.type);
+      sc.params[p.name] = static_cast<int>(out_->params.size());
+      out_->params.push_back({qname, p.type, p.unit, s, value, p.doc});
+      out_->signals.push_back({qname, s, p.unit, -1});
+    }
+    if (sc.inst)
+      for (const auto& o : sc.inst->params)
+        if (!std::any_of(sc.doc->params.begin(), sc.doc->params.end(), [&](auto& p) { return p.name == o.name; })) {
+          std::vector<std::string_view> names;
+          for (const auto& p : sc.doc->params) names.push_back(p.name);
+          diags_.error(o.loc, fmt::format("<param> {}: sub-chart '{}' has no parameter '{}'; {}", o.name,
+                                          sc.inst->name, o.name, hint_or_list(o.name, names, "parameters")));
+        }
+  }
+
+  int param_index_of(Slot s) const {
+    for (std::size_t k = 0; k < out_->params.size(); ++k)
+      if (out_->params[k].slot == s) return static_cast<int>(k);
+    return -1;
+  }
+
+  std::optional<int> block_group(const Scope& sc, const BlockDecl& b) {
+    if (sc.group_override) return sc.group_override;
+    std::optional<int> g = b.group;
+    if (!g) {
+      if (sc.doc->groups.size() == 1) return sc.doc->groups.front().number;
+      diags_.error(b.loc, fmt::format("<block> '{}': missing attribute 'group'; this chart has runtime groups {}",
+                                      b.name, groups_list()));
+      return std::nullopt;
+    }
+    if (group_index(*g) < 0) {
+      diags_.error(b.group_loc, fmt::format("<block> '{}': runtime group {} is not defined; defined: {}", b.name, *g,
+                                            groups_list()));
+      return std::nullopt;
+    }
+    if (sc.parent) {
+      // Sub-chart group numbers name the including chart's groups; the times must agree.
+      const auto own = std::find_if(sc.doc->groups.begin(), sc.doc->groups.end(),
+                                    [&](auto& gd) { return gd.number == *g; });
+      const auto& top = out_->groups[static_cast<std::size_t>(group_index(*g))];
+      if (own != sc.doc->groups.end() && own->sampling_ns != top.sampling_ns) {
+        diags_.error(b.group_loc,
+                     fmt::format("<block> '{}': group {} is {} in this sub-chart but {} in the chart that runs it; "
+                                 "give the <subchart> a group=\"...\" or make the times equal",
+                                 b.name, *g, format_duration(own->sampling_ns), format_duration(top.sampling_ns)));
+        return std::nullopt;
+      }
+    }
+    return g;
+  }
+
+  void declare(Scope& sc) {
+    declare_params(sc);
+    for (const auto& item : sc.doc->items) {
+      if (const auto* b = std::get_if<BlockDecl>(&item)) {
+        declare_block(sc, *b);
+      } else {
+        const auto& s = std::get<SubchartDecl>(item);
+        if (!s.chart) continue;
+        auto child = std::make_unique<Scope>();
+        child->doc = s.chart.get();
+        child->prefix = sc.prefix + s.name + ".";
+        child->parent = &sc;
+        child->inst = &s;
+        child->group_override = sc.group_override;
+        if (!child->group_override && s.group) {
+          if (group_index(*s.group) < 0)
+            diags_.error(s.group_loc, fmt::format("<subchart> '{}': runtime group {} is not defined; defined: {}",
+                                                  s.name, *s.group, groups_list()));
+          else
+            child->group_override = s.group;
+        }
+        Scope* raw = child.get();
+        sc.subs[s.name] = std::move(child);
+        sc.order.emplace_back(raw);
+        declare(*raw);
+      }
+    }
+  }
+
+  void declare_block(Scope& sc, const BlockDecl& b) {
+    const BlockType* type = BlockRegistry::global().find(b.type);
+    if (!type) {
+      const auto near = BlockRegistry::global().nearest(b.type);
+      std::vector<std::string_view> v(near.begin(), near.end());
+      diags_.error(b.type_loc, fmt::format("<block> '{}': unknown block type '{}'; {}", b.name, b.type,
+                                           v.empty() ? std::string("run 'fbchart blocks' for the list")
+                                                     : "nearest: " + join_quoted(v)));
+      return;
+    }
+    const auto g = block_group(sc, b);
+    FlatBlock fb;
+    fb.decl = &b;
+    fb.type = type;
+    fb.scope = &sc;
+    fb.group_number = g.value_or(0);
+    fb.slots.assign(type->pins.size(), 0);
+    fb.owners.assign(type->pins.size(), -1);
+    fb.bindings.assign(type->pins.size(), nullptr);
+    const int index = static_cast<int>(flat_.size());
+    for (std::size_t k = 0; k < type->pins.size(); ++k) {
+      const PinSpec& p = type->pins[k];
+      if (p.dir != PinDir::Out) continue;
+      const Slot s = alloc(p.type);
+      fb.slots[k] = s.index;
+      fb.owners[k] = index;
+      out_->initial.push_back({s, p.init});
+    }
+    sc.blocks[b.name] = index;
+    sc.order.emplace_back(index);
+    flat_.push_back(std::move(fb));
+  }
+
+  // ---- bind: every input pin to its source ---------------------------------
+  void bind(Scope& sc) {
+    for (const auto& item : sc.order) {
+      if (std::holds_alternative<int>(item)) bind_block(flat_[static_cast<std::size_t>(std::get<int>(item))]);
+      else bind(*std::get<Scope*>(item));
+    }
+    if (sc.inst) {
+      // Every wired input must exist; every output must resolve (even if nothing reads it).
+      std::vector<std::string_view> names;
+      for (const auto& in : sc.doc->inputs) names.push_back(in.name);
+      for (const auto& pb : sc.inst->inputs)
+        if (!std::any_of(sc.doc->inputs.begin(), sc.doc->inputs.end(), [&](auto& in) { return in.name == pb.pin; }))
+          diags_.error(pb.loc, fmt::format("<pin> {}.{}: sub-chart '{}' has no input '{}'; {}", sc.inst->name, pb.pin,
+                                           sc.inst->name, pb.pin, hint_or_list(pb.pin, names, "inputs")));
+      for (const auto& in : sc.doc->inputs) resolve_input(sc, in.name);
+      for (const auto& o : sc.doc->outputs)
+        if (auto src = resolve_output(sc, o.name)) out_->signals.push_back({sc.prefix + o.name, src->slot, o.unit, src->owner});
+    }
+  }
+
+  void bind_block(FlatBlock& fb) {
+    const BlockDecl& b = *fb.decl;
+    const BlockType& t = *fb.type;
+    std::vector<std::string_view> pin_names;
+    for (const auto& p : t.pins) pin_names.push_back(p.name);
+    for (const auto& pb : b.pins) {
+      const int k = t.pin_index(pb.pin);
+      if (k < 0) {
+        diags_.error(pb.loc, fmt::format("<pin> {}.{}: {} has no connector '{}'; {}", b.name, pb.pin, t.name, pb.pin,
+                                         hint_or_list(pb.pin, pin_names, "connectors")));
+        continue;
+      }
+      if (t.pins[static_cast<std::size_t>(k)].dir == PinDir::Out) {
+        diags_.error(pb.loc, fmt::format("<pin> {}.{}: '{}' is an output of {}; outputs are read with "
+                                         "from=\"{}.{}\" on the input they feed",
+                                         b.name, pb.pin, pb.pin, t.name, b.name, pb.pin));
+        continue;
+      }
+      fb.bindings[static_cast<std::size_t>(k)] = &pb;
+    }
+    for (std::size_t k = 0; k < t.pins.size(); ++k) {
+      const PinSpec& p = t.pins[k];
+      if (p.dir != PinDir::In) continue;
+      const std::string what = fmt::format("{}.{} ({} {})", b.name, p.name, t.name, type_name(p.type));
+      std::optional<Source> src;
+      if (const PinBinding* pb = fb.bindings[k]) {
+        src = resolve(*fb.scope, pb->source, p.type, p.unit, what);
+        if (src && src->value) check_range(p, *src->value, pb->source, what);
+      } else if (p.required) {
+        diags_.error(b.loc, fmt::format("<block> '{}': required input {} is not connected; add <pin name=\"{}\" "
+                                        "from=\"...\"/> or value=\"...\"",
+                                        b.name, what, p.name));
+      } else {
+        src = Source{constant(p.type, p.init), -1, std::string(p.unit), "default", p.init};
+      }
+      if (!src) continue;
+      fb.slots[k] = src->slot.index;
+      fb.owners[k] = src->owner;
+    }
+  }
+
+  // A constant or parameter on an input must lie in the range the block declares.
+  void check_range(const PinSpec& p, double v, const PinSource& ps, const std::string& what) {
+    if (v >= p.min && v <= p.max) return;
+    diags_.error(ps.loc, fmt::format("{}: value {} is outside the accepted range {} ... {}{}", what, v, p.min, p.max,
+                                     p.unit.empty() ? "" : fmt::format(" {}", p.unit)));
+  }
+
+  bool check_type(const Source& src, DataType want, std::string_view want_unit, const PinSource& ps,
+                  const std::string& what) {
+    if (src.slot.type != want) {
+      diags_.error(ps.loc, fmt::format("{}: type mismatch: '{}' is {}, the input is {}; no implicit conversion, "
+                                       "insert a conversion block",
+                                       what, src.name, type_name(src.slot.type), type_name(want)));
+      return false;
+    }
+    if (!src.unit.empty() && !want_unit.empty() && src.unit != want_unit) {
+      diags_.error(ps.loc, fmt::format("{}: unit mismatch: '{}' is in {}, the input takes {}; convert it first",
+                                       what, src.name, src.unit, want_unit));
+      return false;
+    }
+    return true;
+  }
+
+  std::optional<Source> resolve_param(Scope& sc, const PinSource& ps, DataType want, std::string_view unit,
+                                      const std::string& what) {
+    auto it = sc.params.find(ps.text);
+    if (it == sc.params.end()) {
+      std::vector<std::string_view> names;
+      for (const auto& p : sc.doc->params) names.push_back(p.name);
+      diags_.error(ps.loc, fmt::format("{}: unknown parameter '{}'; {}", what, ps.text,
+                                       hint_or_list(ps.text, names, "parameters")));
+      return std::nullopt;
+    }
+    if (it->second < 0) return std::nullopt;
+    const ParamInfo& p = out_->params[static_cast<std::size_t>(it->second)];
+    Source src{p.slot, -1, p.unit, "parameter " + ps.text, p.value};
+    if (!check_type(src, want, unit, ps, what)) return std::nullopt;
+    return src;
+  }
+
+  std::optional<Source> resolve(Scope& sc, const PinSource& ps, DataType want, std::string_view unit,
+                                const std::string& what) {
+    switch (ps.kind) {
+      case PinSource::Kind::Value: {
+        std::string why;
+        const auto v = parse_literal(ps.text, want, unit, &why);
+        if (!v) {
+          diags_.error(ps.loc, fmt::format("{}: {}", what, why));
+          return std::nullopt;
+        }
+        return Source{constant(want, *v), -1, std::string(unit), ps.text, *v};
+      }
+      case PinSource::Kind::Param: return resolve_param(sc, ps, want, unit, what);
+      case PinSource::Kind::Input: {
+        const auto decl = std::find_if(sc.doc->inputs.begin(), sc.doc->inputs.end(),
+                                       [&](auto& in) { return in.name == ps.text; });
+        if (decl == sc.doc->inputs.end()) {
+          std::vector<std::string_view> names;
+          for (const auto& in : sc.doc->inputs) names.push_back(in.name);
+          diags_.error(ps.loc, fmt::format("{}: the chart has no input '{}'; {}", what, ps.text,
+                                           hint_or_list(ps.text, names, "inputs")));
+          return std::nullopt;
+        }
+        auto src = resolve_input(sc, ps.text);
+        if (!src || !check_type(*src, want, unit, ps, what)) return std::nullopt;
+        return src;
+      }
+      case PinSource::Kind::From: {
+        auto src = resolve_from(sc, ps, what);
+        if (!src || !check_type(*src, want, unit, ps, what)) return std::nullopt;
+        return src;
+      }
+    }
+    return std::nullopt;
+  }
+
+  std::optional<Source> resolve_from(Scope& sc, const PinSource& ps, const std::string& what) {
+    const auto dot = ps.text.find('.');
+    if (dot == std::string::npos || dot == 0 || dot + 1 == ps.text.size()) {
+      diags_.error(ps.loc, fmt::format("{}: from=\"{}\" names no output; write from=\"block.PIN\", e.g. "
+                                       "from=\"int1.Y\"",
+                                       what, ps.text));
+      return std::nullopt;
+    }
+    const std::string head = ps.text.substr(0, dot), rest = ps.text.substr(dot + 1);
+    if (auto b = sc.blocks.find(head); b != sc.blocks.end()) {
+      const FlatBlock& fb = flat_[static_cast<std::size_t>(b->second)];
+      const int k = fb.type->pin_index(rest);
+      std::vector<std::string_view> outs;
+      for (const auto& p : fb.type->pins)
+        if (p.dir == PinDir::Out) outs.push_back(p.name);
+      if (k < 0 || fb.type->pins[static_cast<std::size_t>(k)].dir != PinDir::Out) {
+        diags_.error(ps.loc, fmt::format("{}: {} '{}' has no output '{}'; {}", what, fb.type->name, head, rest,
+                                         hint_or_list(rest, outs, "outputs")));
+        return std::nullopt;
+      }
+      const PinSpec& p = fb.type->pins[static_cast<std::size_t>(k)];
+      return Source{{p.type, fb.slots[static_cast<std::size_t>(k)]}, b->second, std::string(p.unit), ps.text, std::nullopt};
+    }
+    if (auto s = sc.subs.find(head); s != sc.subs.end()) {
+      Scope& sub = *s->second;
+      if (!std::any_of(sub.doc->outputs.begin(), sub.doc->outputs.end(), [&](auto& o) { return o.name == rest; })) {
+        std::vector<std::string_view> outs;
+        for (const auto& o : sub.doc->outputs) outs.push_back(o.name);
+        diags_.error(ps.loc, fmt::format("{}: sub-chart '{}' has no output '{}'; {}", what, head, rest,
+                                         hint_or_list(rest, outs, "outputs")));
+        return std::nullopt;
+      }
+      auto src = resolve_output(sub, rest);
+      if (src) src->name = ps.text;
+      return src;
+    }
+    std::vector<std::string_view> names;
+    for (const auto& [n, i] : sc.blocks) names.push_back(n);
+    for (const auto& [n, i] : sc.subs) names.push_back(n);
+    diags_.error(ps.loc, fmt::format("{}: from=\"{}\": no block or sub-chart '{}' in chart '{}'; {}", what, ps.text,
+                                     head, sc.doc->name, hint_or_list(head, names, "blocks")));
+    return std::nullopt;
+  }
+
+  std::optional<Source> resolve_input(Scope& sc, const std::string& name) {
+    if (auto it = sc.inputs.find(name); it != sc.inputs.end()) return it->second;
+    const InputDecl& decl = *std::find_if(sc.doc->inputs.begin(), sc.doc->inputs.end(),
+                                          [&](auto& in) { return in.name == name; });
+    std::optional<Source> src;
+    const PinBinding* pb = nullptr;
+    if (sc.inst)
+      for (const auto& b : sc.inst->inputs)
+        if (b.pin == name) pb = &b;
+    if (pb) {
+      src = resolve(*sc.parent, pb->source, decl.type, decl.unit,
+                    fmt::format("{}.{} (sub-chart input, {})", sc.inst->name, name, type_name(decl.type)));
+    } else if (decl.default_value) {
+      src = Source{constant(decl.type, *decl.default_value), -1, decl.unit, "default", *decl.default_value};
+    } else {
+      diags_.error(sc.inst->loc, fmt::format("<subchart> '{}': input '{}' ({}) is not connected and has no default; "
+                                             "add <pin name=\"{}\" from=\"...\"/>",
+                                             sc.inst->name, name, type_name(decl.type), name));
+    }
+    if (src) src->unit = src->unit.empty() ? decl.unit : src->unit;
+    sc.inputs[name] = src;
+    return src;
+  }
+
+  std::optional<Source> resolve_output(Scope& sc, const std::string& name) {
+    if (auto it = sc.outputs.find(name); it != sc.outputs.end()) return it->second;
+    const OutputDecl& decl = *std::find_if(sc.doc->outputs.begin(), sc.doc->outputs.end(),
+                                           [&](auto& o) { return o.name == name; });
+    if (!decl.from) return std::nullopt;
+    if (!sc.resolving.insert(name).second) {
+      diags_.error(decl.loc, fmt::format("<output> '{}': its from= leads back to itself", name));
+      return std::nullopt;
+    }
+    auto src = resolve(sc, *decl.from, decl.type, decl.unit,
+                       fmt::format("output {}{} ({})", sc.prefix, name, type_name(decl.type)));
+    sc.resolving.erase(name);
+    sc.outputs[name] = src;
+    return src;
+  }
+
+  void bind_top_outputs() {
+    for (const auto& o : doc_.outputs)
+      if (auto src = resolve_output(top_, o.name)) {
+        out_->outputs.push_back({o.name, src->slot, o.unit, src->owner});
+        out_->signals.push_back({o.name, src->slot, o.unit, src->owner});
+      }
+  }
+
+  // ---- run sequence --------------------------------------------------------
+  std::vector<int> local_sequence(Scope& sc, int group) {
+    std::vector<std::vector<int>> units;
+    std::vector<const BlockDecl*> explicit_at;
+    for (const auto& item : sc.order) {
+      if (std::holds_alternative<int>(item)) {
+        const int id = std::get<int>(item);
+        const FlatBlock& fb = flat_[static_cast<std::size_t>(id)];
+        if (fb.group_number != group) continue;
+        units.push_back({id});
+        explicit_at.push_back(fb.decl->seq ? fb.decl : nullptr);
+      } else {
+        auto seg = local_sequence(*std::get<Scope*>(item), group);
+        if (seg.empty()) continue;
+        units.push_back(std::move(seg));
+        explicit_at.push_back(nullptr);
+      }
+    }
+    const std::size_t n = units.size();
+    std::vector<int> placed(n, -1);
+    for (std::size_t k = 0; k < n; ++k) {
+      const BlockDecl* d = explicit_at[k];
+      if (!d) continue;
+      const std::size_t pos = static_cast<std::size_t>(*d->seq - 1);
+      if (pos >= n) {
+        diags_.error(d->seq_loc, fmt::format("<block> '{}': seq={} but group {} of chart '{}' runs only {} "
+                                             "block(s) here; use 1 ... {}",
+                                             d->name, *d->seq, group, sc.doc->name, n, n));
+      } else if (placed[pos] >= 0) {
+        const BlockDecl* other = explicit_at[static_cast<std::size_t>(placed[pos])];
+        diags_.error(d->seq_loc, fmt::format("<block> '{}': seq={} is also given to '{}'; each position once",
+                                             d->name, *d->seq, other->name));
+      } else {
+        placed[pos] = static_cast<int>(k);
+      }
+    }
+    std::vector<bool> is_placed(n, false);
+    for (int u : placed)
+      if (u >= 0) is_placed[static_cast<std::size_t>(u)] = true;
+    std::size_t next = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      if (is_placed[k]) continue;
+      while (next < n && placed[next] >= 0) ++next;
+      if (next < n) placed[next] = static_cast<int>(k);
+    }
+    std::vector<int> seq;
+    for (int u : placed)
+      if (u >= 0) seq.insert(seq.end(), units[static_cast<std::size_t>(u)].begin(), units[static_cast<std::size_t>(u)].end());
+    return seq;
+  }
+
+  // Calls fn(v, k, u) for every input pin k of block v that reads an output of
+  // block u in the same group. Inputs of plant models don't count: a plant
+  // samples them, it is no algebraic path.
+  template <class Fn> void for_each_group_edge(Fn fn) const {
+    for (std::size_t v = 0; v < flat_.size(); ++v) {
+      const FlatBlock& fb = flat_[v];
+      if (fb.type->plant) continue;
+      for (std::size_t k = 0; k < fb.owners.size(); ++k) {
+        const int u = fb.owners[k];
+        if (fb.type->pins[k].dir != PinDir::In || u < 0) continue;
+        if (flat_[static_cast<std::size_t>(u)].group_number != fb.group_number) continue;
+        fn(static_cast<int>(v), k, u);
+      }
+    }
+  }
+
+  void build_readers() {
+    readers_.assign(flat_.size(), {});
+    for_each_group_edge([&](int v, std::size_t, int u) {
+      auto& r = readers_[static_cast<std::size_t>(u)];
+      if (r.empty() || r.back() != v) r.push_back(v);
+    });
+  }
+  const std::vector<int>& readers_of(int u) const { return readers_[static_cast<std::size_t>(u)]; }
+
+  void build_sequences() {
+    build_readers();
+    const bool dataflow = opt_.dataflow || doc_.order == Ordering::DataFlow;
+    for (auto& g : out_->groups) {
+      std::vector<int> seq = local_sequence(top_, g.number);
+      if (dataflow) seq = dataflow_order(seq);
+      for (int id : seq) g.sequence.push_back(static_cast<std::uint32_t>(id));
+    }
+  }
+
+  // Stable topological order: among the blocks whose inputs are ready, the one
+  // earliest in the chart runs first; a loop is broken at its earliest block.
+  std::vector<int> dataflow_order(const std::vector<int>& seq) {
+    // Work in positions 0..n-1 of the chart order; a min-heap picks the earliest ready one.
+    const std::size_t n = seq.size();
+    std::vector<int> pos(flat_.size(), -1);
+    for (std::size_t k = 0; k < n; ++k) pos[static_cast<std::size_t>(seq[k])] = static_cast<int>(k);
+    std::vector<int> indeg(n, 0);
+    for (std::size_t k = 0; k < n; ++k)
+      for (int v : readers_of(seq[k]))
+        if (v != seq[k]) ++indeg[static_cast<std::size_t>(pos[static_cast<std::size_t>(v)])];
+    std::vector<int> ready;
+    auto later = [](int a, int b) { return a > b; };
+    for (std::size_t k = 0; k < n; ++k)
+      if (indeg[k] == 0) ready.push_back(static_cast<int>(k));
+    std::make_heap(ready.begin(), ready.end(), later);
+    std::vector<bool> done(n, false);
+    std::vector<int> out;
+    out.reserve(n);
+    std::size_t scan = 0;  // earliest position possibly not done, for breaking loops
+    while (out.size() < n) {
+      int k = -1;
+      while (!ready.empty()) {
+        std::pop_heap(ready.begin(), ready.end(), later);
+        const int c = ready.back();
+        ready.pop_back();
+        if (!done[static_cast<std::size_t>(c)]) {
+          k = c;
+          break;
+        }
+      }
+      if (k < 0) {
+        while (done[scan]) ++scan;
+        k = static_cast<int>(scan);
+      }
+      done[static_cast<std::size_t>(k)] = true;
+      const int u = seq[static_cast<std::size_t>(k)];
+      out.push_back(u);
+      for (int v : readers_of(u)) {
+        const auto pv = static_cast<std::size_t>(pos[static_cast<std::size_t>(v)]);
+        if (v != u && !done[pv] && --indeg[pv] == 0) {
+          ready.push_back(static_cast<int>(pv));
+          std::push_heap(ready.begin(), ready.end(), later);
+        }
+      }
+    }
+    return out;
+  }
+
+  void report_feedback() {
+    std::vector<int> pos(flat_.size(), -1);
+    for (const auto& g : out_->groups)
+      for (std::size_t k = 0; k < g.sequence.size(); ++k) pos[g.sequence[k]] = static_cast<int>(k);
+    std::set<std::set<int>> reported;
+    for_each_group_edge([&](int v, std::size_t k, int u) {
+      if (pos[u] < pos[v]) return;
+      const FlatBlock& fb = flat_[static_cast<std::size_t>(v)];
+      const FlatBlock& src = flat_[static_cast<std::size_t>(u)];
+      const std::string pin = qualified(fb) + "." + std::string(fb.type->pins[k].name);
+      const std::string from = qualified(src);
+      const SourceLoc at = fb.bindings[k] ? fb.bindings[k]->loc : fb.decl->loc;
+      const auto loop = find_path(v, u);
+      if (loop.empty()) {
+        diags_.warning(at, fmt::format("{} reads {} of the previous cycle: '{}' runs after '{}' in group {} "
+                                       "(one-cycle delay); move it earlier or use order=\"dataflow\"",
+                                       pin, from, from, qualified(fb), fb.group_number));
+        return;
+      }
+      if (!reported.insert(std::set<int>(loop.begin(), loop.end())).second) return;
+      std::string chain;
+      for (int b : loop) chain += qualified(flat_[static_cast<std::size_t>(b)]) + " -> ";
+      chain += qualified(fb);
+      diags_.warning(at, fmt::format("feedback loop {} in group {}: {} reads {} of the previous cycle (one-cycle "
+                                     "delay)",
+                                     chain, fb.group_number, pin, from));
+    });
+  }
+
+  // Blocks on a data-flow path from `from` to `to` within the group, both included; empty if none.
+  std::vector<int> find_path(int from, int to) const {
+    std::map<int, int> prev;
+    std::deque<int> q{from};
+    prev[from] = -1;
+    while (!q.empty()) {
+      const int u = q.front();
+      q.pop_front();
+      if (u == to) {
+        std::vector<int> path;
+        for (int x = to; x != -1; x = prev[x]) path.push_back(x);
+        std::reverse(path.begin(), path.end());
+        return path;
+      }
+      for (int v : readers_of(u))
+        if (!prev.count(v)) {
+          prev[v] = u;
+          q.push_back(v);
+        }
+    }
+    return {};
+  }
+
+  std::string qualified(const FlatBlock& fb) const { return fb.scope->prefix + fb.decl->name; }
+
+  // ---- output --------------------------------------------------------------
+  void finish() {
+    std::size_t state = 0;
+    out_->blocks.reserve(flat_.size());
+    for (const auto& fb : flat_) {
+      CompiledBlock cb;
+      cb.name = qualified(fb);
+      cb.type = fb.type;
+      cb.group = group_index(fb.group_number);
+      cb.pin_begin = static_cast<std::uint32_t>(out_->pin_slots.size());
+      cb.loc = fb.decl->loc;
+      if (fb.type->state_size) {
+        const std::size_t a = fb.type->state_align;
+        state = (state + a - 1) / a * a;
+        cb.state_offset = state;
+        state += fb.type->state_size;
+      }
+      for (std::size_t k = 0; k < fb.slots.size(); ++k) {
+        out_->pin_slots.push_back(fb.slots[k]);
+        const PinSpec& p = fb.type->pins[k];
+        out_->signals.push_back({cb.name + "." + std::string(p.name), {p.type, fb.slots[k]}, std::string(p.unit),
+                                 fb.owners[k]});
+      }
+      out_->blocks.push_back(std::move(cb));
+    }
+    out_->state_size = state;
+    std::stable_sort(out_->signals.begin(), out_->signals.end(),
+                     [](const auto& a, const auto& b) { return a.name < b.name; });
+  }
+
+  const ChartDoc& doc_;
+  const CompileOptions& opt_;
+  Diagnostics& diags_;
+  std::shared_ptr<CompiledChart> out_;
+  Scope top_;
+  std::vector<FlatBlock> flat_;
+  std::set<std::string> used_overrides_;
+  std::vector<std::vector<int>> readers_;
+};
+
+}  // namespace
+
+const SignalInfo* CompiledChart::find_signal(std::string_view wanted) const {
+  auto it = std::lower_bound(signals.begin(), signals.end(), wanted,
+                             [](const SignalInfo& s, std::string_view n) { return s.name < n; });
+  return it != signals.end() && it->name == wanted ? &*it : nullptr;
+}
+
+const ParamInfo* CompiledChart::find_param(std::string_view wanted) const {
+  for (const auto& p : params)
+    if (p.name == wanted) return &p;
+  return nullptr;
+}
+
+std::shared_ptr<const CompiledChart> compile(const ChartDoc& chart, const CompileOptions& options, Diagnostics& diags) {
+  Compiler c(chart, options, diags);
+  auto compiled = c.run();
+  if (options.strict && diags.warning_count() > 0) {
+    diags.promote_warnings();
+    return nullptr;
+  }
+  return compiled;
+}
+
+std::shared_ptr<const CompiledChart> compile_file(const std::string& path, const CompileOptions& options,
+                                                  Diagnostics& diags) {
+  const auto doc = load_chart_file(path, diags);
+  if (!doc) return nullptr;
+  return compile(*doc, options, diags);
+}
+
+}  // namespace fbc

@@ -1,0 +1,62 @@
+#include "engine/context.hpp"
+
+#include <cstring>
+#include <new>
+
+namespace fbc {
+
+namespace {
+constexpr std::size_t kStateAlign = 64;  // a cache line; every block's own alignment divides it
+}
+
+void Context::AlignedDelete::operator()(std::byte* p) const { ::operator delete[](p, std::align_val_t(kStateAlign)); }
+
+Context::Context(std::shared_ptr<const CompiledChart> chart)
+    : chart_(std::move(chart)), memory_(chart_->slot_counts), arrays_(memory_.arrays()) {
+  const CompiledChart& c = *chart_;
+  base_s_ = static_cast<double>(c.base_clock_ns) * 1e-9;
+  state_.reset(new (std::align_val_t(kStateAlign)) std::byte[c.state_size + 1]);
+  exec_.reserve(c.blocks.size());
+  std::vector<std::size_t> begin;
+  for (const auto& g : c.groups) {
+    begin.push_back(exec_.size());
+    const double ta = static_cast<double>(g.sampling_ns) * 1e-9;
+    for (std::uint32_t id : g.sequence) {
+      const CompiledBlock& b = c.blocks[id];
+      exec_.push_back({b.type->step, c.pin_slots.data() + b.pin_begin, state_.get() + b.state_offset, ta});
+    }
+  }
+  for (std::size_t k = 0; k < c.groups.size(); ++k) {
+    const std::size_t end = k + 1 < c.groups.size() ? begin[k + 1] : exec_.size();
+    groups_.push_back({c.groups[k].period_ticks, exec_.data() + begin[k], exec_.data() + end, 0});
+  }
+  for (const auto& p : c.params) param_values_.push_back(p.value);
+  reset();
+}
+
+void Context::reset() {
+  const CompiledChart& c = *chart_;
+  for (const auto& iv : c.initial) memory_.set(iv.slot, iv.value);
+  for (std::size_t k = 0; k < c.params.size(); ++k) memory_.set(c.params[k].slot, param_values_[k]);
+  std::memset(state_.get(), 0, c.state_size + 1);
+  // Block states in run order, with the inputs already holding their values.
+  for (const auto& g : c.groups) {
+    const double ta = static_cast<double>(g.sampling_ns) * 1e-9;
+    for (std::uint32_t id : g.sequence) {
+      const CompiledBlock& b = c.blocks[id];
+      if (!b.type->init) continue;
+      BlockIo io(arrays_, c.pin_slots.data() + b.pin_begin, state_.get() + b.state_offset, ta);
+      b.type->init(io);
+    }
+  }
+  for (auto& g : groups_) g.runs = 0;
+  tick_ = 0;
+}
+
+void Context::set_param(const ParamInfo& p, double value) {
+  const auto k = static_cast<std::size_t>(&p - chart_->params.data());
+  param_values_[k] = value;
+  memory_.set(p.slot, value);
+}
+
+}  // namespace fbc

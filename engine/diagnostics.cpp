@@ -1,0 +1,34 @@
+#include "engine/diagnostics.hpp"
+
+#include <fmt/format.h>
+
+namespace fbc {
+
+std::string SourceLoc::str() const {
+  if (!file) return {};
+  if (line <= 0) return *file;
+  return fmt::format("{}:{}:{}", *file, line, column);
+}
+
+std::string Diagnostic::str() const {
+  const char* kind = severity == Severity::Error ? "error" : severity == Severity::Warning ? "warning" : "note";
+  const std::string where = loc.str();
+  return where.empty() ? fmt::format("{}: {}", kind, message) : fmt::format("{}: {}: {}", where, kind, message);
+}
+
+void Diagnostics::add(Severity s, const SourceLoc& at, std::string message) {
+  if (s == Severity::Error) ++errors_;
+  if (s == Severity::Warning) ++warnings_;
+  list_.push_back({s, at, std::move(message)});
+}
+
+void Diagnostics::promote_warnings() {
+  for (auto& d : list_)
+    if (d.severity == Severity::Warning) {
+      d.severity = Severity::Error;
+      ++errors_;
+    }
+  warnings_ = 0;
+}
+
+}  // namespace fbc

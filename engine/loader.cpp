@@ -1,0 +1,542 @@
+#include "engine/loader.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <pugixml.hpp>
+
+#include "engine/text.hpp"
+#include "engine/units.hpp"
+
+namespace fbc {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int kMaxSubchartDepth = 16;
+
+// What each element may hold: the chart format's schema, also shipped as docs/chart.xsd.
+struct ElementRule {
+  std::string_view element;
+  std::vector<std::string_view> attributes;
+  std::vector<std::string_view> children;
+};
+
+const std::vector<ElementRule>& rules() {
+  static const std::vector<ElementRule> r = {
+      {"chart", {"name", "baseClock", "order", "doc"}, {"runtimeGroups", "parameters", "interface", "blocks"}},
+      {"runtimeGroups", {}, {"group"}},
+      {"group", {"number", "sampling", "doc"}, {}},
+      {"parameters", {}, {"param"}},
+      {"parameters/param", {"name", "type", "value", "unit", "doc"}, {}},
+      {"interface", {}, {"input", "output"}},
+      {"input", {"name", "type", "unit", "default", "doc"}, {}},
+      {"output", {"name", "type", "unit", "from", "doc"}, {}},
+      {"blocks", {}, {"block", "subchart"}},
+      {"block", {"type", "name", "group", "seq", "comment"}, {"pin"}},
+      {"pin", {"name", "value", "param", "input", "from"}, {}},
+      {"subchart", {"name", "file", "group", "comment"}, {"param", "pin"}},
+      {"subchart/param", {"name", "value", "param"}, {}},
+  };
+  return r;
+}
+
+const ElementRule* rule_for(const pugi::xml_node& n) {
+  std::string key = n.name();
+  if (key == "param") key = std::string(n.parent().name()) + "/param";
+  for (const auto& r : rules())
+    if (r.element == key) return &r;
+  return nullptr;
+}
+
+// Byte offsets to line:column, for one source buffer.
+class SourceMap {
+ public:
+  SourceMap(std::string_view text, std::shared_ptr<const std::string> file) : text_(text), file_(std::move(file)) {
+    starts_.push_back(0);
+    for (std::size_t k = 0; k < text.size(); ++k)
+      if (text[k] == '\n') starts_.push_back(k + 1);
+  }
+
+  SourceLoc at_offset(std::ptrdiff_t off) const {
+    if (off < 0) return {file_, 0, 0};
+    const auto it = std::upper_bound(starts_.begin(), starts_.end(), static_cast<std::size_t>(off));
+    const std::size_t line = static_cast<std::size_t>(it - starts_.begin());
+    return {file_, static_cast<int>(line), static_cast<int>(static_cast<std::size_t>(off) - starts_[line - 1] + 1)};
+  }
+  // The element's '<'.
+  SourceLoc at(const pugi::xml_node& n) const { return at_offset(n.offset_debug() - 1); }
+  // The attribute's name inside the element's start tag (pugixml keeps no attribute offsets).
+  SourceLoc at(const pugi::xml_node& n, std::string_view attr) const {
+    const std::ptrdiff_t start = n.offset_debug();
+    if (start < 0) return at(n);
+    const std::size_t end = text_.find('>', static_cast<std::size_t>(start));
+    std::size_t pos = static_cast<std::size_t>(start);
+    while ((pos = text_.find(attr, pos)) != std::string_view::npos && pos < end) {
+      const char before = text_[pos - 1];
+      std::size_t after = pos + attr.size();
+      while (after < text_.size() && (text_[after] == ' ' || text_[after] == '\t' || text_[after] == '\n')) ++after;
+      if ((before == ' ' || before == '\t' || before == '\n' || before == '\r') && after < text_.size() &&
+          text_[after] == '=')
+        return at_offset(static_cast<std::ptrdiff_t>(pos));
+      pos += attr.size();
+    }
+    return at(n);
+  }
+  const std::shared_ptr<const std::string>& file() const { return file_; }
+
+ private:
+  std::string_view text_;
+  std::shared_ptr<const std::string> file_;
+  std::vector<std::size_t> starts_;
+};
+
+class Loader {
+ public:
+  explicit Loader(Diagnostics& d) : diags_(d) {}
+
+  std::shared_ptr<ChartDoc> load_file(const std::string& path, const SourceLoc& from, int depth) {
+    std::error_code ec;
+    const fs::path canonical = fs::weakly_canonical(fs::path(path), ec);
+    const std::string key = ec ? path : canonical.string();
+    if (std::find(stack_.begin(), stack_.end(), key) != stack_.end()) {
+      std::string chain;
+      for (const auto& s : stack_) chain += fs::path(s).filename().string() + " -> ";
+      diags_.error(from, fmt::format("sub-chart recursion: {}{}; a chart cannot contain itself", chain,
+                                     fs::path(key).filename().string()));
+      return nullptr;
+    }
+    if (depth > kMaxSubchartDepth) {
+      diags_.error(from, fmt::format("sub-charts nested deeper than {} levels", kMaxSubchartDepth));
+      return nullptr;
+    }
+    if (auto it = cache_.find(key); it != cache_.end()) return it->second;
+
+    std::ifstream in(path, std::ios::binary);
+    if (!in || fs::is_directory(path, ec)) {
+      SourceLoc here = from.file ? from : SourceLoc{std::make_shared<const std::string>(path), 0, 0};
+      diags_.error(here, fmt::format("cannot read chart file '{}': {}", path,
+                                     !fs::exists(path, ec) ? "no such file" : "not a readable file"));
+      return nullptr;
+    }
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    stack_.push_back(key);
+    auto chart = load_text(ss.str(), path, depth);
+    stack_.pop_back();
+    cache_[key] = chart;
+    return chart;
+  }
+
+  // The chart text of `path`; `path` is on the recursion stack while it is read.
+  std::shared_ptr<ChartDoc> load_text(const std::string& text, const std::string& path, int depth) {
+    const int errors_before = diags_.error_count();
+    auto file = std::make_shared<const std::string>(path);
+    SourceMap map(text, file);
+    pugi::xml_document doc;
+    const auto res = doc.load_buffer(text.data(), text.size(), pugi::parse_default | pugi::parse_declaration,
+                                     pugi::encoding_utf8);
+    if (!res) {
+      diags_.error(map.at_offset(res.offset), fmt::format("malformed XML: {}", res.description()));
+      return nullptr;
+    }
+    const pugi::xml_node root = doc.document_element();
+    if (std::string_view(root.name()) != "chart") {
+      diags_.error(map.at(root), fmt::format("root element is <{}>; a chart file starts with <chart>", root.name()));
+      return nullptr;
+    }
+    auto chart = std::make_shared<ChartDoc>();
+    chart->path = path;
+    map_ = &map;
+    dir_ = fs::path(path).parent_path();
+    depth_ = depth;
+    read_chart(root, *chart);
+    if (diags_.error_count() > errors_before) return nullptr;
+    return chart;
+  }
+
+  std::shared_ptr<ChartDoc> load_root_text(const std::string& text, const std::string& path) {
+    std::error_code ec;
+    const fs::path canonical = fs::weakly_canonical(fs::path(path), ec);
+    stack_.push_back(ec ? path : canonical.string());
+    return load_text(text, path, 0);
+  }
+
+ private:
+  // ---- schema checks -------------------------------------------------------
+  void check_shape(const pugi::xml_node& n) {
+    const ElementRule* r = rule_for(n);
+    if (!r) return;
+    for (const auto& a : n.attributes()) {
+      const std::string_view name = a.name();
+      if (std::find(r->attributes.begin(), r->attributes.end(), name) != r->attributes.end()) continue;
+      std::string hint = did_you_mean(name, r->attributes);
+      if (hint.empty()) hint = r->attributes.empty() ? "it takes none" : "valid: " + join_quoted(r->attributes);
+      diags_.error(map_->at(n, name), fmt::format("<{}>: unknown attribute '{}'; {}", n.name(), name, hint));
+    }
+    for (const auto& c : n.children()) {
+      if (c.type() == pugi::node_pcdata || c.type() == pugi::node_cdata) {
+        const std::string_view t = c.value();
+        if (t.find_first_not_of(" \t\r\n") != std::string_view::npos)
+          diags_.error(map_->at(n), fmt::format("<{}>: unexpected text '{}'; values go in attributes", n.name(),
+                                                t.substr(0, 40)));
+        continue;
+      }
+      if (c.type() != pugi::node_element) continue;
+      const std::string_view name = c.name();
+      if (std::find(r->children.begin(), r->children.end(), name) != r->children.end()) continue;
+      std::string hint = did_you_mean(name, r->children);
+      if (hint.empty()) hint = r->children.empty() ? "it has no child elements" : "valid: " + join_quoted(r->children);
+      diags_.error(map_->at(c), fmt::format("<{}> inside <{}>: unknown element; {}", name, n.name(), hint));
+    }
+  }
+
+  // Required attribute: reports and returns "" when missing or empty.
+  std::string required(const pugi::xml_node& n, const char* attr, std::string_view what) {
+    const pugi::xml_attribute a = n.attribute(attr);
+    if (!a) {
+      diags_.error(map_->at(n), fmt::format("<{}>: missing attribute '{}' ({})", n.name(), attr, what));
+      return {};
+    }
+    if (*a.value() == 0) {
+      diags_.error(map_->at(n, attr), fmt::format("<{}>: attribute '{}' is empty ({})", n.name(), attr, what));
+      return {};
+    }
+    return a.value();
+  }
+
+  SourceLoc at(const pugi::xml_node& n) const { return map_->at(n); }
+  SourceLoc at(const pugi::xml_node& n, std::string_view attr) const { return map_->at(n, attr); }
+
+  // A name DCC would take: a letter or '_' first, then letters, digits, '_'.
+  void check_identifier(const pugi::xml_node& n, const char* attr, const std::string& name) {
+    if (name.empty()) return;
+    const bool ok = (std::isalpha(static_cast<unsigned char>(name[0])) || name[0] == '_') &&
+                    std::all_of(name.begin(), name.end(), [](char c) {
+                      return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+                    });
+    if (!ok)
+      diags_.error(at(n, attr), fmt::format("<{}>: '{}' is not a valid name; use letters, digits and '_', "
+                                            "starting with a letter",
+                                            n.name(), name));
+  }
+
+  std::optional<DataType> type_attr(const pugi::xml_node& n) {
+    const pugi::xml_attribute a = n.attribute("type");
+    if (!a) return DataType::REAL;
+    if (auto t = parse_type(a.value())) return t;
+    diags_.error(at(n, "type"), fmt::format("<{}>: unknown data type '{}'; valid: BOOL, INT, DINT, REAL, LREAL",
+                                            n.name(), a.value()));
+    return std::nullopt;
+  }
+
+  std::optional<int> int_attr(const pugi::xml_node& n, const char* attr, int lo) {
+    const pugi::xml_attribute a = n.attribute(attr);
+    if (!a) return std::nullopt;
+    const std::string_view s = a.value();
+    int v = 0;
+    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (ec != std::errc() || end != s.data() + s.size() || v < lo) {
+      diags_.error(at(n, attr), fmt::format("<{}>: {}=\"{}\" is not a whole number >= {}", n.name(), attr, s, lo));
+      return std::nullopt;
+    }
+    return v;
+  }
+
+  // Exactly one of value / param / input / from (those the element allows).
+  std::optional<PinSource> source_attr(const pugi::xml_node& n, bool allow_input_from, const std::string& what) {
+    std::vector<std::pair<PinSource::Kind, const char*>> kinds = {{PinSource::Kind::Value, "value"},
+                                                                  {PinSource::Kind::Param, "param"}};
+    if (allow_input_from) {
+      kinds.emplace_back(PinSource::Kind::Input, "input");
+      kinds.emplace_back(PinSource::Kind::From, "from");
+    }
+    std::optional<PinSource> found;
+    int count = 0;
+    for (const auto& [kind, attr] : kinds) {
+      const pugi::xml_attribute a = n.attribute(attr);
+      if (!a) continue;
+      ++count;
+      if (!found) found = PinSource{kind, a.value(), at(n, attr)};
+    }
+    const char* choices = allow_input_from ? "value, param, input or from" : "value or param";
+    if (count == 0) {
+      diags_.error(at(n), fmt::format("{}: says no value; give one of {}", what, choices));
+      return std::nullopt;
+    }
+    if (count > 1) {
+      diags_.error(at(n), fmt::format("{}: gives more than one of {}; keep one", what, choices));
+      return std::nullopt;
+    }
+    if (found->text.empty()) {
+      diags_.error(found->loc, fmt::format("{}: empty value", what));
+      return std::nullopt;
+    }
+    return found;
+  }
+
+  // ---- elements --------------------------------------------------------------
+  void read_chart(const pugi::xml_node& root, ChartDoc& c) {
+    check_shape(root);
+    c.loc = at(root);
+    c.name = required(root, "name", "the chart's name");
+    check_identifier(root, "name", c.name);
+    c.doc = root.attribute("doc").value();
+    if (const auto a = root.attribute("baseClock")) {
+      c.base_clock_loc = at(root, "baseClock");
+      std::string why;
+      if (auto ns = parse_duration_ns(a.value(), &why); !ns)
+        diags_.error(c.base_clock_loc, "<chart>: baseClock: " + why);
+      else if (*ns <= 0)
+        diags_.error(c.base_clock_loc, fmt::format("<chart>: baseClock=\"{}\" must be positive, e.g. 125us or 250us",
+                                                   a.value()));
+      else
+        c.base_clock_ns = *ns;
+    }
+    if (const auto a = root.attribute("order")) {
+      const std::string_view o = a.value();
+      if (o == "chart") c.order = Ordering::Chart;
+      else if (o == "dataflow") c.order = Ordering::DataFlow;
+      else diags_.error(at(root, "order"), fmt::format("<chart>: order=\"{}\"; valid: 'chart' or 'dataflow'", o));
+    }
+    for (const auto& sec : root.children()) {
+      const std::string_view s = sec.name();
+      if (sec.type() != pugi::node_element) continue;
+      check_shape(sec);
+      for (const auto& e : sec.children()) {
+        if (e.type() != pugi::node_element) continue;
+        const std::string_view en = e.name();
+        if (s == "runtimeGroups" && en == "group") read_group(e, c);
+        else if (s == "parameters" && en == "param") read_param(e, c);
+        else if (s == "interface" && en == "input") read_input(e, c);
+        else if (s == "interface" && en == "output") read_output(e, c);
+        else if (s == "blocks" && en == "block") read_block(e, c);
+        else if (s == "blocks" && en == "subchart") read_subchart(e, c);
+      }
+    }
+    check_unique_names(c);
+  }
+
+  void read_group(const pugi::xml_node& e, ChartDoc& c) {
+    check_shape(e);
+    GroupDecl g;
+    g.loc = at(e);
+    g.doc = e.attribute("doc").value();
+    if (!e.attribute("number")) diags_.error(g.loc, "<group>: missing attribute 'number' (1, 2, ...)");
+    const auto num = int_attr(e, "number", 1);
+    const std::string s = required(e, "sampling", "the group's sampling time, e.g. 1ms");
+    g.sampling_loc = at(e, "sampling");
+    if (!s.empty()) {
+      std::string why;
+      if (auto ns = parse_duration_ns(s, &why); !ns)
+        diags_.error(g.sampling_loc, "<group>: sampling: " + why);
+      else if (*ns <= 0)
+        diags_.error(g.sampling_loc, fmt::format("<group>: sampling=\"{}\" must be positive", s));
+      else
+        g.sampling_ns = *ns;
+    }
+    if (!num) return;
+    g.number = *num;
+    for (const auto& o : c.groups)
+      if (o.number == g.number) {
+        diags_.error(g.loc, fmt::format("<group>: runtime group {} is defined twice (first at {})", g.number,
+                                        o.loc.str()));
+        return;
+      }
+    c.groups.push_back(g);
+  }
+
+  // What parameters, inputs and outputs share: a name, a type, a unit, a doc line.
+  template <class Decl>
+  bool read_typed_name(const pugi::xml_node& e, Decl& d, std::string_view what) {
+    check_shape(e);
+    d.loc = at(e);
+    d.name = required(e, "name", what);
+    check_identifier(e, "name", d.name);
+    d.unit = e.attribute("unit").value();
+    d.doc = e.attribute("doc").value();
+    const auto t = type_attr(e);
+    if (t) d.type = *t;
+    return t && !d.name.empty();
+  }
+
+  void read_param(const pugi::xml_node& e, ChartDoc& c) {
+    ParamDecl p;
+    const bool ok = read_typed_name(e, p, "the parameter's name");
+    const std::string v = required(e, "value", "the parameter's value");
+    p.value_loc = at(e, "value");
+    if (!ok || v.empty()) return;
+    std::string why;
+    const auto val = parse_literal(v, p.type, p.unit, &why);
+    if (!val) {
+      diags_.error(p.value_loc, fmt::format("<param> '{}': {}", p.name, why));
+      return;
+    }
+    p.value = *val;
+    c.params.push_back(std::move(p));
+  }
+
+  void read_input(const pugi::xml_node& e, ChartDoc& c) {
+    InputDecl in;
+    if (!read_typed_name(e, in, "the input's name")) return;
+    if (const auto d = e.attribute("default")) {
+      std::string why;
+      if (auto v = parse_literal(d.value(), in.type, in.unit, &why)) in.default_value = *v;
+      else diags_.error(at(e, "default"), fmt::format("<input> '{}': default: {}", in.name, why));
+    }
+    c.inputs.push_back(std::move(in));
+  }
+
+  void read_output(const pugi::xml_node& e, ChartDoc& c) {
+    OutputDecl o;
+    if (!read_typed_name(e, o, "the output's name")) return;
+    if (const auto f = e.attribute("from")) {
+      if (*f.value() == 0) diags_.error(at(e, "from"), fmt::format("<output> '{}': empty 'from'", o.name));
+      else o.from = PinSource{PinSource::Kind::From, f.value(), at(e, "from")};
+    } else {
+      diags_.error(o.loc, fmt::format("<output> '{}': missing attribute 'from' (the signal it publishes, e.g. "
+                                      "from=\"lim.Y\")",
+                                      o.name));
+    }
+    c.outputs.push_back(std::move(o));
+  }
+
+  std::vector<PinBinding> read_pins(const pugi::xml_node& e, const std::string& owner) {
+    std::vector<PinBinding> pins;
+    for (const auto& p : e.children("pin")) {
+      check_shape(p);
+      PinBinding b;
+      b.loc = at(p);
+      b.pin = required(p, "name", "the connector's name, e.g. X1");
+      if (b.pin.empty()) continue;
+      const auto src = source_attr(p, true, fmt::format("<pin> {}.{}", owner, b.pin));
+      if (!src) continue;
+      b.source = *src;
+      bool dup = false;
+      for (const auto& o : pins)
+        if (o.pin == b.pin) {
+          diags_.error(b.loc, fmt::format("<pin> {}.{} is set twice (first at line {}); keep one", owner, b.pin,
+                                          o.loc.line));
+          dup = true;
+        }
+      if (!dup) pins.push_back(std::move(b));
+    }
+    return pins;
+  }
+
+  void read_block(const pugi::xml_node& e, ChartDoc& c) {
+    check_shape(e);
+    BlockDecl b;
+    b.loc = at(e);
+    b.type_loc = at(e, "type");
+    b.type = required(e, "type", "the block type, e.g. ADD");
+    b.name = required(e, "name", "the instance name");
+    check_identifier(e, "name", b.name);
+    b.comment = e.attribute("comment").value();
+    b.group_loc = at(e, "group");
+    b.seq_loc = at(e, "seq");
+    b.group = int_attr(e, "group", 1);
+    b.seq = int_attr(e, "seq", 1);
+    b.pins = read_pins(e, b.name.empty() ? "?" : b.name);
+    if (b.name.empty() || b.type.empty()) return;
+    c.items.emplace_back(std::move(b));
+  }
+
+  void read_subchart(const pugi::xml_node& e, ChartDoc& c) {
+    check_shape(e);
+    SubchartDecl s;
+    s.loc = at(e);
+    s.name = required(e, "name", "the instance name");
+    check_identifier(e, "name", s.name);
+    s.file = required(e, "file", "the chart file, relative to this one");
+    s.group_loc = at(e, "group");
+    s.group = int_attr(e, "group", 1);
+    for (const auto& p : e.children("param")) {
+      check_shape(p);
+      ParamOverride o;
+      o.loc = at(p);
+      o.name = required(p, "name", "the sub-chart's parameter to set");
+      const auto src = source_attr(p, false, fmt::format("<param> {}.{}", s.name, o.name));
+      if (o.name.empty() || !src) continue;
+      o.source = *src;
+      s.params.push_back(std::move(o));
+    }
+    s.inputs = read_pins(e, s.name.empty() ? "?" : s.name);
+    if (s.name.empty() || s.file.empty()) return;
+    const fs::path file = fs::path(s.file).is_absolute() ? fs::path(s.file) : dir_ / s.file;
+    // A nested load replaces the per-file state; restore it after.
+    SourceMap* saved_map = map_;
+    const fs::path saved_dir = dir_;
+    const int saved_depth = depth_;
+    const int errors_before = diags_.error_count();
+    s.chart = load_file(file.lexically_normal().string(), at(e, "file"), depth_ + 1);
+    map_ = saved_map;
+    dir_ = saved_dir;
+    depth_ = saved_depth;
+    if (!s.chart && diags_.error_count() > errors_before && diags_.all().back().loc.file &&
+        *diags_.all().back().loc.file != *map_->file())
+      diags_.note(at(e, "file"), fmt::format("in sub-chart '{}' included here", s.name));
+    c.items.emplace_back(std::move(s));
+  }
+
+  void check_unique_names(const ChartDoc& c) {
+    std::map<std::string, SourceLoc> seen;
+    auto check = [&](const std::string& name, const SourceLoc& loc, std::string_view what) {
+      if (name.empty()) return;
+      auto [it, fresh] = seen.emplace(name, loc);
+      if (!fresh)
+        diags_.error(loc, fmt::format("{} '{}': the name is already used at line {}; names in a chart are unique",
+                                      what, name, it->second.line));
+    };
+    for (const auto& item : c.items) {
+      if (const auto* b = std::get_if<BlockDecl>(&item)) check(b->name, b->loc, "<block>");
+      else check(std::get<SubchartDecl>(item).name, std::get<SubchartDecl>(item).loc, "<subchart>");
+    }
+    std::map<std::string, SourceLoc> pseen, iseen;
+    for (const auto& p : c.params) {
+      auto [it, fresh] = pseen.emplace(p.name, p.loc);
+      if (!fresh) diags_.error(p.loc, fmt::format("<param> '{}' is declared twice (first at line {})", p.name,
+                                                  it->second.line));
+    }
+    for (const auto& i : c.inputs) {
+      auto [it, fresh] = iseen.emplace(i.name, i.loc);
+      if (!fresh) diags_.error(i.loc, fmt::format("<input> '{}' is declared twice (first at line {})", i.name,
+                                                  it->second.line));
+    }
+    for (const auto& o : c.outputs) {
+      auto [it, fresh] = iseen.emplace(o.name, o.loc);
+      if (!fresh) diags_.error(o.loc, fmt::format("<output> '{}': the name is already used in the interface at "
+                                                  "line {}",
+                                                  o.name, it->second.line));
+    }
+  }
+
+  Diagnostics& diags_;
+  SourceMap* map_ = nullptr;
+  fs::path dir_;
+  int depth_ = 0;
+  std::vector<std::string> stack_;
+  std::map<std::string, std::shared_ptr<ChartDoc>> cache_;
+};
+
+}  // namespace
+
+std::shared_ptr<const ChartDoc> load_chart_file(const std::string& path, Diagnostics& diags) {
+  Loader l(diags);
+  return l.load_file(path, SourceLoc{}, 0);
+}
+
+std::shared_ptr<const ChartDoc> load_chart_text(std::string_view xml, const std::string& path, Diagnostics& diags) {
+  Loader l(diags);
+  return l.load_root_text(std::string(xml), path);
+}
+
+}  // namespace fbc

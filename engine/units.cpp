@@ -1,0 +1,186 @@
+#include "engine/units.hpp"
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <numbers>
+
+#include <fmt/format.h>
+
+namespace fbc {
+
+namespace {
+
+struct UnitDef {
+  std::string_view name;
+  std::string_view si;  // the SI unit it converts to
+  double factor;        // value_in_si = value * factor
+};
+
+constexpr double kRpm = 2 * std::numbers::pi / 60;
+constexpr double kDeg = std::numbers::pi / 180;
+
+// Spellings a drive engineer types; the first of each SI group is canonical.
+constexpr std::array<UnitDef, 36> kUnits = {{
+    {"s", "s", 1},
+    {"ms", "s", 1e-3},
+    {"us", "s", 1e-6},
+    {"µs", "s", 1e-6},
+    {"ns", "s", 1e-9},
+    {"min", "s", 60},
+    {"rad/s", "rad/s", 1},
+    {"rpm", "rad/s", kRpm},
+    {"1/min", "rad/s", kRpm},
+    {"rad", "rad", 1},
+    {"deg", "rad", kDeg},
+    {"°", "rad", kDeg},
+    {"rad/s²", "rad/s²", 1},
+    {"rad/s2", "rad/s²", 1},
+    {"N·m", "N·m", 1},
+    {"Nm", "N·m", 1},
+    {"N*m", "N·m", 1},
+    {"kg·m²", "kg·m²", 1},
+    {"kgm2", "kg·m²", 1},
+    {"kg*m^2", "kg·m²", 1},
+    {"N·m·s/rad", "N·m·s/rad", 1},
+    {"Nms/rad", "N·m·s/rad", 1},
+    {"N*m*s/rad", "N·m·s/rad", 1},
+    {"N·m/rad", "N·m/rad", 1},
+    {"Nm/rad", "N·m/rad", 1},
+    {"kg", "kg", 1},
+    {"g", "kg", 1e-3},
+    {"m", "m", 1},
+    {"mm", "m", 1e-3},
+    {"m/s²", "m/s²", 1},
+    {"m/s2", "m/s²", 1},
+    {"Hz", "Hz", 1},
+    {"%", "%", 1},
+    {"A", "A", 1},
+    {"V", "V", 1},
+    {"W", "W", 1},
+}};
+
+const UnitDef* find_unit(std::string_view u) {
+  for (const auto& d : kUnits)
+    if (d.name == u) return &d;
+  return nullptr;
+}
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
+  return s;
+}
+
+}  // namespace
+
+std::optional<Quantity> parse_quantity(std::string_view text, std::string* why) {
+  const std::string_view s = trim(text);
+  if (s.empty()) {
+    *why = "empty value; write a number, e.g. 0.5 or 21ms";
+    return std::nullopt;
+  }
+  const char* first = s.data();
+  const char* last = s.data() + s.size();
+  if (*first == '+') ++first;  // from_chars takes no leading '+'
+  double v = 0;
+  const auto [end, ec] = std::from_chars(first, last, v, std::chars_format::general);
+  if (ec == std::errc::result_out_of_range) {
+    *why = fmt::format("'{}' is out of range of a 64-bit float", s);
+    return std::nullopt;
+  }
+  if (ec != std::errc() || end == first) {
+    *why = fmt::format("'{}' is not a number; write e.g. 0.5, -3, 1e-4 or 21ms", s);
+    return std::nullopt;
+  }
+  if (!std::isfinite(v)) {
+    *why = fmt::format("'{}' is not a finite number", s);
+    return std::nullopt;
+  }
+  // "nan"/"inf" parse as numbers in from_chars' general format; they end up here too.
+  Quantity q{v, trim(std::string_view(end, static_cast<std::size_t>(last - end)))};
+  if (!q.unit.empty() && std::string_view("0123456789.+-eE").find(q.unit.front()) != std::string_view::npos) {
+    *why = fmt::format("'{}' is not a number; write e.g. 0.5, -3, 1e-4 or 21ms", s);
+    return std::nullopt;
+  }
+  return q;
+}
+
+std::optional<double> convert_to(const Quantity& q, std::string_view target, std::string* why) {
+  if (q.unit.empty() || q.unit == target) return q.value;
+  const UnitDef* from = find_unit(q.unit);
+  if (!from) {
+    *why = fmt::format("unknown unit '{}'", q.unit);
+    return std::nullopt;
+  }
+  if (target.empty()) {
+    *why = fmt::format("unit '{}' given for a value without unit; write a plain number", q.unit);
+    return std::nullopt;
+  }
+  const UnitDef* to = find_unit(target);
+  if (!to || to->si != from->si) {
+    *why = fmt::format("unit '{}' does not measure the same as '{}'; write the value in {}", q.unit, target, target);
+    return std::nullopt;
+  }
+  return q.value * from->factor / to->factor;
+}
+
+std::optional<double> parse_literal(std::string_view text, DataType t, std::string_view unit, std::string* why) {
+  const std::string_view s = trim(text);
+  if (t == DataType::BOOL) {
+    if (s == "1" || s == "true" || s == "TRUE") return 1.0;
+    if (s == "0" || s == "false" || s == "FALSE") return 0.0;
+    *why = fmt::format("'{}' is not a BOOL; write 0, 1, true or false", s);
+    return std::nullopt;
+  }
+  const auto q = parse_quantity(s, why);
+  if (!q) return std::nullopt;
+  auto v = convert_to(*q, unit, why);
+  if (!v) return std::nullopt;
+  if (is_integer(t) && *v != std::floor(*v)) {
+    *why = fmt::format("'{}' is not a whole number, as {} needs", s, type_name(t));
+    return std::nullopt;
+  }
+  if (*v < type_min(t) || *v > type_max(t)) {
+    *why = fmt::format("'{}' is outside the range of {} ({} ... {})", s, type_name(t), type_min(t), type_max(t));
+    return std::nullopt;
+  }
+  if (t == DataType::REAL) v = static_cast<double>(static_cast<float>(*v));  // the value the converter holds
+  return v;
+}
+
+std::optional<std::int64_t> parse_duration_ns(std::string_view text, std::string* why) {
+  const auto q = parse_quantity(text, why);
+  if (!q) return std::nullopt;
+  if (q->unit.empty()) {
+    *why = fmt::format("'{}' has no unit; write a time such as 1ms, 250us or 2s", trim(text));
+    return std::nullopt;
+  }
+  const auto s = convert_to(*q, "s", why);
+  if (!s) return std::nullopt;
+  const double ns = *s * 1e9;
+  const double whole = std::round(ns);
+  if (std::abs(whole) > 9.2e18 || std::abs(ns - whole) > 1e-6 * std::max(1.0, std::abs(ns))) {
+    *why = fmt::format("'{}' is not a whole number of nanoseconds", trim(text));
+    return std::nullopt;
+  }
+  return static_cast<std::int64_t>(whole);
+}
+
+std::string format_duration(std::int64_t ns) {
+  // The largest unit the span reaches, with as many decimals as it needs (exact: ns is whole).
+  const std::int64_t a = ns < 0 ? -ns : ns;
+  const auto [scale, unit] = a >= 1'000'000'000 ? std::pair{1'000'000'000LL, "s"}
+                             : a >= 1'000'000   ? std::pair{1'000'000LL, "ms"}
+                             : a >= 1'000       ? std::pair{1'000LL, "µs"}
+                                                : std::pair{1LL, "ns"};
+  std::string s = fmt::format("{}{}", ns < 0 ? "-" : "", a / scale);
+  if (const std::int64_t frac = a % scale; frac != 0) {
+    std::string f = fmt::format("{:0{}d}", frac, std::to_string(scale).size() - 1);
+    while (f.back() == '0') f.pop_back();
+    s += "." + f;
+  }
+  return s + " " + unit;
+}
+
+}  // namespace fbc

@@ -1,0 +1,39 @@
+// Numbers with physical units, as written in charts and on the command line.
+// Inside the engine every value is in the unit its pin or parameter declares
+// (SI: s, rad/s, N·m, kg·m²); other units (ms, µs, rpm, deg) are accepted at
+// the user's edge and converted here.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "engine/types.hpp"
+
+namespace fbc {
+
+struct Quantity {
+  double value = 0;
+  std::string_view unit;  // as written, empty if none
+};
+
+// Splits "21ms" / "0.021 s" / "-3" into number and unit. Rejects NaN, INF,
+// overflow (1e400) and trailing garbage; on failure returns nullopt and says why.
+std::optional<Quantity> parse_quantity(std::string_view text, std::string* why);
+
+// Converts q to the unit `target` (a pin's or parameter's unit). A bare number
+// is taken as already in `target`. Fails when the units measure different things.
+std::optional<double> convert_to(const Quantity& q, std::string_view target, std::string* why);
+
+// A literal for a signal of type t in unit `unit`: range-checked, integers exact,
+// BOOL as 0/1/true/false. Returns the value as double (exact for every type).
+std::optional<double> parse_literal(std::string_view text, DataType t, std::string_view unit, std::string* why);
+
+// A time span in whole nanoseconds: "1ms", "250us", "125µs", "2s". A unit is required.
+std::optional<std::int64_t> parse_duration_ns(std::string_view text, std::string* why);
+
+// "1 ms", "250 µs", "2 s": the shortest exact way to write a span.
+std::string format_duration(std::int64_t ns);
+
+}  // namespace fbc

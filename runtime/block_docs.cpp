@@ -1,0 +1,85 @@
+#include "runtime/block_docs.hpp"
+
+#include <cmath>
+#include <limits>
+#include <map>
+
+#include <fmt/format.h>
+
+#include "engine/registry.hpp"
+#include "runtime/trace.hpp"
+
+namespace fbc {
+
+namespace {
+
+std::string format_default(const PinSpec& p) {
+  const double fmax = std::numeric_limits<float>::max();
+  if (p.type == DataType::REAL && std::abs(p.init) == fmax) return p.init > 0 ? "3.40282e+38" : "-3.40282e+38";
+  return format_value(p.init, p.type);
+}
+
+std::string format_range(const PinSpec& p) {
+  if (std::isinf(p.min) && std::isinf(p.max)) return "";
+  auto bound = [&](double v) {
+    if (std::isinf(v)) return std::string(v < 0 ? "-inf" : "inf");
+    if (std::abs(v) >= std::numeric_limits<float>::max()) return std::string(v < 0 ? "-3.40282e+38" : "3.40282e+38");
+    return fmt::format("{}", v);
+  };
+  return bound(p.min) + " ... " + bound(p.max);
+}
+
+}  // namespace
+
+std::string block_list_text() {
+  std::string out;
+  for (const BlockType* t : BlockRegistry::global().all())
+    out += fmt::format("{:<14} {:<14} {}{}\n", t->name, t->family, t->summary, t->dcc_standard ? "" : " [simulation only]");
+  return out;
+}
+
+std::string block_text(const BlockType& t) {
+  std::string out = fmt::format("{} — {}\nfamily: {}{}\n\n", t.name, t.summary, t.family,
+                                t.dcc_standard ? "" : " (simulation only, not a DCC block)");
+  out += "connectors:\n";
+  for (const auto& p : t.pins) {
+    const std::string range = format_range(p);
+    out += fmt::format("  {:<3} {:<8} {:<6} {:<14} {:<10} {}{}{}\n", p.dir == PinDir::In ? "in" : "out", p.name,
+                       type_name(p.type), p.required ? "(required)" : format_default(p), p.unit, p.doc,
+                       range.empty() ? "" : " [" + range + "]", "");
+  }
+  out += fmt::format("\nalgorithm:\n  {}\n", t.algorithm);
+  return out;
+}
+
+std::string block_reference_markdown() {
+  std::string out =
+      "# Block reference\n\n"
+      "Generated from the block registry by `fbchart blocks --markdown`; a test fails when this file is stale.\n"
+      "Time connectors are in seconds. TA is the sampling time of the block's runtime group. REAL is a 32-bit "
+      "float, as on the converter.\n\n";
+  std::map<std::string_view, std::vector<const BlockType*>> by_family;
+  for (const BlockType* t : BlockRegistry::global().all()) by_family[t->family].push_back(t);
+  out += "| type | family | summary |\n|---|---|---|\n";
+  for (const BlockType* t : BlockRegistry::global().all())
+    out += fmt::format("| [{}](#{}) | {} | {}{} |\n", t->name, t->name, t->family, t->summary,
+                       t->dcc_standard ? "" : " (simulation only)");
+  for (const auto& [family, types] : by_family) {
+    out += fmt::format("\n## {}\n", family);
+    for (const BlockType* t : types) {
+      out += fmt::format("\n### {}\n\n{}{}\n\n", t->name, t->summary,
+                         t->dcc_standard ? "" : " *Simulation only: not a DCC standard block.*");
+      out += "| dir | connector | type | default | unit | meaning |\n|---|---|---|---|---|---|\n";
+      for (const auto& p : t->pins) {
+        const std::string range = format_range(p);
+        out += fmt::format("| {} | {} | {} | {} | {} | {}{} |\n", p.dir == PinDir::In ? "in" : "out", p.name,
+                           type_name(p.type), p.required ? "required" : format_default(p), p.unit, p.doc,
+                           range.empty() ? "" : " (range " + range + ")");
+      }
+      out += fmt::format("\nAlgorithm: {}\n", t->algorithm);
+    }
+  }
+  return out;
+}
+
+}  // namespace fbc

@@ -1,0 +1,73 @@
+#include "tests/support/chart_fixture.hpp"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "engine/loader.hpp"
+
+namespace fbc::testing {
+
+namespace fs = std::filesystem;
+
+std::shared_ptr<const CompiledChart> compile_xml(std::string_view xml, Diagnostics& d, const CompileOptions& o,
+                                                 const std::string& path) {
+  const auto doc = load_chart_text(xml, path, d);
+  if (!doc) return nullptr;
+  return compile(*doc, o, d);
+}
+
+std::string diag_text(const Diagnostics& d) {
+  std::string s;
+  for (const auto& x : d.all()) s += x.str() + "\n";
+  return s;
+}
+
+TempDir::TempDir() {
+  static std::atomic<int> counter{0};
+  path_ = fs::temp_directory_path() / ("fbchart-test-" + std::to_string(getpid()) + "-" + std::to_string(counter++));
+  fs::remove_all(path_);
+  fs::create_directories(path_);
+}
+
+TempDir::~TempDir() {
+  std::error_code ec;
+  fs::permissions(path_, fs::perms::owner_all, fs::perm_options::add, ec);
+  fs::remove_all(path_, ec);
+}
+
+std::string TempDir::write(const std::string& name, std::string_view content) const {
+  const fs::path p = path_ / name;
+  fs::create_directories(p.parent_path());
+  std::ofstream(p, std::ios::binary) << content;
+  return p.string();
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+CliResult run_fbchart(const std::string& args) {
+  TempDir tmp;
+  const std::string out = tmp.file("stdout"), err = tmp.file("stderr");
+  const std::string cmd = "cd '" + source_dir() + "' && '" + std::string(FBCHART_BINARY) + "' " + args + " >'" + out +
+                          "' 2>'" + err + "' </dev/null";
+  const int status = std::system(cmd.c_str());
+  CliResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = read_file(out);
+  r.err = read_file(err);
+  return r;
+}
+
+}  // namespace fbc::testing

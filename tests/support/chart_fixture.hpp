@@ -1,0 +1,50 @@
+// Helpers for chart-level tests: compile XML from a string, files in a
+// temporary folder, and the fbchart binary run as a user would run it.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <string_view>
+
+#include "engine/compiler.hpp"
+#include "engine/context.hpp"
+#include "engine/diagnostics.hpp"
+
+namespace fbc::testing {
+
+// Compiles `xml` as if read from file `path`; diagnostics go to `d`.
+std::shared_ptr<const CompiledChart> compile_xml(std::string_view xml, Diagnostics& d, const CompileOptions& o = {},
+                                                 const std::string& path = "test.xml");
+
+// All diagnostics as text, one per line, for failure messages and matching.
+std::string diag_text(const Diagnostics& d);
+
+// A fresh folder under the system temp dir, removed at the end of the test.
+class TempDir {
+ public:
+  TempDir();
+  ~TempDir();
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+  std::string file(const std::string& name) const { return (path_ / name).string(); }
+  std::string write(const std::string& name, std::string_view content) const;  // returns the path
+
+ private:
+  std::filesystem::path path_;
+};
+
+struct CliResult {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+// Runs the fbchart binary with `args` (a shell-quoted string) in the source folder.
+CliResult run_fbchart(const std::string& args);
+
+std::string read_file(const std::string& path);
+
+inline std::string source_dir() { return FBCHART_SOURCE_DIR; }
+
+}  // namespace fbc::testing
