@@ -1,7 +1,7 @@
 // INT: integrator with limits and setting (the SINAMICS free block's algorithm).
 #include <algorithm>
-#include <limits>
 
+#include "blocks/limit.hpp"
 #include "blocks/real_guard.hpp"
 #include "engine/block_type.hpp"
 
@@ -19,23 +19,12 @@ void reset(BlockIo&, State& s) { s.y = 0.0f; }
 void step(BlockIo& io, State& s) {
   const float ta = io.ta();
   const float ti = std::max(io.real(TI), ta);  // TI >= TA internally
-  float y = io.boolean(S) ? io.real(SV) : finite(s.y + (ta / ti) * io.real(X));
-  const float lu = io.real(LU), ll = io.real(LL);
-  bool qu = false, ql = false;
-  if (ll >= lu) {
-    y = lu;
-    qu = ql = true;
-  } else if (y >= lu) {
-    y = lu;
-    qu = true;
-  } else if (y <= ll) {
-    y = ll;
-    ql = true;
-  }
-  s.y = y;
-  io.set_real(Y, y);
-  io.set_bool(QU, qu);
-  io.set_bool(QL, ql);
+  const float y = io.boolean(S) ? io.real(SV) : finite(s.y + (ta / ti) * io.real(X));
+  const auto r = limit(y, io.real(LU), io.real(LL));
+  s.y = r.y;
+  io.set_real(Y, r.y);
+  io.set_bool(QU, r.qu);
+  io.set_bool(QL, r.ql);
 }
 
 const BlockRegistration reg{with_state<State, reset, step>({

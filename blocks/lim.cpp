@@ -1,4 +1,5 @@
 // LIM, LIM_I, LIM_D: limiter.
+#include "blocks/limit.hpp"
 #include "blocks/typed.hpp"
 
 namespace fbc::blocks {
@@ -7,22 +8,10 @@ namespace {
 enum : int { X, LU, LL, Y, QU, QL };
 
 template <DataType T> void step(BlockIo& io) {
-  const value_t<T> x = get<T>(io, X), lu = get<T>(io, LU), ll = get<T>(io, LL);
-  value_t<T> y = x;
-  bool qu = false, ql = false;
-  if (ll >= lu) {
-    y = lu;
-    qu = ql = true;
-  } else if (x >= lu) {
-    y = lu;
-    qu = true;
-  } else if (x <= ll) {
-    y = ll;
-    ql = true;
-  }
-  put<T>(io, Y, y);
-  io.set_bool(QU, qu);
-  io.set_bool(QL, ql);
+  const auto r = limit(get<T>(io, X), get<T>(io, LU), get<T>(io, LL));
+  put<T>(io, Y, r.y);
+  io.set_bool(QU, r.qu);
+  io.set_bool(QL, r.ql);
 }
 
 std::vector<PinSpec> pins(DataType t) {

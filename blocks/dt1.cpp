@@ -1,0 +1,45 @@
+// DT1: differentiator with first-order smoothing.
+#include <algorithm>
+
+#include "blocks/real_guard.hpp"
+#include "engine/block_type.hpp"
+
+namespace fbc::blocks {
+namespace {
+
+enum : int { X, TD, T1, Y, YPT };
+
+struct State {
+  float ypt;  // YPT(n-1)
+};
+
+void reset(BlockIo&, State& s) { s.ypt = 0.0f; }
+
+void step(BlockIo& io, State& s) {
+  const float ta = io.ta();
+  const float td = std::max(io.real(TD), 0.0f);  // TD >= 0
+  const float t1 = std::max(io.real(T1), ta);    // T1 >= TA
+  const float e = finite(io.real(X) - s.ypt);
+  // (TD/T1)·e equals (YPT(n) - YPT(n-1))·TD/TA but does not cancel digits as YPT settles.
+  io.set_real(Y, finite((td / t1) * e));
+  s.ypt = finite(s.ypt + (ta / t1) * e);
+  io.set_real(YPT, s.ypt);
+}
+
+const BlockRegistration reg{with_state<State, reset, step>({
+    .name = "DT1",
+    .family = "closed-loop",
+    .summary = "Differentiator with smoothing: Y = X · TD·s / (1 + T1·s)",
+    .algorithm = "YPT(n) = YPT(n-1) + (TA/T1)·(X(n) - YPT(n-1)) (the PT1 smoothing stage); "
+                 "Y(n) = (TD/T1)·(X(n) - YPT(n-1)), which is (YPT(n) - YPT(n-1))·TD/TA computed without the "
+                 "float32 cancellation of the difference; in REAL. TD >= 0 and T1 >= TA internally. YPT(-1) = 0 "
+                 "after reset. Assumption: the smoothing stage is the PT1 of this library and Y its difference "
+                 "quotient.",
+    .pins = {in("X", DataType::REAL, 0, "", "input"),
+             in("TD", DataType::REAL, 1, "s", "derivative action time, TD >= 0").range(0, kRealMax),
+             in("T1", DataType::REAL, 0, "s", "smoothing time constant, limited to T1 >= TA").range(0, kRealMax),
+             out("Y", DataType::REAL, "", "output"), out("YPT", DataType::REAL, "", "output of the smoothing stage")},
+})};
+
+}  // namespace
+}  // namespace fbc::blocks

@@ -1,0 +1,44 @@
+// LVM: double-sided limit monitor with hysteresis.
+#include <algorithm>
+
+#include "blocks/real_guard.hpp"
+#include "engine/block_type.hpp"
+
+namespace fbc::blocks {
+namespace {
+
+enum : int { X, M, L, HY, QU, QM, QL };
+
+struct State {
+  bool qu, ql;
+};
+
+void reset(BlockIo&, State& s) { s = {}; }
+
+void step(BlockIo& io, State& s) {
+  const float x = io.real(X), m = io.real(M), hy = std::max(io.real(HY), 0.0f);
+  const float upper = finite(m + io.real(L)), lower = finite(m - io.real(L));
+  s.qu = s.qu ? x > upper - hy : x > upper;
+  s.ql = s.ql ? x < lower + hy : x < lower;
+  io.set_bool(QU, s.qu);
+  io.set_bool(QL, s.ql);
+  io.set_bool(QM, !s.qu && !s.ql);
+}
+
+const BlockRegistration reg{with_state<State, reset, step>({
+    .name = "LVM",
+    .family = "comparison",
+    .summary = "Limit monitor with hysteresis: is X above, within or below M ± L",
+    .algorithm = "QU becomes 1 when X > M + L and 0 again when X <= M + L - HY; QL becomes 1 when X < M - L "
+                 "and 0 again when X >= M - L + HY; QM = 1 while neither is set. In REAL; a negative HY counts "
+                 "as 0. QU = QL = 0 after reset. Assumption (no public text): the connectors and the side of "
+                 "the hysteresis band.",
+    .pins = {in("X", DataType::REAL, 0, "", "input"), in("M", DataType::REAL, 0, "", "mean value of the band"),
+             in("L", DataType::REAL, 0, "", "half width of the band"),
+             in("HY", DataType::REAL, 0, "", "hysteresis, HY >= 0").range(0, kRealMax),
+             out("QU", DataType::BOOL, "", "X is above the band"), out("QM", DataType::BOOL, "", "X is within the band"),
+             out("QL", DataType::BOOL, "", "X is below the band")},
+})};
+
+}  // namespace
+}  // namespace fbc::blocks
