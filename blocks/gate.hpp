@@ -1,0 +1,32 @@
+// AND, OR, XOR: binary gates over four inputs I1..I4 with output Q.
+#pragma once
+
+#include "engine/block_type.hpp"
+
+namespace fbc::blocks {
+
+// Op gets how many of I1..I4 are 1.
+template <bool (*Op)(int)> void gate_step(BlockIo& io) {
+  int ones = 0;
+  for (int k = 0; k < 4; ++k) ones += io.boolean(k) ? 1 : 0;
+  io.set_bool(4, Op(ones));
+}
+
+struct GateText {
+  std::string_view name, summary, algorithm;
+  double unused;  // default of the inputs: the value that does not change Q
+};
+
+template <bool (*Op)(int)> BlockType gate_type(const GateText& t) {
+  return stateless<gate_step<Op>>({
+      .name = t.name,
+      .family = "logic",
+      .summary = t.summary,
+      .algorithm = t.algorithm,
+      .pins = {in("I1", DataType::BOOL, t.unused, "", "input 1"), in("I2", DataType::BOOL, t.unused, "", "input 2"),
+               in("I3", DataType::BOOL, t.unused, "", "input 3"), in("I4", DataType::BOOL, t.unused, "", "input 4"),
+               out("Q", DataType::BOOL, "", "output")},
+  });
+}
+
+}  // namespace fbc::blocks

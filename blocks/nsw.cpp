@@ -1,0 +1,27 @@
+// NSW, NSW_I, NSW_D: numeric changeover switch.
+#include "blocks/typed.hpp"
+
+namespace fbc::blocks {
+namespace {
+
+enum : int { X0, X1, I, Y };
+
+template <DataType T> void step(BlockIo& io) { put<T>(io, Y, get<T>(io, io.boolean(I) ? X1 : X0)); }
+
+std::vector<PinSpec> pins(DataType t) {
+  return {in("X0", t, 0, "", "output while I = 0"), in("X1", t, 0, "", "output while I = 1"),
+          in("I", DataType::BOOL, 0, "", "switch setting"), out("Y", t, "", "selected input")};
+}
+
+constexpr std::string_view kAlgo = "Y = X0 while I = 0, Y = X1 while I = 1.";
+
+const TypedRegistration reg{{"NSW", "NSW_I", "NSW_D"},
+                            {step<DataType::REAL>, step<DataType::INT>, step<DataType::DINT>},
+                            {.family = "switching",
+                             .summary = "Numeric switch: Y = X0 or X1 by I",
+                             .real_algorithm = kAlgo,
+                             .int_algorithm = kAlgo},
+                            pins};
+
+}  // namespace
+}  // namespace fbc::blocks

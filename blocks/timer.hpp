@@ -1,0 +1,31 @@
+// Shared by the time blocks PDE, PDF, MFP: a time connector in s becomes a
+// whole number of cycles of TA, and cycles are counted without overflow.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+
+#include "blocks/real_guard.hpp"
+#include "engine/block_type.hpp"
+
+namespace fbc::blocks {
+
+inline constexpr std::int32_t kCycleCountMax = 2000000000;
+
+// ⌈T/TA⌉ cycles, in float32; a T within 1e-5 relative of a whole number of
+// cycles counts as that number, so 0.01 s at 1 ms is 10 cycles, not 11.
+inline std::int32_t cycles(float t, float ta) {
+  if (!(t > 0.0f)) return 0;
+  const float n = t / ta;
+  if (!(n < static_cast<float>(kCycleCountMax))) return kCycleCountMax;
+  return static_cast<std::int32_t>(std::ceil(n * (1.0f - 1e-5f)));
+}
+
+inline std::int32_t count_up(std::int32_t n) { return n < kCycleCountMax ? n + 1 : n; }
+
+// The time connector T of a time block.
+inline PinSpec time_pin(std::string_view doc) {
+  return in("T", DataType::REAL, 0, "s", doc).range(0, kRealMax);
+}
+
+}  // namespace fbc::blocks
