@@ -40,6 +40,18 @@ void check_real_outputs(const BlockHarness& b, const std::string& what) {
 
 }  // namespace
 
+TEST_CASE("The block library has the scope of issue 3", "[blocks][registry]") {
+  const auto lib = library();
+  CHECK(lib.size() >= 45);
+  for (const char* name : {"ADD", "ADD_I", "ADD_D", "SUB", "MUL", "DIV", "DIV_I", "AVA", "MAS", "MIS", "SQR",
+                           "PLI20", "NCM", "SIN", "COS", "TAN", "ATAN", "EXP", "LN", "INT", "PIC", "PT1", "PT2",
+                           "DIF", "DT1", "LIM", "DEZ", "RGE", "LVM", "DEL", "AND", "OR", "XOR", "NOT", "RSR",
+                           "DFR", "NSW", "BSW", "PDE", "PDF", "MFP", "R_I", "I_R", "R_D", "D_R", "I_D", "D_I"}) {
+    INFO(name);
+    CHECK(fbc::BlockRegistry::global().find(name) != nullptr);
+  }
+}
+
 TEST_CASE("Every library block type has unique pins, a summary and an algorithm", "[blocks][registry]") {
   for (const BlockType* t : library()) {
     INFO(std::string(t->name));
