@@ -95,6 +95,9 @@ TEST_CASE("No library block ever yields NaN or INF on a REAL output", "[blocks][
           if (p.dir != PinDir::In) continue;
           if (p.type == DataType::BOOL) b.set(p.name, binaries);
           if (p.type == DataType::REAL || p.type == DataType::LREAL) b.set(p.name, in_range(p, v));
+          // integer inputs go to their range ends along with the REAL ones
+          if (p.type == DataType::INT || p.type == DataType::DINT)
+            b.set(p.name, in_range(p, v > 0 ? fbc::type_max(p.type) : v < 0 ? fbc::type_min(p.type) : 0.0));
         }
         b.step(3);
         check_real_outputs(b, "all REAL inputs = " + std::to_string(v));
