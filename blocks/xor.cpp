@@ -10,7 +10,7 @@ const BlockRegistration reg{gate_type<op>({
     .name = "XOR",
     .summary = "Exclusive OR: Q = I1 ⊕ I2 ⊕ I3 ⊕ I4",
     .algorithm = "Q = 1 if an odd number of I1..I4 is 1 (for two inputs: exactly one). Unused inputs default "
-                 "to 0. Assumption: more than two inputs chain as parity, as in CFC.",
+                 "to 0. Assumption: more than two inputs chain (parity).",
     .unused = 0,
 })};
 
