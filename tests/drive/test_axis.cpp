@@ -35,6 +35,8 @@ struct Bench {
 }  // namespace
 
 TEST_CASE("S120_INDUCTION speed step on a pure inertia matches the discrete closed form", "[drive][axis]") {
+  // The speed controller every k-th current-controller cycle: p0115[1] = k·p0115[0].
+  const int k_n = GENERATE(1, 2, 4);
   Bench b("S120_INDUCTION");
   const double j = 0.0112, kp = as_real(0.3), tn = as_real(0.021), t_iq = 500e-6;
   b.shaft.set("J", j);
@@ -42,6 +44,7 @@ TEST_CASE("S120_INDUCTION speed step on a pure inertia matches the discrete clos
   b.drive.set("p1460", kp);
   b.drive.set("p1462", tn);
   b.drive.set("T_IQ", t_iq);
+  b.drive.set("p0115_1", k_n * kTa);
   b.drive.set("p1120", 0);  // no ramp: a true step
   b.drive.set("p1121", 0);
   b.drive.set("p1520", 100);  // limits out of the way: the loop stays linear
@@ -50,32 +53,53 @@ TEST_CASE("S120_INDUCTION speed step on a pure inertia matches the discrete clos
   const double n_set = 100, w = n_set * kTwoPi / 60;
   b.drive.set("p1070", n_set);
 
-  // Closed form at the controller sampling time h = TA, state x(k) = [ω(k), YI(k−1), m(k−1), u(k−1)]:
-  //   m(k) = a·m(k−1) + (1−a)·u(k−1)          current loop, one cycle dead time
-  //   YI(k) = YI(k−1) + c·Kp·(w − ω(k))      c = h/Tn
-  //   u(k) = Kp·(w − ω(k)) + YI(k)
-  //   ω(k+1) = ω(k) + (h/J)·m(k)             pure inertia, torque held over h
-  const double h = kTa, a = std::exp(-h / t_iq), c = h / tn;
-  Eigen::Matrix4d A;
-  A << 1, 0, h * a / j, h * (1 - a) / j,  //
-      -c * kp, 1, 0, 0,                   //
-      0, 0, a, 1 - a,                     //
+  // Closed form at the current-controller cycle h = TA, state x(j) = [ω(j), YI, m(j−1), u(j−1)]:
+  //   m(j) = a·m(j−1) + (1−a)·u(j−1)            current loop, one cycle dead time
+  //   every k-th cycle (Ts = k·h, c = Ts/Tn):
+  //     YI = YI + c·Kp·(w − ω(j)),  u(j) = Kp·(w − ω(j)) + YI
+  //   otherwise u(j) = u(j−1)
+  //   ω(j+1) = ω(j) + (h/J)·m(j)                pure inertia, torque held over h
+  const double h = kTa, a = std::exp(-h / t_iq), c = k_n * h / tn;
+  Eigen::Matrix4d speed, hold;
+  speed << 1, 0, h * a / j, h * (1 - a) / j,  //
+      -c * kp, 1, 0, 0,                       //
+      0, 0, a, 1 - a,                         //
       -(1 + c) * kp, 1, 0, 0;
-  Eigen::Vector4d B(0, c * kp, 0, (1 + c) * kp);
+  hold << 1, 0, h * a / j, h * (1 - a) / j,  //
+      0, 1, 0, 0,                            //
+      0, 0, a, 1 - a,                        //
+      0, 0, 0, 1;
+  const Eigen::Vector4d in(0, c * kp, 0, (1 + c) * kp);
   Eigen::Vector4d x = Eigen::Vector4d::Zero();
   double worst = 0, peak = 0;
   for (int k = 0; k < cycles(1.0); ++k) {
-    x = A * x + B * w;
+    x = k % k_n == 0 ? Eigen::Vector4d(speed * x + in * w) : Eigen::Vector4d(hold * x);
     b.step();
     worst = std::max(worst, std::abs(b.shaft.get("OMEGA") - x[0]));
     peak = std::max(peak, x[0]);
   }
-  INFO("worst deviation " << worst << " rad/s on a " << w << " rad/s step; closed-form overshoot "
-                          << (peak / w - 1) * 100 << " %");
+  INFO("k = " << k_n << ": worst deviation " << worst << " rad/s on a " << w
+              << " rad/s step; closed-form overshoot " << (peak / w - 1) * 100 << " %");
   CHECK(worst < 1e-9 * w);
-  CHECK(peak > 1.01 * w);                                // the PI loop overshoots: the test sees dynamics
+  CHECK(peak > 1.01 * w);                                  // the PI loop overshoots: the test sees dynamics
   CHECK(b.shaft.get("OMEGA") == Approx(w).epsilon(1e-3));  // integral action: no steady-state error
   CHECK(b.drive.get("r0063") == Approx(n_set).epsilon(1e-3));
+}
+
+TEST_CASE("a drive in a 1 ms group runs 8 current cycles per step and passes their mean torque", "[drive][axis]") {
+  BlockHarness s("S120_SERVO", 1e-3);
+  const double t_iq = 250e-6, a = std::exp(-kTa / t_iq);
+  s.set("T_IQ", t_iq);
+  s.set("p1503", 4);
+  s.step();
+  // current cycles j = 1..8: m(j) = 4·(1 − a^(j−1)); the setpoint enters at the first
+  double mean = 0;
+  for (int jj = 1; jj <= 8; ++jj) mean += 4 * (1 - std::pow(a, jj - 1)) / 8;
+  CHECK(s.get("M_ACT") == Approx(mean).epsilon(1e-12));
+  s.step();
+  mean = 0;
+  for (int jj = 9; jj <= 16; ++jj) mean += 4 * (1 - std::pow(a, jj - 1)) / 8;
+  CHECK(s.get("M_ACT") == Approx(mean).epsilon(1e-12));
 }
 
 TEST_CASE("torque limits hold and the integrator does not wind up", "[drive][axis]") {
