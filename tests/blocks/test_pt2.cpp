@@ -50,3 +50,22 @@ TEST_CASE("PT2: T limited to TA·max(1, 2D) keeps it stable; S sets SV", "[block
   b.step();
   CHECK(b.get("Y") == -2.0);
 }
+
+TEST_CASE("PT2 with D = 0 oscillates at ω0 = 1/T without decay", "[blocks][PT2]") {
+  const double ta = 0.001, t = 0.1;  // period 2π·T = 628 cycles
+  BlockHarness b("PT2", ta);
+  b.set("X", 1.0);
+  b.set("T", t);
+  b.set("D", 0.0);
+  double lo = 2, hi = -2;
+  for (int k = 0; k < 10 * 628; ++k) {
+    b.step();
+    if (k > 9 * 628) {  // the tenth period
+      lo = std::min(lo, b.get("Y"));
+      hi = std::max(hi, b.get("Y"));
+    }
+  }
+  // continuous: 1 - cos(t/T) between 0 and 2; semi-implicit Euler keeps the amplitude within O(TA/T)
+  CHECK(lo == Approx(0.0).margin(2 * ta / t));
+  CHECK(hi == Approx(2.0).margin(2 * ta / t));
+}

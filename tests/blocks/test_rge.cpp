@@ -54,3 +54,16 @@ TEST_CASE("RGE: ramp time 0 means no ramp", "[blocks][RGE]") {
   CHECK(b.get("Y") == 7.0);
   CHECK(b.get("QE") == 1);
 }
+
+TEST_CASE("RGE in float32: a step below half a float32 step of Y is lost", "[blocks][RGE]") {
+  BlockHarness b("RGE", 0.001);
+  b.set("S", 1);
+  b.set("SV", 1e5);  // float32 spacing at 1e5 is 0.0078
+  b.step();
+  b.set("S", 0);
+  b.set("X", 2e5);
+  b.set("TU", 1.0);  // 0.001 per cycle: below the spacing, Y cannot move
+  b.step(1000);
+  CHECK(b.get("Y") == 1e5);
+  CHECK(b.get("QE") == 0);
+}
