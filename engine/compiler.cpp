@@ -225,10 +225,12 @@ class Compiler {
     if (sc.group_override) return sc.group_override;
     std::optional<int> g = b.group;
     if (!g) {
-      if (sc.doc->groups.size() == 1) return sc.doc->groups.front().number;
-      diags_.error(b.loc, fmt::format("<block> '{}': missing attribute 'group'; this chart has runtime groups {}",
-                                      b.name, groups_list()));
-      return std::nullopt;
+      if (sc.doc->groups.size() != 1) {
+        diags_.error(b.loc, fmt::format("<block> '{}': missing attribute 'group'; this chart has runtime groups {}",
+                                        b.name, groups_list()));
+        return std::nullopt;
+      }
+      g = sc.doc->groups.front().number;  // the chart's only group
     }
     if (group_index(*g) < 0) {
       diags_.error(b.group_loc, fmt::format("<block> '{}': runtime group {} is not defined; defined: {}", b.name, *g,
@@ -683,12 +685,23 @@ class Compiler {
       for (std::size_t k = 0; k < g.sequence.size(); ++k) pos[g.sequence[k]] = static_cast<int>(k);
     std::set<std::set<int>> reported;
     for_each_group_edge([&](int v, std::size_t k, int u) {
-      if (pos[u] < pos[v]) return;
       const FlatBlock& fb = flat_[static_cast<std::size_t>(v)];
+      const PinBinding* binding = fb.bindings[k];
+      const bool intended = binding && binding->feedback;
+      if (pos[u] < pos[v]) {
+        if (intended)
+          diags_.warning(binding->loc, fmt::format("{}.{} is marked feedback=\"true\" but reads {} of the current "
+                                                   "cycle ('{}' runs first); drop the mark",
+                                                   qualified(fb), fb.type->pins[k].name,
+                                                   qualified(flat_[static_cast<std::size_t>(u)]),
+                                                   qualified(flat_[static_cast<std::size_t>(u)])));
+        return;
+      }
+      if (intended) return;
       const FlatBlock& src = flat_[static_cast<std::size_t>(u)];
       const std::string pin = qualified(fb) + "." + std::string(fb.type->pins[k].name);
       const std::string from = qualified(src);
-      const SourceLoc at = fb.bindings[k] ? fb.bindings[k]->loc : fb.decl->loc;
+      const SourceLoc at = binding ? binding->loc : fb.decl->loc;
       const auto loop = find_path(v, u);
       if (loop.empty()) {
         diags_.warning(at, fmt::format("{} reads {} of the previous cycle: '{}' runs after '{}' in group {} "
@@ -701,7 +714,7 @@ class Compiler {
       for (int b : loop) chain += qualified(flat_[static_cast<std::size_t>(b)]) + " -> ";
       chain += qualified(fb);
       diags_.warning(at, fmt::format("feedback loop {} in group {}: {} reads {} of the previous cycle (one-cycle "
-                                     "delay)",
+                                     "delay); mark the pin feedback=\"true\" if that is intended",
                                      chain, fb.group_number, pin, from));
     });
   }

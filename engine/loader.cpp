@@ -42,7 +42,7 @@ const std::vector<ElementRule>& rules() {
       {"output", {"name", "type", "unit", "from", "doc"}, {}},
       {"blocks", {}, {"block", "subchart"}},
       {"block", {"type", "name", "group", "seq", "comment"}, {"pin"}},
-      {"pin", {"name", "value", "param", "input", "from"}, {}},
+      {"pin", {"name", "value", "param", "input", "from", "feedback"}, {}},
       {"subchart", {"name", "file", "group", "comment"}, {"param", "pin"}},
       {"subchart/param", {"name", "value", "param"}, {}},
   };
@@ -420,6 +420,16 @@ class Loader {
       const auto src = source_attr(p, true, fmt::format("<pin> {}.{}", owner, b.pin));
       if (!src) continue;
       b.source = *src;
+      if (const auto fa = p.attribute("feedback")) {
+        const std::string_view v = fa.value();
+        if (v == "true" || v == "1") b.feedback = true;
+        else if (v != "false" && v != "0")
+          diags_.error(at(p, "feedback"), fmt::format("<pin> {}.{}: feedback=\"{}\"; write true or false", owner,
+                                                      b.pin, v));
+        if (b.feedback && b.source.kind != PinSource::Kind::From)
+          diags_.error(at(p, "feedback"), fmt::format("<pin> {}.{}: feedback=\"true\" goes with from=\"...\"",
+                                                      owner, b.pin));
+      }
       bool dup = false;
       for (const auto& o : pins)
         if (o.pin == b.pin) {

@@ -25,7 +25,8 @@ struct PinSource {
 struct PinBinding {
   std::string pin;
   PinSource source;
-  SourceLoc loc;  // of the <pin> element
+  bool feedback = false;  // feedback="true": reading the previous cycle is intended, no warning
+  SourceLoc loc;          // of the <pin> element
 };
 
 struct BlockDecl {

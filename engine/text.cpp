@@ -33,8 +33,10 @@ std::vector<std::string> nearest_names(std::string_view name, const std::vector<
     if (d <= limit) scored.emplace_back(d, c);
   }
   std::stable_sort(scored.begin(), scored.end(), [](auto& x, auto& y) { return x.first < y.first; });
+  // Only the closest: "did you mean 'Y'" beats a list with every name two edits away.
   std::vector<std::string> out;
-  for (std::size_t k = 0; k < scored.size() && k < n; ++k) out.emplace_back(scored[k].second);
+  for (std::size_t k = 0; k < scored.size() && k < n && scored[k].first == scored[0].first; ++k)
+    out.emplace_back(scored[k].second);
   return out;
 }
 

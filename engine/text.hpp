@@ -9,7 +9,7 @@ namespace fbc {
 
 std::size_t edit_distance(std::string_view a, std::string_view b);  // case-insensitive Levenshtein
 
-// Up to n candidates closest to name, nearest first; only reasonably close ones.
+// Up to n of the candidates closest to name (all at the same, smallest distance); none when nothing is close.
 std::vector<std::string> nearest_names(std::string_view name, const std::vector<std::string_view>& candidates,
                                        std::size_t n = 3);
 

@@ -1,5 +1,6 @@
 #include "runtime/block_docs.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -27,6 +28,13 @@ std::string format_range(const PinSpec& p) {
     return fmt::format("{}", v);
   };
   return bound(p.min) + " ... " + bound(p.max);
+}
+
+// GitHub's heading anchors: lower case.
+std::string anchor(std::string_view name) {
+  std::string a(name);
+  for (char& c : a) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return a;
 }
 
 }  // namespace
@@ -62,7 +70,7 @@ std::string block_reference_markdown() {
   for (const BlockType* t : BlockRegistry::global().all()) by_family[t->family].push_back(t);
   out += "| type | family | summary |\n|---|---|---|\n";
   for (const BlockType* t : BlockRegistry::global().all())
-    out += fmt::format("| [{}](#{}) | {} | {}{} |\n", t->name, t->name, t->family, t->summary,
+    out += fmt::format("| [{}](#{}) | {} | {}{} |\n", t->name, anchor(t->name), t->family, t->summary,
                        t->dcc_standard ? "" : " (simulation only)");
   for (const auto& [family, types] : by_family) {
     out += fmt::format("\n## {}\n", family);

@@ -229,3 +229,30 @@ TEST_CASE("parameter overrides: compile-time --set and run-time set_param", "[en
   CHECK_THAT(diag_text(bad), Catch::Contains("--set kk: the chart has no parameter 'kk'; did you mean 'k'?"));
   CHECK_THAT(diag_text(bad), Catch::Contains("unit 'rpm' does not measure the same as 's'"));
 }
+
+TEST_CASE("feedback=\"true\" marks an intended loop: same delay, no warning, accepted by --strict",
+          "[engine][scheduler]") {
+  const char* xml = R"(
+<chart name="loop" baseClock="1ms">
+  <runtimeGroups><group number="1" sampling="1ms"/></runtimeGroups>
+  <blocks>
+    <block type="SUB" name="err"><pin name="X1" value="1"/><pin name="X2" from="integ.Y" feedback="true"/></block>
+    <block type="INT" name="integ"><pin name="X" from="err.Y"/><pin name="TI" value="10ms"/></block>
+    <block type="ADD" name="late"><pin name="X1" from="integ.Y" feedback="true"/></block>
+  </blocks>
+</chart>)";
+  CompileOptions strict;
+  strict.strict = true;
+  Diagnostics d;
+  const auto c = compile_xml(xml, d);
+  REQUIRE(c);
+  // Only the needless mark on 'late' (integ runs before it) is reported.
+  REQUIRE(d.warning_count() == 1);
+  CHECK_THAT(diag_text(d), Catch::Contains("test.xml:7:") && Catch::Contains("late.X1 is marked feedback=\"true\" but "
+                                                                              "reads integ of the current cycle"));
+  Context ctx(c);
+  ctx.run_ticks(2);
+  const float g = 0.001f / 0.01f;
+  const float y1 = g * 1.0f, y2 = y1 + g * (1.0f - y1);
+  CHECK(value(ctx, "integ.Y") == static_cast<double>(y2));
+}

@@ -1,0 +1,34 @@
+# The two commands of the README's quick start, and what they stand on.
+# Both set everything up on a fresh Debian machine: missing packages are
+# installed with apt-get (as root, or through sudo).
+
+BUILD ?= build
+JOBS ?= $(shell nproc)
+DEBIAN_PACKAGES := cmake make g++ libpugixml-dev libeigen3-dev catch2 libfmt-dev libcli11-dev libxml2-utils
+DEMO_OUT ?= out/ideal_bench
+
+.PHONY: setup build demo test clean
+
+setup:
+	@missing=""; for p in $(DEBIAN_PACKAGES); do \
+	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	  echo "installing:$$missing"; \
+	  SUDO=""; [ "$$(id -u)" = 0 ] || SUDO=sudo; \
+	  $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq $$missing; \
+	fi
+
+build: setup
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo
+	cmake --build $(BUILD) -j $(JOBS)
+
+# The main job on the shipped reference chart: the DEML chart on an ideal bench.
+demo: build
+	./$(BUILD)/fbchart run charts/experiments/ideal_bench.xml --duration 3s --out $(DEMO_OUT) --force
+
+test: build
+	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+
+clean:
+	rm -rf $(BUILD)

@@ -1,0 +1,226 @@
+// The fbchart command line, end to end, as a user runs it.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "tests/support/chart_fixture.hpp"
+
+using namespace fbc::testing;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<std::string> lines_of(const std::string& s) {
+  std::vector<std::string> v;
+  std::istringstream in(s);
+  for (std::string l; std::getline(in, l);) v.push_back(l);
+  return v;
+}
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> v;
+  std::string cur;
+  for (char c : s) {
+    if (c == sep) {
+      v.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  v.push_back(cur);
+  return v;
+}
+
+const char* kSmall = R"(<chart name="small" baseClock="250us">
+  <runtimeGroups><group number="1" sampling="1ms"/></runtimeGroups>
+  <parameters><param name="rate" value="2" unit="rad/s"/></parameters>
+  <interface><output name="w" unit="rad/s" from="ramp.Y"/></interface>
+  <blocks>
+    <block type="INT" name="ramp"><pin name="X" param="rate"/><pin name="TI" value="1s"/></block>
+  </blocks>
+</chart>
+)";
+
+}  // namespace
+
+TEST_CASE("check: ok with a summary, exit 0", "[cli]") {
+  const auto r = run_fbchart("check charts/deml/deml.xml");
+  INFO(r.err);
+  CHECK(r.exit_code == 0);
+  CHECK_THAT(r.out, Catch::StartsWith("ok: chart 'deml': 20 blocks, 1 runtime group(s), base clock 125 µs"));
+  CHECK_THAT(r.out, Catch::Contains("group 1 (1 ms): every 8 base-clock tick(s), 20 block(s)"));
+  CHECK_THAT(r.out, Catch::Contains("    k = 50 rad/s"));
+}
+
+TEST_CASE("check: every error at once with file:line:column, exit 2", "[cli]") {
+  TempDir dir;
+  const auto p = dir.write("bad.xml", R"(<chart name="bad" baseClock="125us">
+  <runtimeGroups><group number="1" sampling="1ms"/></runtimeGroups>
+  <blocks>
+    <block type="INTT" name="a"/>
+    <block type="ADD" name="b"><pin name="X9" value="1"/></block>
+  </blocks>
+</chart>
+)");
+  const auto r = run_fbchart("check '" + p + "'");
+  CHECK(r.exit_code == 2);
+  CHECK(r.out.empty());
+  const auto l = lines_of(r.err);
+  REQUIRE(l.size() == 3);
+  CHECK(l[0] == p + ":4:12: error: <block> 'a': unknown block type 'INTT'; nearest: 'INT'");
+  CHECK_THAT(l[1], Catch::StartsWith(p + ":5:32: error: <pin> b.X9: ADD has no connector 'X9'"));
+  CHECK(l[2] == p + ": 2 error(s), 0 warning(s)");
+}
+
+TEST_CASE("check: a missing file is an error, not a crash", "[cli]") {
+  const auto r = run_fbchart("check no/such/chart.xml");
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("no/such/chart.xml: error: cannot read chart file 'no/such/chart.xml': no such file"));
+}
+
+TEST_CASE("run: a CSV trace with units, one row per sample, and a summary line", "[cli]") {
+  TempDir dir;
+  const auto chart = dir.write("small.xml", kSmall);
+  const auto out = dir.file("out");
+  const auto r = run_fbchart("run '" + chart + "' --duration 20ms --trace ramp.Y,w,rate,ramp.QU --out '" + out + "'");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.out, Catch::StartsWith("ran 'small' for 20 ms: 80 ticks of 250 µs; group 1 (1 ms) 20x; traced 4 "
+                                      "signal(s) x 20 rows to "));
+  const auto csv = lines_of(read_file(out + "/trace.csv"));
+  REQUIRE(csv.size() == 21);
+  CHECK(csv[0] == "time [s],ramp.Y,w [rad/s],rate [rad/s],ramp.QU");
+  // Row k is taken after the group's k-th execution at t = k ms: Y = (k+1) * 2 * 0.001 in float32.
+  for (int k = 0; k < 20; ++k) {
+    const auto f = split(csv[static_cast<std::size_t>(k + 1)], ',');
+    REQUIRE(f.size() == 5);
+    CHECK(std::stod(f[0]) == Approx(k * 1e-3).margin(1e-12));
+    CHECK(std::stod(f[1]) == Approx((k + 1) * 0.002).epsilon(1e-5));
+    CHECK(f[1] == f[2]);
+    CHECK(f[3] == "2");
+    CHECK(f[4] == "0");
+  }
+}
+
+TEST_CASE("run: results are not overwritten without --force", "[cli]") {
+  TempDir dir;
+  const auto chart = dir.write("small.xml", kSmall);
+  const auto out = dir.file("out");
+  REQUIRE(run_fbchart("run '" + chart + "' --duration 5ms --out '" + out + "'").exit_code == 0);
+  const std::string first = read_file(out + "/trace.csv");
+  const auto again = run_fbchart("run '" + chart + "' --duration 9ms --out '" + out + "'");
+  CHECK(again.exit_code == 1);
+  CHECK_THAT(again.err, Catch::Contains("trace.csv' already exists; pass --force to overwrite it"));
+  CHECK(read_file(out + "/trace.csv") == first);
+  const auto forced = run_fbchart("run '" + chart + "' --duration 9ms --out '" + out + "' --force");
+  CHECK(forced.exit_code == 0);
+  CHECK(lines_of(read_file(out + "/trace.csv")).size() == 10);
+  // Same input, same bytes out.
+  const auto out2 = dir.file("out2");
+  REQUIRE(run_fbchart("run '" + chart + "' --duration 9ms --out '" + out2 + "'").exit_code == 0);
+  CHECK(read_file(out2 + "/trace.csv") == read_file(out + "/trace.csv"));
+}
+
+TEST_CASE("run: --set overrides a parameter, with units", "[cli]") {
+  TempDir dir;
+  const auto chart = dir.write("small.xml", kSmall);
+  const auto out = dir.file("out");
+  const auto r = run_fbchart("run '" + chart + "' --duration 10ms --set rate=60rpm --out '" + out + "'");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto csv = lines_of(read_file(out + "/trace.csv"));
+  // 60 rpm = 2π rad/s; 10 executions of 1 ms.
+  CHECK(std::stod(split(csv.back(), ',')[1]) == Approx(10 * 0.001 * 6.283185307).epsilon(1e-5));
+  const auto bad = run_fbchart("run '" + chart + "' --set rte=1 --out '" + out + "' --force");
+  CHECK(bad.exit_code == 2);
+  CHECK_THAT(bad.err, Catch::Contains("--set rte: error: --set rte: the chart has no parameter 'rte'; did you mean "
+                                      "'rate'?"));
+}
+
+TEST_CASE("run: bad arguments are reported with what would be right", "[cli]") {
+  TempDir dir;
+  const auto chart = dir.write("small.xml", kSmall);
+  const auto out = dir.file("out");
+  auto r = run_fbchart("run '" + chart + "' --trace ramp.YY --out '" + out + "'");
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("--trace ramp.YY: no such signal in chart 'small'; did you mean 'ramp.Y'?"));
+  CHECK_FALSE(fs::exists(out + "/trace.csv"));
+  r = run_fbchart("run '" + chart + "' --duration 2 --out '" + out + "'");
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("--duration 2: '2' has no unit"));
+  r = run_fbchart("run '" + chart + "' --duration 1.1ms --out '" + out + "'");
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("not a whole number of base-clock ticks (250 µs)"));
+  r = run_fbchart("run");
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("chart is required"));
+}
+
+TEST_CASE("blocks: list, describe one, unknown type", "[cli]") {
+  auto r = run_fbchart("blocks");
+  CHECK(r.exit_code == 0);
+  CHECK_THAT(r.out, Catch::Contains("INT ") && Catch::Contains("Integrator with limits and setting"));
+  CHECK_THAT(r.out, !Catch::Contains("TEST_PROBE"));  // test-only blocks live in the test binary alone
+  r = run_fbchart("blocks INT");
+  CHECK(r.exit_code == 0);
+  CHECK_THAT(r.out, Catch::Contains("TI") && Catch::Contains("algorithm:") && Catch::Contains("TI >= TA"));
+  r = run_fbchart("blocks INTX");
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("no block type 'INTX'; nearest: 'INT'"));
+}
+
+TEST_CASE("docs/blocks.md is the registry's reference, regenerated", "[cli][docs]") {
+  const auto r = run_fbchart("blocks --markdown");
+  REQUIRE(r.exit_code == 0);
+  INFO("docs/blocks.md is stale: run ./build/fbchart blocks --markdown > docs/blocks.md");
+  CHECK(read_file(source_dir() + "/docs/blocks.md") == r.out);
+}
+
+TEST_CASE("every shipped chart checks clean and validates against docs/chart.xsd", "[cli][docs]") {
+  const bool have_xmllint = std::system("command -v xmllint >/dev/null 2>&1") == 0;
+  if (!have_xmllint) WARN("xmllint not installed: schema validation skipped (apt-get install libxml2-utils)");
+  for (const auto& e : fs::recursive_directory_iterator(source_dir() + "/charts")) {
+    if (e.path().extension() != ".xml") continue;
+    const std::string rel = fs::relative(e.path(), source_dir()).string();
+    DYNAMIC_SECTION(rel) {
+      const auto r = run_fbchart("check --strict '" + rel + "'");
+      INFO(r.err);
+      CHECK(r.exit_code == 0);
+      if (have_xmllint) {
+        const std::string cmd = "xmllint --noout --schema '" + source_dir() + "/docs/chart.xsd' '" +
+                                e.path().string() + "' >/dev/null 2>&1";
+        CHECK(std::system(cmd.c_str()) == 0);
+      }
+    }
+  }
+}
+
+TEST_CASE("the README's fbchart commands run as documented", "[cli][docs]") {
+  // Lines of ```sh blocks that start with "fbchart "; their output goes to a temp folder.
+  const std::string readme = read_file(source_dir() + "/README.md");
+  std::vector<std::string> commands;
+  bool in_sh = false;
+  for (const auto& l : lines_of(readme)) {
+    if (l.rfind("```", 0) == 0) {
+      in_sh = !in_sh && l == "```sh";
+      continue;
+    }
+    if (in_sh && l.rfind("fbchart ", 0) == 0) commands.push_back(l.substr(8));
+  }
+  REQUIRE(commands.size() >= 4);
+  TempDir dir;
+  for (auto c : commands) {
+    DYNAMIC_SECTION(c) {
+      c = std::regex_replace(c, std::regex("--out out/"), "--out '" + dir.path().string() + "/");
+      c = std::regex_replace(c, std::regex("--out '([^ ]*)"), "--out '$1'");
+      const auto r = run_fbchart(c);
+      INFO(r.err);
+      CHECK(r.exit_code == 0);
+      CHECK_FALSE(r.out.empty());
+    }
+  }
+}

@@ -1,0 +1,160 @@
+// Sub-charts: expansion through the interface, parameter overrides and
+// bindings, group mapping, and the errors of missing and recursive files.
+#include <catch2/catch.hpp>
+
+#include "engine/context.hpp"
+#include "tests/support/chart_fixture.hpp"
+
+using namespace fbc;
+using namespace fbc::testing;
+
+namespace {
+
+// A first-order load: J·dω/dt = T − B·ω, with 1/J given as invJ.
+const char* kLoad = R"(<chart name="load" baseClock="125us">
+  <runtimeGroups><group number="1" sampling="1ms"/></runtimeGroups>
+  <parameters>
+    <param name="invJ" value="1"/>
+    <param name="B" value="0" unit="N·m·s/rad"/>
+  </parameters>
+  <interface>
+    <input name="T" unit="N·m"/>
+    <output name="omega" unit="rad/s" from="integ.Y"/>
+    <output name="accel" from="acc.Y"/>
+  </interface>
+  <blocks>
+    <block type="MUL" name="fr"><pin name="X1" from="integ.Y"/><pin name="X2" param="B"/></block>
+    <block type="SUB" name="net"><pin name="X1" input="T"/><pin name="X2" from="fr.Y"/></block>
+    <block type="MUL" name="acc"><pin name="X1" from="net.Y"/><pin name="X2" param="invJ"/></block>
+    <block type="INT" name="integ"><pin name="X" from="acc.Y"/><pin name="TI" value="1s"/></block>
+  </blocks>
+</chart>
+)";
+
+const char* kMain = R"(<chart name="main" baseClock="125us">
+  <runtimeGroups><group number="1" sampling="1ms"/><group number="2" sampling="2ms"/></runtimeGroups>
+  <parameters><param name="invJ2" value="4"/></parameters>
+  <interface>
+    <input name="torque" unit="N·m" default="2"/>
+    <output name="w_a" unit="rad/s" from="a.omega"/>
+  </interface>
+  <blocks>
+    <subchart name="a" file="load.xml">
+      <param name="invJ" value="10"/>
+      <param name="B" value="0.5"/>
+      <pin name="T" input="torque"/>
+    </subchart>
+    <subchart name="b" file="load.xml" group="2">
+      <param name="invJ" param="invJ2"/>
+      <pin name="T" from="a.accel"/>
+    </subchart>
+  </blocks>
+</chart>
+)";
+
+// The load's recursion as the blocks compute it, in float.
+struct LoadModel {
+  float w = 0, acc = 0;
+  void step(float t, float invj, float b, float ta) {
+    const float fr = w * b * 1.0f * 1.0f;
+    acc = (t - fr) * invj * 1.0f * 1.0f;
+    w = w + (ta / 1.0f) * acc;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("sub-charts expand through their interface with parameter overrides", "[engine][subchart]") {
+  TempDir dir;
+  dir.write("load.xml", kLoad);
+  const std::string main = dir.write("main.xml", kMain);
+  CompileOptions o;
+  o.overrides = {{"invJ2", "3"}};
+  Diagnostics d;
+  const auto c = compile_file(main, o, d);
+  INFO(diag_text(d));
+  REQUIRE(c);
+  // Both instances' inner loop (fr reads integ of the previous cycle) is reported, with qualified names.
+  CHECK(d.warning_count() == 2);
+  CHECK_THAT(diag_text(d), Catch::Contains("load.xml:13:") && Catch::Contains("feedback loop a.fr -> a.net -> "
+                                                                                "a.acc -> a.integ -> a.fr"));
+  REQUIRE(c->find_signal("a.integ.Y"));
+  REQUIRE(c->find_signal("b.omega"));
+  CHECK(c->find_param("a.invJ")->value == 10);
+  CHECK(c->find_param("b.invJ") == nullptr);  // bound to invJ2, not a parameter of its own
+  CHECK(c->find_param("invJ2")->value == 3);
+  // b runs in group 2 (2 ms) by its group attribute.
+  const auto& g2 = c->groups[1];
+  CHECK(g2.number == 2);
+  REQUIRE(g2.sequence.size() == 4);
+  CHECK(c->blocks[g2.sequence[0]].name == "b.fr");
+
+  Context ctx(c);
+  LoadModel a, b;
+  for (int k = 0; k < 200; ++k) {
+    ctx.step();  // 125 µs ticks: group 1 every 8th, group 2 every 16th
+    if (k % 8 == 0) a.step(2.0f, 10.0f, 0.5f, 0.001f);
+    if (k % 16 == 0) b.step(a.acc, 3.0f, 0.0f, 0.002f);
+    REQUIRE(ctx.read(c->find_signal("w_a")->slot) == static_cast<double>(a.w));
+    REQUIRE(ctx.read(c->find_signal("b.omega")->slot) == static_cast<double>(b.w));
+  }
+  CHECK(a.w > 0.4f);  // 2 N·m on 0.1 kg·m² for 25 ms, minus friction
+}
+
+TEST_CASE("sub-chart errors: missing file, recursion, unknown parameter and input, open input", "[engine][subchart]") {
+  TempDir dir;
+  dir.write("load.xml", kLoad);
+  SECTION("missing file") {
+    const auto p = dir.write("m.xml", R"(<chart name="m" baseClock="1ms">
+<runtimeGroups><group number="1" sampling="1ms"/></runtimeGroups>
+<blocks><subchart name="s" file="nope.xml"/></blocks>
+</chart>)");
+    Diagnostics d;
+    CHECK_FALSE(compile_file(p, {}, d));
+    CHECK_THAT(diag_text(d), Catch::Contains("m.xml:3:28: error: cannot read chart file") &&
+                                 Catch::Contains("nope.xml': no such file"));
+  }
+  SECTION("recursion") {
+    dir.write("r1.xml", R"(<chart name="r1" baseClock="1ms">
+<runtimeGroups><group number="1" sampling="1ms"/></runtimeGroups>
+<blocks><subchart name="s" file="r2.xml"/></blocks>
+</chart>)");
+    dir.write("r2.xml", R"(<chart name="r2" baseClock="1ms">
+<runtimeGroups><group number="1" sampling="1ms"/></runtimeGroups>
+<blocks>
+  <subchart name="back" file="r1.xml"/>
+</blocks>
+</chart>)");
+    Diagnostics d;
+    CHECK_FALSE(compile_file(dir.file("r1.xml"), {}, d));
+    CHECK_THAT(diag_text(d), Catch::Contains("r2.xml:4:25: error: sub-chart recursion: r1.xml -> r2.xml -> r1.xml"));
+  }
+  SECTION("interface errors") {
+    const auto p = dir.write("m.xml", R"(<chart name="m" baseClock="1ms">
+<runtimeGroups><group number="1" sampling="1ms"/></runtimeGroups>
+<blocks>
+  <subchart name="s" file="load.xml">
+    <param name="invj" value="2"/>
+    <pin name="Tq" value="1"/>
+  </subchart>
+</blocks>
+</chart>)");
+    Diagnostics d;
+    CHECK_FALSE(compile_file(p, {}, d));
+    const auto t = diag_text(d);
+    CHECK_THAT(t, Catch::Contains("m.xml:5:5: error: <param> invj: sub-chart 's' has no parameter 'invj'; did you "
+                                  "mean 'invJ'?"));
+    CHECK_THAT(t, Catch::Contains("m.xml:6:5: error: <pin> s.Tq: sub-chart 's' has no input 'Tq'; did you mean 'T'?"));
+    CHECK_THAT(t, Catch::Contains("m.xml:4:3: error: <subchart> 's': input 'T' (REAL) is not connected and has no "
+                                  "default"));
+  }
+  SECTION("group times disagree") {
+    const auto p = dir.write("m.xml", R"(<chart name="m" baseClock="125us">
+<runtimeGroups><group number="1" sampling="4ms"/></runtimeGroups>
+<blocks><subchart name="s" file="load.xml"><pin name="T" value="1"/></subchart></blocks>
+</chart>)");
+    Diagnostics d;
+    CHECK_FALSE(compile_file(p, {}, d));
+    CHECK_THAT(diag_text(d), Catch::Contains("group 1 is 1 ms in this sub-chart but 4 ms in the chart that runs it"));
+  }
+}
