@@ -14,6 +14,13 @@ constexpr int kMaxCurrentCycles = 1000;  // per block step
 bool speed_mode(int p1300) { return p1300 == 20 || p1300 == 21; }
 bool torque_mode(int p1300) { return p1300 == 22 || p1300 == 23; }
 
+// round(span / period) in [1, most]; a non-finite or non-positive ratio counts as 1.
+int cycles(double span, double period, int most) {
+  const double r = span / period;
+  if (!(r >= 1)) return 1;
+  return r >= most ? most : static_cast<int>(std::lround(r));
+}
+
 double nonneg(double v) { return std::isfinite(v) && v > 0 ? v : 0.0; }
 
 // One ramp-function generator step toward target: ramp-up rate while |y|
@@ -68,9 +75,9 @@ void DriveAxis::step(const AxisParams& p, const AxisInputs& in, double ta) {
   n_smooth_ = smooth(n_smooth_, w_meas, ta, p.t_r0063);
 
   const bool active = p.on && (speed_mode(p.p1300) || torque_mode(p.p1300));
-  const int n = std::clamp(static_cast<int>(std::lround(ta / std::max(p.p0115_0, 1e-9))), 1, kMaxCurrentCycles);
+  const int n = cycles(ta, p.p0115_0, kMaxCurrentCycles);
   const double h = ta / n;
-  const int k_n = std::max(1, static_cast<int>(std::lround(p.p0115_1 / h)));
+  const int k_n = cycles(p.p0115_1, h, kMaxCurrentCycles);
   const double a = p.t_iq > 0 ? std::exp(-h / p.t_iq) : 0.0;
 
   if (!active) {  // pulses inhibited: no current, controller and ramp start from zero

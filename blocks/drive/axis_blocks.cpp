@@ -3,13 +3,13 @@
 // SINAMICS parameter are REAL, as a DCC chart reads and writes them; the
 // simulation-only pins (the coupling to the mechanics, model settings) are LREAL.
 #include "blocks/drive/axis.hpp"
+#include "blocks/drive/block_util.hpp"
 #include "blocks/drive/numerics.hpp"
 #include "engine/block_type.hpp"
 
 namespace fbc::blocks {
 namespace {
 
-using drive::to_real;
 
 enum : int {
   ON, P1300, P1070, P1503, P1511, P1520, P1521, P1460, P1462, P1082, P1120, P1121, P1441, P0408, P0418, P0115_0,
@@ -103,16 +103,16 @@ struct State {
 };
 
 void write(BlockIo& io, const drive::DriveAxis& a) {
-  io.set_lreal(M_ACT, a.m_act());
-  io.set_real(R0080, to_real(a.r0080()));
-  io.set_real(R0063, to_real(a.r0063()));
-  io.set_real(R0061, to_real(a.r0061()));
-  io.set_real(R0079, to_real(a.r0079()));
-  io.set_real(R1480, to_real(a.r1480()));
-  io.set_real(R1150, to_real(a.r1150()));
-  io.set_real(R1538, to_real(a.r1538()));
-  io.set_real(R1539, to_real(a.r1539()));
-  io.set_lreal(POS, a.position());
+  drive::put_lreal(io, M_ACT, a.m_act());
+  drive::put_real(io, R0080, a.r0080());
+  drive::put_real(io, R0063, a.r0063());
+  drive::put_real(io, R0061, a.r0061());
+  drive::put_real(io, R0079, a.r0079());
+  drive::put_real(io, R1480, a.r1480());
+  drive::put_real(io, R1150, a.r1150());
+  drive::put_real(io, R1538, a.r1538());
+  drive::put_real(io, R1539, a.r1539());
+  drive::put_lreal(io, POS, a.position());
   io.set_bool(Q_LIM, a.at_limit());
   io.set_bool(FAULT, a.fault());
 }

@@ -1,5 +1,6 @@
 // ENCODER: the shaft angle as a drive's encoder evaluation sees it.
 #include "blocks/drive/encoder.hpp"
+#include "blocks/drive/block_util.hpp"
 #include "blocks/drive/numerics.hpp"
 #include "engine/block_type.hpp"
 
@@ -16,10 +17,10 @@ struct State {
 drive::EncoderParams params(const BlockIo& io) { return {io.dint(P0408), io.dint(P0418), io.lreal(P1441)}; }
 
 void write(BlockIo& io, const State& s) {
-  io.set_lreal(OMEGA, s.e.speed());
-  io.set_real(N, drive::to_real(s.e.speed() * drive::kRadPerSToRpm));
-  io.set_lreal(OMEGA_RAW, s.e.speed_raw());
-  io.set_lreal(POS, s.e.position());
+  drive::put_lreal(io, OMEGA, s.e.speed());
+  drive::put_real(io, N, s.e.speed() * drive::kRadPerSToRpm);
+  drive::put_lreal(io, OMEGA_RAW, s.e.speed_raw());
+  drive::put_lreal(io, POS, s.e.position());
   // a 32-bit counter register wraps around
   io.set_dint(COUNT, static_cast<std::int32_t>(static_cast<std::uint32_t>(s.e.count() & 0xFFFFFFFF)));
   io.set_bool(FAULT, s.fault);

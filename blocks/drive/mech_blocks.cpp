@@ -7,6 +7,7 @@
 #include <initializer_list>
 
 #include "blocks/drive/mechanics.hpp"
+#include "blocks/drive/block_util.hpp"
 #include "blocks/drive/numerics.hpp"
 #include "engine/block_type.hpp"
 
@@ -62,10 +63,10 @@ struct Plant {
 
 // Writes OMEGA, PHI, N, ALPHA starting at pin index `first`.
 void write_motion(BlockIo& io, int first, double w, double phi, double alpha) {
-  io.set_lreal(first + OMEGA, w);
-  io.set_lreal(first + PHI, phi);
-  io.set_real(first + N, drive::to_real(w * drive::kRadPerSToRpm));
-  io.set_lreal(first + ALPHA, alpha);
+  drive::put_lreal(io, first + OMEGA, w);
+  drive::put_lreal(io, first + PHI, phi);
+  drive::put_real(io, first + N, w * drive::kRadPerSToRpm);
+  drive::put_lreal(io, first + ALPHA, alpha);
 }
 
 int nsub(const BlockIo& io, int common, double lambda) {
@@ -85,7 +86,7 @@ struct Shaft {
   static void write(BlockIo& io, const State& s) {
     write_motion(io, M0, s.m.omega(), s.m.phi(), s.m.alpha());
     if constexpr (kCoulomb) {
-      io.set_lreal(T_F, s.m.friction());
+      drive::put_lreal(io, T_F, s.m.friction());
       io.set_bool(REST, s.m.at_rest());
     }
     io.set_bool(FAULT, s.g.fault);
@@ -172,9 +173,9 @@ drive::PendulumParams params(const BlockIo& io) {
 
 void write(BlockIo& io, const State& s, const drive::PendulumParams& p) {
   write_motion(io, M0, s.m.omega(), s.m.phi(), s.m.alpha());
-  io.set_lreal(J_EM, p.inertia());
-  io.set_lreal(T_G, s.m.gravity_torque(p));
-  io.set_lreal(E, s.m.energy(p));
+  drive::put_lreal(io, J_EM, p.inertia());
+  drive::put_lreal(io, T_G, s.m.gravity_torque(p));
+  drive::put_lreal(io, E, s.m.energy(p));
   io.set_bool(FAULT, s.g.fault);
 }
 
@@ -231,7 +232,7 @@ drive::TwoMassParams params(const BlockIo& io) {
 void write(BlockIo& io, const State& s, const drive::TwoMassParams& p) {
   write_motion(io, M1, s.m.omega1(), s.m.phi1(), s.m.alpha1());
   write_motion(io, M2, s.m.omega2(), s.m.phi2(), s.m.alpha2());
-  io.set_lreal(T_SHAFT, s.m.shaft_torque(p));
+  drive::put_lreal(io, T_SHAFT, s.m.shaft_torque(p));
   io.set_bool(FAULT, s.g.fault);
 }
 

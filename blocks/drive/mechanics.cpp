@@ -29,7 +29,8 @@ bool guard_speed(double& w, Guard& g) {
     g.fault = true;
     return false;
   }
-  const double lim = std::isfinite(g.w_max) && g.w_max > 0 ? g.w_max : 1e4;
+  // bounded so that ω², energies and rpm stay far inside double range
+  const double lim = std::isfinite(g.w_max) && g.w_max > 0 ? std::min(g.w_max, 1e7) : 1e4;
   if (std::abs(w) > lim) {
     w = std::copysign(lim, w);
     g.fault = true;

@@ -57,6 +57,13 @@ inline float to_real(double v) {
   return static_cast<float>(std::clamp(v, -kMax, kMax));
 }
 
+// A value written to an LREAL pin: NaN becomes 0, ±INF the largest double.
+inline double to_lreal(double v) {
+  constexpr double kMax = std::numeric_limits<double>::max();
+  if (std::isnan(v)) return 0.0;
+  return std::clamp(v, -kMax, kMax);
+}
+
 inline constexpr double kTwoPi = 6.283185307179586476925;
 inline constexpr double kRadPerSToRpm = 60.0 / kTwoPi;
 
