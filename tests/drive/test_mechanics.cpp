@@ -234,3 +234,28 @@ TEST_CASE("substeps: at least the requested, 25 µs and stable for the fastest m
   CHECK(substeps(0, 125e-6, 1e5) == 25);  // h·λ <= 0.5
   CHECK(substeps(0, 1.0, 1e9) == 0);      // beyond kMaxSubsteps: the model flags itself
 }
+
+TEST_CASE("a DUT swinging the pendulum: the drive's work equals the pendulum's energy gain", "[drive][mech]") {
+  // The torque is held over each cycle, so the work of a cycle is exactly M_ACT·Δφ.
+  BlockHarness dut("S120_INDUCTION", kTa);
+  BlockHarness pend("LOAD_PENDULUM", kTa);
+  pend.set("M", 1.5);
+  dut.set("p1120", 0.5);
+  dut.set("p1121", 0.5);
+  const double e0 = pend.get("E");
+  double work = 0;
+  for (int n = 0; n < cycles(3.0); ++n) {
+    dut.set("p1070", n < cycles(1.0) ? 60.0 : -30.0);  // up, then reversing: the swing changes direction
+    dut.set("OMEGA", pend.get("OMEGA"));
+    dut.set("PHI", pend.get("PHI"));
+    dut.step();
+    const double phi = pend.get("PHI");
+    pend.set("T_M", dut.get("M_ACT"));
+    pend.step();
+    work += dut.get("M_ACT") * (pend.get("PHI") - phi);
+  }
+  const double gain = pend.get("E") - e0;
+  INFO("work " << work << " J, energy gain " << gain << " J, relative difference " << (gain / work - 1));
+  CHECK(std::abs(gain) > 0.1);  // the pendulum really swings
+  CHECK(gain == Approx(work).epsilon(1e-8));
+}
