@@ -50,6 +50,9 @@ struct Scope {
   std::vector<std::variant<int, Scope*>> order;  // items in document order
   std::map<std::string, std::optional<Source>> inputs, outputs;  // resolved on demand
   std::set<std::string> resolving;                              // guards output chains
+  // <use> elements of enclosing instances that reach below this scope, by path relative to it.
+  std::vector<std::pair<std::string, const SubchartUse*>> uses;
+  std::vector<const ParamOverride*> use_params;  // set on this scope by an enclosing <use>
 };
 
 std::string location_of_set(const std::string& name) { return "--set " + name; }
@@ -67,6 +70,7 @@ class Compiler {
     top_.doc = &doc_;
     declare_top_inputs();
     declare(top_);
+    report_unused_uses();
     for (const auto& [name, text] : opt_.overrides)
       if (!used_overrides_.count(name)) {
         std::vector<std::string_view> names;
@@ -189,6 +193,8 @@ class Compiler {
         }
         continue;
       }
+      for (const ParamOverride* u : sc.use_params)
+        if (u->name == p.name) ov = u;  // an enclosing <use> has the last word
       double value = p.value;
       std::string why;
       if (ov) {
@@ -205,14 +211,17 @@ class Compiler {
       out_->params.push_back({qname, p.type, p.unit, s, value, p.doc});
       out_->signals.push_back({qname, s, p.unit, -1});
     }
+    std::vector<const ParamOverride*> given = sc.use_params;
     if (sc.inst)
-      for (const auto& o : sc.inst->params)
-        if (!std::any_of(sc.doc->params.begin(), sc.doc->params.end(), [&](auto& p) { return p.name == o.name; })) {
-          std::vector<std::string_view> names;
-          for (const auto& p : sc.doc->params) names.push_back(p.name);
-          diags_.error(o.loc, fmt::format("<param> {}: sub-chart '{}' has no parameter '{}'; {}", o.name,
-                                          sc.inst->name, o.name, hint_or_list(o.name, names, "parameters")));
-        }
+      for (const auto& o : sc.inst->params) given.push_back(&o);
+    for (const ParamOverride* o : given)
+      if (!std::any_of(sc.doc->params.begin(), sc.doc->params.end(), [&](auto& p) { return p.name == o->name; })) {
+        std::vector<std::string_view> names;
+        for (const auto& p : sc.doc->params) names.push_back(p.name);
+        diags_.error(o->loc, fmt::format("<param> {}: sub-chart '{}' ({}) has no parameter '{}'; {}", o->name,
+                                         sc.prefix.substr(0, sc.prefix.size() - 1), sc.doc->name, o->name,
+                                         hint_or_list(o->name, names, "parameters")));
+      }
   }
 
   int param_index_of(Slot s) const {
@@ -255,14 +264,26 @@ class Compiler {
 
   void declare(Scope& sc) {
     declare_params(sc);
+    for (const auto& [path, use] : sc.uses) pending_uses_.push_back({use, path, &sc});
     for (const auto& item : sc.doc->items) {
       if (const auto* b = std::get_if<BlockDecl>(&item)) {
         declare_block(sc, *b);
       } else {
         const auto& s = std::get<SubchartDecl>(item);
-        if (!s.chart) continue;
         auto child = std::make_unique<Scope>();
         child->doc = s.chart.get();
+        // Enclosing <use> elements: one naming this instance replaces its file or sets its
+        // parameters; one naming a path below it is handed down.
+        for (const auto& [path, use] : sc.uses) {
+          if (path == s.name) {
+            if (use->chart) child->doc = use->chart.get();
+            for (const auto& p : use->params) child->use_params.push_back(&p);
+          } else if (path.rfind(s.name + ".", 0) == 0) {
+            child->uses.emplace_back(path.substr(s.name.size() + 1), use);
+          }
+        }
+        for (const auto& u : s.uses) child->uses.emplace_back(u.path, &u);
+        if (!child->doc) continue;
         child->prefix = sc.prefix + s.name + ".";
         child->parent = &sc;
         child->inst = &s;
@@ -313,6 +334,18 @@ class Compiler {
     sc.blocks[b.name] = index;
     sc.order.emplace_back(index);
     flat_.push_back(std::move(fb));
+  }
+
+  // A <use> whose path leads to no sub-chart instance, at the level where it goes astray.
+  void report_unused_uses() {
+    for (const auto& [use, path, scope] : pending_uses_) {
+      const std::string head = path.substr(0, path.find('.'));
+      if (scope->subs.count(head)) continue;
+      std::vector<std::string_view> names;
+      for (const auto& [n, sub] : scope->subs) names.push_back(n);
+      diags_.error(use->loc, fmt::format("<use> subchart=\"{}\": no sub-chart instance '{}' in chart '{}'; {}",
+                                         use->path, head, scope->doc->name, hint_or_list(head, names, "sub-charts")));
+    }
   }
 
   // ---- bind: every input pin to its source ---------------------------------
@@ -782,6 +815,12 @@ class Compiler {
   std::vector<FlatBlock> flat_;
   std::set<std::string> used_overrides_;
   std::vector<std::vector<int>> readers_;
+  struct PendingUse {
+    const SubchartUse* use;
+    std::string path;  // relative to scope
+    const Scope* scope;
+  };
+  std::vector<PendingUse> pending_uses_;
 };
 
 }  // namespace

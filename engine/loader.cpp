@@ -43,8 +43,10 @@ const std::vector<ElementRule>& rules() {
       {"blocks", {}, {"block", "subchart"}},
       {"block", {"type", "name", "group", "seq", "comment"}, {"pin"}},
       {"pin", {"name", "value", "param", "input", "from", "feedback"}, {}},
-      {"subchart", {"name", "file", "group", "comment"}, {"param", "pin"}},
+      {"subchart", {"name", "file", "group", "comment"}, {"param", "pin", "use"}},
       {"subchart/param", {"name", "value", "param"}, {}},
+      {"use", {"subchart", "file"}, {"param"}},
+      {"use/param", {"name", "value"}, {}},
   };
   return r;
 }
@@ -480,21 +482,47 @@ class Loader {
       s.params.push_back(std::move(o));
     }
     s.inputs = read_pins(e, s.name.empty() ? "?" : s.name);
+    for (const auto& u : e.children("use")) {
+      check_shape(u);
+      SubchartUse use;
+      use.loc = at(u);
+      use.path = required(u, "subchart", "the nested sub-chart's instance path, e.g. load");
+      use.file = u.attribute("file").value();
+      for (const auto& p : u.children("param")) {
+        check_shape(p);
+        ParamOverride o;
+        o.loc = at(p);
+        o.name = required(p, "name", "the nested sub-chart's parameter to set");
+        const std::string v = required(p, "value", "its value");
+        if (o.name.empty() || v.empty()) continue;
+        o.source = PinSource{PinSource::Kind::Value, v, at(p, "value")};
+        use.params.push_back(std::move(o));
+      }
+      if (!use.file.empty()) use.chart = load_subchart(use.file, at(u, "file"), use.path);
+      s.uses.push_back(std::move(use));
+    }
     if (s.name.empty() || s.file.empty()) return;
-    const fs::path file = fs::path(s.file).is_absolute() ? fs::path(s.file) : dir_ / s.file;
+    s.chart = load_subchart(s.file, at(e, "file"), s.name);
+    c.items.emplace_back(std::move(s));
+  }
+
+  // Loads a file named in this chart (relative to it) as a sub-chart.
+  std::shared_ptr<const ChartDoc> load_subchart(const std::string& name, const SourceLoc& at_file,
+                                                const std::string& instance) {
+    const fs::path file = fs::path(name).is_absolute() ? fs::path(name) : dir_ / name;
     // A nested load replaces the per-file state; restore it after.
     SourceMap* saved_map = map_;
     const fs::path saved_dir = dir_;
     const int saved_depth = depth_;
     const int errors_before = diags_.error_count();
-    s.chart = load_file(file.lexically_normal().string(), at(e, "file"), depth_ + 1);
+    auto chart = load_file(file.lexically_normal().string(), at_file, depth_ + 1);
     map_ = saved_map;
     dir_ = saved_dir;
     depth_ = saved_depth;
-    if (!s.chart && diags_.error_count() > errors_before && diags_.all().back().loc.file &&
+    if (!chart && diags_.error_count() > errors_before && diags_.all().back().loc.file &&
         *diags_.all().back().loc.file != *map_->file())
-      diags_.note(at(e, "file"), fmt::format("in sub-chart '{}' included here", s.name));
-    c.items.emplace_back(std::move(s));
+      diags_.note(at_file, fmt::format("in sub-chart '{}' included here", instance));
+    return chart;
   }
 
   void check_unique_names(const ChartDoc& c) {

@@ -47,6 +47,16 @@ struct ParamOverride {
   SourceLoc loc;
 };
 
+// Inside a <subchart>: replaces a sub-chart nested in it (path "load" or
+// "load.inner") by another file and/or sets that sub-chart's parameters.
+struct SubchartUse {
+  std::string path;                       // instance path below the <subchart> it is in
+  std::string file;                       // empty: keep the nested chart's own file
+  std::shared_ptr<const ChartDoc> chart;  // the replacement, when file is given and loaded
+  std::vector<ParamOverride> params;      // value= only: they are written in the outer chart
+  SourceLoc loc;
+};
+
 struct SubchartDecl {
   std::string name;
   std::string file;                       // as written
@@ -54,6 +64,7 @@ struct SubchartDecl {
   std::optional<int> group;               // runs all its blocks in this group of the including chart
   std::vector<ParamOverride> params;
   std::vector<PinBinding> inputs;
+  std::vector<SubchartUse> uses;
   SourceLoc loc, group_loc;
 };
 

@@ -142,7 +142,7 @@ TEST_CASE("sub-chart errors: missing file, recursion, unknown parameter and inpu
     Diagnostics d;
     CHECK_FALSE(compile_file(p, {}, d));
     const auto t = diag_text(d);
-    CHECK_THAT(t, Catch::Contains("m.xml:5:5: error: <param> invj: sub-chart 's' has no parameter 'invj'; did you "
+    CHECK_THAT(t, Catch::Contains("m.xml:5:5: error: <param> invj: sub-chart 's' (load) has no parameter 'invj'; did you "
                                   "mean 'invJ'?"));
     CHECK_THAT(t, Catch::Contains("m.xml:6:5: error: <pin> s.Tq: sub-chart 's' has no input 'Tq'; did you mean 'T'?"));
     CHECK_THAT(t, Catch::Contains("m.xml:4:3: error: <subchart> 's': input 'T' (REAL) is not connected and has no "
@@ -157,4 +157,50 @@ TEST_CASE("sub-chart errors: missing file, recursion, unknown parameter and inpu
     CHECK_FALSE(compile_file(p, {}, d));
     CHECK_THAT(diag_text(d), Catch::Contains("group 1 is 1 ms in this sub-chart but 4 ms in the chart that runs it"));
   }
+}
+
+TEST_CASE("<use> swaps a nested sub-chart's file and sets its parameters", "[engine][subchart]") {
+  // The shipped DEML chart with its linear load swapped for the pendulum, from one level up.
+  TempDir dir;
+  const std::string deml = source_dir() + "/charts/deml/deml.xml";
+  const std::string pend = source_dir() + "/charts/deml/loads/pendulum.xml";
+  const auto p = dir.write("top.xml", R"(<chart name="top" baseClock="125us">
+<runtimeGroups><group number="1" sampling="1ms"/></runtimeGroups>
+<blocks>
+  <subchart name="dyn" file=")" + deml + R"(">
+    <use subchart="load" file=")" + pend + R"(">
+      <param name="mem" value="1.5"/>
+    </use>
+    <pin name="omega_r" value="0"/>
+    <pin name="Tm_hat" value="0"/>
+  </subchart>
+</blocks>
+</chart>)");
+  Diagnostics d;
+  const auto c = compile_file(p, {}, d);
+  INFO(diag_text(d));
+  REQUIRE(c);
+  REQUIRE(c->find_param("dyn.load.mem"));
+  CHECK(c->find_param("dyn.load.mem")->value == 1.5);
+  CHECK(c->find_signal("dyn.load.phi_em"));  // only the pendulum has an angle
+  // Jem by (14): (2/5)·m·R² + m·l² with m = 1.5, R = 0.242, l = 0.21
+  Context ctx(c);
+  ctx.step();
+  CHECK(ctx.read(c->find_signal("dyn.load.Jem")->slot) == Approx(0.4 * 1.5 * 0.242 * 0.242 + 1.5 * 0.21 * 0.21).epsilon(1e-6));
+
+  const auto bad = dir.write("bad.xml", R"(<chart name="bad" baseClock="125us">
+<runtimeGroups><group number="1" sampling="1ms"/></runtimeGroups>
+<blocks>
+  <subchart name="dyn" file=")" + deml + R"(">
+    <use subchart="lod"><param name="Jem" value="1"/></use>
+    <use subchart="load"><param name="mass" value="1"/></use>
+  </subchart>
+</blocks>
+</chart>)");
+  Diagnostics db;
+  CHECK_FALSE(compile_file(bad, {}, db));
+  CHECK_THAT(diag_text(db), Catch::Contains("bad.xml:5:5: error: <use> subchart=\"lod\": no sub-chart instance 'lod' "
+                                            "in chart 'deml'; did you mean 'load'?"));
+  CHECK_THAT(diag_text(db), Catch::Contains("bad.xml:6:26: error: <param> mass: sub-chart 'dyn.load' (linear_load) "
+                                            "has no parameter 'mass'"));
 }
