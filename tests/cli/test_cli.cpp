@@ -224,3 +224,32 @@ TEST_CASE("the README's fbchart commands run as documented", "[cli][docs]") {
     }
   }
 }
+
+TEST_CASE("the main job of `make demo` runs and shows emulation working", "[cli][docs]") {
+  // The demo recipe's fbchart command, taken from the Makefile so the two cannot drift apart.
+  const std::string makefile = read_file(source_dir() + "/Makefile");
+  std::string command;
+  bool in_demo = false;
+  for (const auto& l : lines_of(makefile)) {
+    if (l.rfind("demo:", 0) == 0) in_demo = true;
+    else if (in_demo && l.rfind("\t./$(BUILD)/fbchart ", 0) == 0) command = l.substr(std::string("\t./$(BUILD)/fbchart ").size());
+    else if (in_demo && !l.empty() && l[0] != '\t') in_demo = false;
+  }
+  REQUIRE_FALSE(command.empty());
+  TempDir dir;
+  command = std::regex_replace(command, std::regex("\\$\\(DEMO_OUT\\)"), "'" + dir.file("demo") + "'");
+  const auto r = run_fbchart(command);
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto csv = lines_of(read_file(dir.file("demo") + "/trace.csv"));
+  REQUIRE(csv[0] == "time [s],omega_ref [rad/s],omega_r [rad/s],omega_em [rad/s],Tm [N·m],Tl [N·m],Text [N·m]");
+  // Jem = Jm and Bem = Bm: once settled, the dyno torque is Text alone, the DUT torque Bem·ω + Text,
+  // and the bench speed tracks the emulated one.
+  const auto last = split(csv.back(), ',');
+  const double w = std::stod(last[2]), wem = std::stod(last[3]), tm = std::stod(last[4]), tl = std::stod(last[5]);
+  CHECK(std::stod(last[0]) > 2.5);
+  CHECK(w == Approx(1200 * 2 * 3.14159265358979 / 60).margin(0.05));
+  CHECK(std::abs(w - wem) < 0.01);
+  CHECK(tl == Approx(3.0).margin(0.01));
+  CHECK(tm == Approx(0.01 * wem + 3.0).margin(0.01));
+}

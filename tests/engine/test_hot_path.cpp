@@ -1,0 +1,33 @@
+// The cyclic path allocates nothing: checked by counting heap allocations
+// while a shipped chart with sub-charts, two groups and a trace runs.
+#include <catch2/catch.hpp>
+
+#include "engine/compiler.hpp"
+#include "engine/context.hpp"
+#include "runtime/trace.hpp"
+#include "tests/support/alloc_counter.hpp"
+#include "tests/support/chart_fixture.hpp"
+
+using namespace fbc;
+using namespace fbc::testing;
+
+TEST_CASE("Context::step and Trace::after_step allocate nothing", "[engine][hotpath]") {
+  Diagnostics d;
+  const auto c = compile_file(source_dir() + "/charts/experiments/ideal_bench.xml", {}, d);
+  INFO(diag_text(d));
+  REQUIRE(c);
+  Context ctx(c);
+  Trace trace({c->find_signal("omega_r"), c->find_signal("Tl")}, 8, 1000);
+  const std::size_t before = allocations();
+  for (int k = 0; k < 8000; ++k) {
+    ctx.step();
+    trace.after_step(ctx);
+  }
+  ctx.reset();
+  ctx.run_ticks(100);
+  CHECK(allocations() == before);
+  CHECK(trace.rows() == 1000);
+  // The counter does count: a vector's growth is seen.
+  std::vector<int> v(100);
+  CHECK(allocations() > before);
+}
