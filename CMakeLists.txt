@@ -31,7 +31,7 @@ target_link_libraries(blocks PUBLIC engine Eigen3::Eigen)
 
 # runtime: traces, reports and the CLI's commands, shared by fbchart and the
 # tests. Commands register themselves too, hence OBJECT.
-file(GLOB RUNTIME_SOURCES CONFIGURE_DEPENDS runtime/*.cpp)
+file(GLOB_RECURSE RUNTIME_SOURCES CONFIGURE_DEPENDS runtime/*.cpp)
 list(FILTER RUNTIME_SOURCES EXCLUDE REGEX "runtime/main\\.cpp$")
 add_library(runtime OBJECT ${RUNTIME_SOURCES})
 target_link_libraries(runtime PUBLIC engine CLI11::CLI11)

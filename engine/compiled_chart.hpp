@@ -27,6 +27,7 @@ struct CompiledGroup {
   std::int64_t sampling_ns = 0;
   std::int64_t period_ticks = 0;       // sampling time in base-clock ticks
   std::vector<std::uint32_t> sequence;  // block indices, in run order
+  std::string sampling_param;           // the parameter that sets the sampling time, if any
 };
 
 struct ParamInfo {
@@ -36,6 +37,7 @@ struct ParamInfo {
   Slot slot;
   double value = 0;  // compiled value (the chart's, or its override)
   std::string doc;
+  bool structural = false;  // sets a runtime group's sampling time: changing it takes a recompile
 };
 
 // A name a user can trace or read: block connectors, interface inputs and outputs, parameters.

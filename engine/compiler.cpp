@@ -1,6 +1,7 @@
 #include "engine/compiler.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <deque>
 #include <map>
 #include <optional>
@@ -102,7 +103,16 @@ class Compiler {
       return false;
     }
     bool ok = true;
-    for (const auto& g : doc_.groups) {
+    for (const auto& gd : doc_.groups) {
+      GroupDecl g = gd;
+      if (!g.sampling_param.empty()) {
+        const auto ns = sampling_from_param(g);
+        if (!ns) {
+          ok = false;
+          continue;
+        }
+        g.sampling_ns = *ns;
+      }
       if (g.sampling_ns % out_->base_clock_ns != 0) {
         const std::int64_t n = g.sampling_ns / out_->base_clock_ns;
         diags_.error(g.sampling_loc,
@@ -117,6 +127,7 @@ class Compiler {
       CompiledGroup cg;
       cg.number = g.number;
       cg.sampling_ns = g.sampling_ns;
+      cg.sampling_param = g.sampling_param;
       cg.period_ticks = g.sampling_ns / out_->base_clock_ns;
       out_->groups.push_back(cg);
     }
@@ -125,6 +136,43 @@ class Compiler {
       return a.sampling_ns != b.sampling_ns ? a.sampling_ns < b.sampling_ns : a.number < b.number;
     });
     return ok;
+  }
+
+  // sampling="Ts": the value of parameter Ts (or its --set override), in whole ns.
+  std::optional<std::int64_t> sampling_from_param(const GroupDecl& g) {
+    const auto p = std::find_if(doc_.params.begin(), doc_.params.end(),
+                                [&](const ParamDecl& d) { return d.name == g.sampling_param; });
+    if (p == doc_.params.end()) {
+      std::vector<std::string_view> names;
+      for (const auto& d : doc_.params) names.push_back(d.name);
+      diags_.error(g.sampling_loc, fmt::format("<group> {}: sampling=\"{}\" is neither a time (1ms, 250us) nor a "
+                                               "parameter of the chart; {}",
+                                               g.number, g.sampling_param,
+                                               hint_or_list(g.sampling_param, names, "parameters")));
+      return std::nullopt;
+    }
+    if (p->unit != "s" || (p->type != DataType::REAL && p->type != DataType::LREAL)) {
+      diags_.error(g.sampling_loc, fmt::format("<group> {}: parameter '{}' sets a sampling time, so it must be REAL "
+                                               "or LREAL in unit s (it is {}{})",
+                                               g.number, p->name, type_name(p->type),
+                                               p->unit.empty() ? " without unit" : " in " + p->unit));
+      return std::nullopt;
+    }
+    double value = p->value;
+    if (auto it = opt_.overrides.find(p->name); it != opt_.overrides.end()) {
+      std::string why;
+      const auto v = parse_literal(it->second, DataType::LREAL, "s", &why);
+      if (!v) return std::nullopt;  // reported where the parameter is declared
+      value = *v;
+    }
+    const double ns = std::round(value * 1e9);
+    if (ns <= 0 || std::abs(value * 1e9 - ns) > 1e-3) {
+      diags_.error(g.sampling_loc, fmt::format("<group> {}: parameter '{}' = {} s is not a positive whole number of "
+                                               "nanoseconds",
+                                               g.number, p->name, value));
+      return std::nullopt;
+    }
+    return static_cast<std::int64_t>(ns);
   }
 
   int group_index(int number) const {
@@ -208,7 +256,10 @@ class Compiler {
       }
       const Slot s = alloc(p.type);
       sc.params[p.name] = static_cast<int>(out_->params.size());
-      out_->params.push_back({qname, p.type, p.unit, s, value, p.doc});
+      const bool structural = !sc.parent && std::any_of(doc_.groups.begin(), doc_.groups.end(), [&](auto& g) {
+        return g.sampling_param == p.name;
+      });
+      out_->params.push_back({qname, p.type, p.unit, s, value, p.doc, structural});
       out_->signals.push_back({qname, s, p.unit, -1});
     }
     std::vector<const ParamOverride*> given = sc.use_params;

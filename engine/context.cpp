@@ -2,6 +2,8 @@
 
 #include <cstring>
 #include <new>
+#include <stdexcept>
+#include <string>
 
 namespace fbc {
 
@@ -54,6 +56,8 @@ void Context::reset() {
 }
 
 void Context::set_param(const ParamInfo& p, double value) {
+  if (p.structural)
+    throw std::logic_error("parameter " + p.name + " sets a sampling time; recompile the chart to change it");
   const auto k = static_cast<std::size_t>(&p - chart_->params.data());
   param_values_[k] = value;
   memory_.set(p.slot, value);

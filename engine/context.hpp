@@ -46,7 +46,8 @@ class Context {
 
   double read(Slot s) const { return memory_.get(s); }
   void write(Slot s, double v) { memory_.set(s, v); }  // e.g. a chart input; holds until written again
-  // Changes a parameter now and for every later reset.
+  // Changes a parameter now and for every later reset. A structural parameter
+  // (one that sets a sampling time) throws std::logic_error: recompile instead.
   void set_param(const ParamInfo& p, double value);
 
   const CompiledChart& chart() const { return *chart_; }

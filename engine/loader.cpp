@@ -336,7 +336,10 @@ class Loader {
     const auto num = int_attr(e, "number", 1);
     const std::string s = required(e, "sampling", "the group's sampling time, e.g. 1ms");
     g.sampling_loc = at(e, "sampling");
-    if (!s.empty()) {
+    const bool is_name = !s.empty() && (std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_');
+    if (is_name) {
+      g.sampling_param = s;  // a parameter of the chart, in s: resolved by the compiler
+    } else if (!s.empty()) {
       std::string why;
       if (auto ns = parse_duration_ns(s, &why); !ns)
         diags_.error(g.sampling_loc, "<group>: sampling: " + why);

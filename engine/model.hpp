@@ -71,6 +71,7 @@ struct SubchartDecl {
 struct GroupDecl {
   int number = 0;
   std::int64_t sampling_ns = 0;
+  std::string sampling_param;  // sampling="Ts": the time is parameter Ts of the chart (in s)
   std::string doc;
   SourceLoc loc, sampling_loc;
 };

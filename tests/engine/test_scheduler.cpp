@@ -256,3 +256,35 @@ TEST_CASE("feedback=\"true\" marks an intended loop: same delay, no warning, acc
   const float y1 = g * 1.0f, y2 = y1 + g * (1.0f - y1);
   CHECK(value(ctx, "integ.Y") == static_cast<double>(y2));
 }
+
+TEST_CASE("a runtime group's sampling time can be a parameter, set at compile time", "[engine][scheduler]") {
+  const char* xml = R"(
+<chart name="ts" baseClock="125us">
+  <parameters><param name="Ts" value="1ms" unit="s"/><param name="bad" value="1"/></parameters>
+  <runtimeGroups><group number="1" sampling="Ts"/></runtimeGroups>
+  <blocks><block type="TEST_PROBE" name="p"/></blocks>
+</chart>)";
+  CompileOptions o;
+  o.overrides = {{"Ts", "2ms"}};
+  Diagnostics d;
+  const auto c = compile_xml(xml, d, o);
+  INFO(diag_text(d));
+  REQUIRE(c);
+  CHECK(c->groups[0].sampling_ns == 2'000'000);
+  CHECK(c->groups[0].period_ticks == 16);
+  Context ctx(c);
+  ctx.run_ticks(64);
+  CHECK(value(ctx, "p.N") == 4);
+  CHECK(c->find_param("Ts")->structural);
+  CHECK_THROWS_AS(ctx.set_param(*c->find_param("Ts"), 0.004), std::logic_error);
+
+  Diagnostics d2;
+  o.overrides = {{"Ts", "1.1ms"}};
+  CHECK_FALSE(compile_xml(xml, d2, o));
+  CHECK_THAT(diag_text(d2), Catch::Contains("sampling time 1.1 ms is not a multiple of the base clock 125 µs"));
+  Diagnostics d3;
+  CHECK_FALSE(compile_xml(std::string(xml).replace(std::string(xml).find("sampling=\"Ts\""), 13, "sampling=\"bad\""),
+                          d3));
+  CHECK_THAT(diag_text(d3), Catch::Contains("test.xml:4:36: error: <group> 1: parameter 'bad' sets a sampling time, "
+                                            "so it must be REAL or LREAL in unit s (it is REAL without unit)"));
+}
