@@ -1,6 +1,7 @@
 // The DCC rule for REAL outputs: never NaN, never ±INF.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -16,6 +17,12 @@ inline float finite(float v, float substitute = 0.0f) {
   if (v > kMax) return kMax;
   if (v < -kMax) return -kMax;
   return v;
+}
+
+// A double result given as REAL: clamped before the narrowing, so it cannot overflow to ±INF.
+inline float finite_real(double v, float substitute = 0.0f) {
+  if (std::isnan(v)) return substitute;
+  return static_cast<float>(std::clamp(v, -kRealMax, kRealMax));
 }
 
 }  // namespace fbc::blocks

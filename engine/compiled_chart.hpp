@@ -9,6 +9,7 @@
 
 #include "engine/block_type.hpp"
 #include "engine/diagnostics.hpp"
+#include "engine/experiment.hpp"
 #include "engine/signals.hpp"
 
 namespace fbc {
@@ -67,6 +68,8 @@ struct CompiledChart {
   std::vector<SignalInfo> inputs;     // the top chart's interface inputs
   std::vector<SignalInfo> outputs;    // the top chart's interface outputs
   std::size_t state_size = 0;
+  std::optional<ExperimentSpec> experiment;  // the top chart's <experiment>, its signal names checked
+  std::vector<std::string> files;            // every chart file it was built from, top first
 
   const SignalInfo* find_signal(std::string_view name) const;
   const ParamInfo* find_param(std::string_view name) const;

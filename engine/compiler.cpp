@@ -86,6 +86,8 @@ class Compiler {
     if (diags_.error_count() > errors_before) return nullptr;
     report_feedback();
     finish();
+    check_experiment();
+    if (diags_.error_count() > errors_before) return nullptr;
     return out_;
   }
 
@@ -314,6 +316,8 @@ class Compiler {
   }
 
   void declare(Scope& sc) {
+    if (std::find(out_->files.begin(), out_->files.end(), sc.doc->path) == out_->files.end())
+      out_->files.push_back(sc.doc->path);
     declare_params(sc);
     for (const auto& [path, use] : sc.uses) pending_uses_.push_back({use, path, &sc});
     for (const auto& item : sc.doc->items) {
@@ -827,6 +831,33 @@ class Compiler {
   }
 
   std::string qualified(const FlatBlock& fb) const { return fb.scope->prefix + fb.decl->name; }
+
+  // The experiment's signal names must exist; its times must fit the base clock.
+  void check_experiment() {
+    if (!doc_.experiment) return;
+    const ExperimentSpec& x = *doc_.experiment;
+    std::vector<std::string_view> names;
+    for (const auto& sg : out_->signals) names.push_back(sg.name);
+    auto check = [&](const std::string& name, std::string_view role) {
+      if (name.empty() || out_->find_signal(name)) return;
+      const std::string hint = did_you_mean(name, names);
+      diags_.error(x.loc, fmt::format("<experiment>: {}=\"{}\" is no signal of chart '{}'{}", role, name, doc_.name,
+                                      hint.empty() ? "; signals are block.PIN, interface and parameter names"
+                                                   : "; " + hint));
+    };
+    for (const auto& t : x.trace) check(t, "trace");
+    check(x.speed_ref, "speedRef");
+    check(x.speed_actual, "speedActual");
+    check(x.speed_emulated, "speedEmulated");
+    check(x.torque_dut, "torqueDut");
+    check(x.torque_dyno, "torqueDyno");
+    check(x.saturated, "saturated");
+    for (const auto& [v, what] : {std::pair{x.duration_ns, "duration"}, std::pair{x.sample_ns, "sample"}})
+      if (v && *v % out_->base_clock_ns != 0)
+        diags_.error(x.loc, fmt::format("<experiment>: {} {} is not a whole number of base-clock ticks ({})", what,
+                                        format_duration(*v), format_duration(out_->base_clock_ns)));
+    out_->experiment = x;
+  }
 
   // ---- output --------------------------------------------------------------
   void finish() {

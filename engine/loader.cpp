@@ -32,14 +32,19 @@ struct ElementRule {
 
 const std::vector<ElementRule>& rules() {
   static const std::vector<ElementRule> r = {
-      {"chart", {"name", "baseClock", "order", "doc"}, {"runtimeGroups", "parameters", "interface", "blocks"}},
+      {"chart", {"name", "baseClock", "order", "doc"},
+       {"runtimeGroups", "parameters", "interface", "blocks", "experiment"}},
+      {"experiment",
+       {"duration", "sample", "trace", "speedRef", "speedActual", "speedEmulated", "torqueDut", "torqueDyno",
+        "saturated", "detailFrom", "detailTo", "frequency", "doc"},
+       {}},
       {"runtimeGroups", {}, {"group"}},
       {"group", {"number", "sampling", "doc"}, {}},
       {"parameters", {}, {"param"}},
       {"parameters/param", {"name", "type", "value", "unit", "doc"}, {}},
       {"interface", {}, {"input", "output"}},
-      {"input", {"name", "type", "unit", "default", "doc"}, {}},
-      {"output", {"name", "type", "unit", "from", "doc"}, {}},
+      {"input", {"name", "type", "unit", "default", "doc", "bico"}, {}},
+      {"output", {"name", "type", "unit", "from", "doc", "bico"}, {}},
       {"blocks", {}, {"block", "subchart"}},
       {"block", {"type", "name", "group", "seq", "comment"}, {"pin"}},
       {"pin", {"name", "value", "param", "input", "from", "feedback"}, {}},
@@ -313,6 +318,7 @@ class Loader {
       const std::string_view s = sec.name();
       if (sec.type() != pugi::node_element) continue;
       check_shape(sec);
+      if (s == "experiment") read_experiment(sec, c);
       for (const auto& e : sec.children()) {
         if (e.type() != pugi::node_element) continue;
         const std::string_view en = e.name();
@@ -325,6 +331,58 @@ class Loader {
       }
     }
     check_unique_names(c);
+  }
+
+  std::optional<std::int64_t> duration_attr(const pugi::xml_node& e, const char* attr) {
+    const pugi::xml_attribute a = e.attribute(attr);
+    if (!a) return std::nullopt;
+    std::string why;
+    const auto ns = parse_duration_ns(a.value(), &why);
+    if (!ns || *ns < 0) {
+      diags_.error(at(e, attr), fmt::format("<{}>: {}: {}", e.name(), attr, ns ? "must not be negative" : why));
+      return std::nullopt;
+    }
+    return ns;
+  }
+
+  void read_experiment(const pugi::xml_node& e, ChartDoc& c) {
+    if (c.experiment) {
+      diags_.error(at(e), "<experiment> is given twice; a chart has one");
+      return;
+    }
+    ExperimentSpec x;
+    x.loc = at(e);
+    x.doc = e.attribute("doc").value();
+    x.duration_ns = duration_attr(e, "duration");
+    x.sample_ns = duration_attr(e, "sample");
+    x.detail_from_ns = duration_attr(e, "detailFrom");
+    x.detail_to_ns = duration_attr(e, "detailTo");
+    if (x.duration_ns && *x.duration_ns == 0) diags_.error(at(e, "duration"), "<experiment>: duration must be positive");
+    if (x.sample_ns && *x.sample_ns == 0) diags_.error(at(e, "sample"), "<experiment>: sample must be positive");
+    if (x.detail_from_ns && x.detail_to_ns && *x.detail_to_ns <= *x.detail_from_ns)
+      diags_.error(at(e, "detailTo"), "<experiment>: detailTo must come after detailFrom");
+    const std::string_view trace = e.attribute("trace").value();
+    for (std::size_t start = 0; start < trace.size();) {
+      const std::size_t comma = std::min(trace.find(',', start), trace.size());
+      if (comma > start) x.trace.emplace_back(trace.substr(start, comma - start));
+      start = comma + 1;
+    }
+    x.speed_ref = e.attribute("speedRef").value();
+    x.speed_actual = e.attribute("speedActual").value();
+    x.speed_emulated = e.attribute("speedEmulated").value();
+    x.torque_dut = e.attribute("torqueDut").value();
+    x.torque_dyno = e.attribute("torqueDyno").value();
+    x.saturated = e.attribute("saturated").value();
+    if (const auto f = e.attribute("frequency")) {
+      std::string why;
+      const auto q = parse_quantity(f.value(), &why);
+      const auto hz = q ? convert_to(*q, "Hz", &why) : std::nullopt;
+      if (!hz || *hz <= 0)
+        diags_.error(at(e, "frequency"), fmt::format("<experiment>: frequency: {}", hz ? "must be positive" : why));
+      else
+        x.frequency_hz = *hz;
+    }
+    c.experiment = std::move(x);
   }
 
   void read_group(const pugi::xml_node& e, ChartDoc& c) {
@@ -397,6 +455,7 @@ class Loader {
       if (auto v = parse_literal(d.value(), in.type, in.unit, &why)) in.default_value = *v;
       else diags_.error(at(e, "default"), fmt::format("<input> '{}': default: {}", in.name, why));
     }
+    read_bico(e, "input", in.name, "r", in.bico, in.bico_loc);
     c.inputs.push_back(std::move(in));
   }
 
@@ -411,7 +470,33 @@ class Loader {
                                       "from=\"lim.Y\")",
                                       o.name));
     }
+    read_bico(e, "output", o.name, "p", o.bico, o.bico_loc);
     c.outputs.push_back(std::move(o));
+  }
+
+  // bico="r0063" / bico="p1503[0]": a drive parameter number, with an optional index. An input
+  // reads a signal source (r or p parameter); an output feeds a BICO sink, which is always a p parameter.
+  void read_bico(const pugi::xml_node& e, std::string_view elem, const std::string& name, std::string_view kinds,
+                 std::string& bico, SourceLoc& loc) {
+    const auto a = e.attribute("bico");
+    if (!a) return;
+    loc = at(e, "bico");
+    const std::string_view v = a.value();
+    std::size_t k = 1;
+    while (k < v.size() && v[k] >= '0' && v[k] <= '9') ++k;
+    bool ok = !v.empty() && kinds.find(v[0]) != std::string_view::npos && k > 1 && k <= 6;
+    if (ok && k < v.size()) {
+      std::size_t j = k + 1;
+      while (j < v.size() && v[j] >= '0' && v[j] <= '9') ++j;
+      ok = v[k] == '[' && j > k + 1 && j + 1 == v.size() && v[j] == ']';
+    }
+    if (!ok) {
+      diags_.error(loc, fmt::format("<{}> '{}': bico=\"{}\" is not a drive parameter; write {}, e.g. bico=\"{}\"",
+                                    elem, name, v, kinds == "p" ? "p<number>[index]" : "r<number> or p<number>, [index] optional",
+                                    kinds == "p" ? "p1503" : "r0063"));
+      return;
+    }
+    bico = std::string(v);
   }
 
   std::vector<PinBinding> read_pins(const pugi::xml_node& e, const std::string& owner) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "engine/diagnostics.hpp"
+#include "engine/experiment.hpp"
 #include "engine/types.hpp"
 
 namespace fbc {
@@ -91,7 +92,8 @@ struct InputDecl {
   std::string unit;
   std::optional<double> default_value;  // an input without default must be wired where the chart is used
   std::string doc;
-  SourceLoc loc;
+  std::string bico;  // bico="r0063": the drive parameter wired into it when ported (empty: none said)
+  SourceLoc loc, bico_loc;
 };
 
 struct OutputDecl {
@@ -100,7 +102,8 @@ struct OutputDecl {
   std::string unit;
   std::optional<PinSource> from;
   std::string doc;
-  SourceLoc loc;
+  std::string bico;  // bico="p1503": the drive parameter it is wired to when ported (empty: none said)
+  SourceLoc loc, bico_loc;
 };
 
 enum class Ordering { Chart, DataFlow };
@@ -116,6 +119,7 @@ struct ChartDoc {
   std::vector<InputDecl> inputs;
   std::vector<OutputDecl> outputs;
   std::vector<std::variant<BlockDecl, SubchartDecl>> items;  // document order
+  std::optional<ExperimentSpec> experiment;                  // only a top chart's counts
   SourceLoc loc, base_clock_loc;
 };
 

@@ -1,0 +1,28 @@
+// What an experiment file adds to a chart: how long to run, what to trace, and
+// which signals play which part in the summary and the plots.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/diagnostics.hpp"
+
+namespace fbc {
+
+struct ExperimentSpec {
+  std::optional<std::int64_t> duration_ns;
+  std::optional<std::int64_t> sample_ns;
+  std::vector<std::string> trace;  // signals traced besides the roles
+  // Roles (signal names; empty when not used).
+  std::string speed_ref, speed_actual, speed_emulated;  // DUT speed reference, bench speed ωr, emulated ωem
+  std::string torque_dut, torque_dyno;                  // DUT torque, dynamometer torque
+  std::string saturated;                                // BOOL: the dyno torque reference is at its limit
+  std::optional<std::int64_t> detail_from_ns, detail_to_ns;  // the zoomed panel
+  std::optional<double> frequency_hz;  // tracking at this frequency: amplitude ratio and phase of ωr/ωem
+  std::string doc;
+  SourceLoc loc;
+};
+
+}  // namespace fbc
