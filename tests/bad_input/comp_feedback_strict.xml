@@ -1,0 +1,7 @@
+<chart name="c" baseClock="125us">
+  <runtimeGroups><group number="1" sampling="1ms"/></runtimeGroups>
+  <blocks>
+    <block type="ADD" name="a"><pin name="X1" from="b.Y"/></block>
+    <block type="ADD" name="b"><pin name="X1" from="a.Y"/></block>
+  </blocks>
+</chart>

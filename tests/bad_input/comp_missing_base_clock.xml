@@ -1,0 +1,5 @@
+<chart name="c">
+  <runtimeGroups><group number="1" sampling="1ms"/></runtimeGroups>
+  <blocks>
+  </blocks>
+</chart>

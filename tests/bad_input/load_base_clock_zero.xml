@@ -1,0 +1,5 @@
+<chart name="c" baseClock="0us">
+  <runtimeGroups><group number="1" sampling="1ms"/></runtimeGroups>
+  <blocks>
+  </blocks>
+</chart>

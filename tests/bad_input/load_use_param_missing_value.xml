@@ -1,0 +1,8 @@
+<chart name="c" baseClock="125us">
+  <runtimeGroups><group number="1" sampling="1ms"/></runtimeGroups>
+  <blocks>
+    <subchart name="s" file="sub/outer.xml">
+      <use subchart="inner"><param name="k"/></use>
+    </subchart>
+  </blocks>
+</chart>

@@ -1,0 +1,222 @@
+// The bad-input corpus (tests/bad_input/, format in docs/hardening.md): every
+// broken chart, file and argument through the real fbchart binary, with its
+// exact first diagnostic and exit code; no crash, no hang, no partial output.
+// Cases that need a huge file or file permissions are generated here.
+#include <catch2/catch.hpp>
+
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "tests/support/chart_fixture.hpp"
+
+using namespace fbc::testing;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kCorpus = "tests/bad_input";  // relative to the source folder, where fbchart runs
+
+// Hang guard only: every case finishes in well under a second (a few under
+// the sanitizers); a case that reaches this is a hang.
+constexpr int kTimeoutSeconds = 60;
+constexpr int kExitTimeout = 124;  // timeout(1)
+
+struct Run {
+  int exit_code = -1;  // the process's exit status; 128 + n when it died of signal n
+  std::string out, err;
+};
+
+// fbchart `args` in the source folder under timeout(1).
+Run run_guarded(const std::string& args) {
+  TempDir tmp;
+  const std::string out = tmp.file("stdout"), err = tmp.file("stderr");
+  const std::string cmd = "cd '" + source_dir() + "' && timeout -k 5 " + std::to_string(kTimeoutSeconds) + " '" +
+                          std::string(FBCHART_BINARY) + "' " + args + " >'" + out + "' 2>'" + err + "' </dev/null";
+  const int status = std::system(cmd.c_str());
+  Run r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  r.out = read_file(out);
+  r.err = read_file(err);
+  return r;
+}
+
+std::vector<std::string> lines_of(const std::string& s) {
+  std::vector<std::string> v;
+  std::istringstream in(s);
+  for (std::string l; std::getline(in, l);) v.push_back(l);
+  return v;
+}
+
+// The line a case is judged by: the first error on stderr, or, for a case
+// that succeeds, the first line on stdout.
+std::string first_diagnostic(const Run& r) {
+  if (r.exit_code == 0) {
+    const auto l = lines_of(r.out);
+    return l.empty() ? "" : l.front();
+  }
+  for (const auto& l : lines_of(r.err))
+    if (l.rfind("error: ", 0) == 0 || l.find(": error: ") != std::string::npos) return l;
+  const auto l = lines_of(r.err);
+  return l.empty() ? "" : l.front();
+}
+
+void replace_all(std::string& s, const std::string& from, const std::string& to) {
+  for (std::size_t p = 0; (p = s.find(from, p)) != std::string::npos; p += to.size()) s.replace(p, from.size(), to);
+}
+
+std::string trim(const std::string& s) {
+  const auto a = s.find_first_not_of(' ');
+  const auto b = s.find_last_not_of(' ');
+  return a == std::string::npos ? "" : s.substr(a, b - a + 1);
+}
+
+struct Case {
+  int line = 0;  // in expected.txt
+  std::string file, args, expect;
+  int exit_code = 0;
+};
+
+// expected.txt: `file | exit | arguments | first diagnostic`; $FILE is
+// tests/bad_input/<file>, $OUT a fresh output folder; arguments "(none)" runs
+// fbchart without any.
+std::vector<Case> read_manifest() {
+  std::ifstream in(source_dir() + "/" + kCorpus + "/expected.txt");
+  REQUIRE(in);
+  std::vector<Case> cases;
+  int n = 0;
+  for (std::string l; std::getline(in, l);) {
+    ++n;
+    if (l.empty() || l[0] == '#') continue;
+    std::vector<std::string> f;
+    for (int k = 0; k < 3; ++k) {
+      const auto bar = l.find(" | ");
+      INFO("expected.txt:" << n << ": " << l);
+      REQUIRE(bar != std::string::npos);
+      f.push_back(trim(l.substr(0, bar)));
+      l = l.substr(bar + 3);
+    }
+    Case c;
+    c.line = n;
+    c.file = f[0];
+    c.exit_code = std::stoi(f[1]);
+    c.args = f[2];
+    c.expect = l;
+    cases.push_back(std::move(c));
+  }
+  return cases;
+}
+
+// What a failed run may leave in its --out folder: nothing, or at most the empty folder.
+void check_no_output(const fs::path& out) {
+  std::error_code ec;
+  if (!fs::is_directory(out, ec)) return;
+  std::vector<std::string> left;
+  for (const auto& e : fs::recursive_directory_iterator(out, ec)) left.push_back(e.path().filename().string());
+  INFO("left in --out: " << ::Catch::Detail::stringify(left));
+  CHECK(left.empty());
+}
+
+void check_no_crash_no_hang(const Run& r) {
+  INFO("stderr:\n" << r.err.substr(0, 4000));
+  CHECK(r.exit_code != kExitTimeout);  // a hang
+  CHECK(r.exit_code < 128);            // a signal: crash, abort, sanitizer
+  CHECK(r.err.find("Sanitizer") == std::string::npos);
+  CHECK(r.err.find("runtime error") == std::string::npos);
+}
+
+// A generated chart: one group, `blocks` inside <blocks>.
+std::string chart_with(const std::string& blocks, const std::string& chart_attrs = "") {
+  return "<chart name=\"big\" baseClock=\"125us\"" + chart_attrs +
+         ">\n<runtimeGroups><group number=\"1\" sampling=\"1ms\"/></runtimeGroups>\n<blocks>\n" + blocks +
+         "</blocks>\n</chart>\n";
+}
+
+bool running_as_root() { return geteuid() == 0; }
+
+}  // namespace
+
+TEST_CASE("bad-input corpus: exact first diagnostic and exit code, no crash, hang or partial output",
+          "[bad_input]") {
+  const auto cases = read_manifest();
+  CHECK(cases.size() >= 60);
+  for (const Case& c : cases) {
+    DYNAMIC_SECTION("expected.txt:" << c.line << " " << c.file << " (" << c.args << ")") {
+      TempDir tmp;
+      const fs::path out = tmp.path() / "out";
+      const std::string file = kCorpus + "/" + c.file;
+      std::string args = c.args == "(none)" ? "" : c.args, expect = c.expect;
+      replace_all(args, "$FILE", file);
+      replace_all(args, "$OUT", out.string());
+      replace_all(expect, "$FILE", file);
+      replace_all(expect, "$OUT", out.string());
+      const Run r = run_guarded(args);
+      INFO("fbchart " << args << "\nstdout:\n" << r.out.substr(0, 2000) << "\nstderr:\n" << r.err.substr(0, 4000));
+      check_no_crash_no_hang(r);
+      CHECK(r.exit_code == c.exit_code);
+      CHECK(first_diagnostic(r) == expect);
+      if (r.exit_code != 0) check_no_output(out);
+      if (r.exit_code == 0 && args.find("run ") == 0) CHECK(fs::is_regular_file(out / "trace.csv"));
+    }
+  }
+}
+
+TEST_CASE("bad-input corpus: every chart file in the folder has a case", "[bad_input]") {
+  std::set<std::string> listed;
+  for (const auto& c : read_manifest()) listed.insert(c.file);
+  for (const auto& e : fs::directory_iterator(source_dir() + "/" + kCorpus)) {
+    if (e.path().extension() != ".xml") continue;
+    INFO(e.path().filename().string() << " is in tests/bad_input/ but not in expected.txt");
+    CHECK(listed.count(e.path().filename().string()) == 1);
+  }
+}
+
+TEST_CASE("bad input: an unreadable chart file", "[bad_input]") {
+  TempDir tmp;
+  const std::string path = tmp.write("locked.xml", chart_with("<block type=\"ADD\" name=\"a\"/>\n"));
+  fs::permissions(path, fs::perms::none);
+  if (running_as_root()) {
+    WARN("running as root: file permissions do not apply, skipping the unreadable-file case");
+    return;
+  }
+  const Run r = run_guarded("check '" + path + "'");
+  check_no_crash_no_hang(r);
+  CHECK(r.exit_code == 2);
+  CHECK(first_diagnostic(r) == path + ": error: cannot read chart file '" + path + "': not a readable file");
+}
+
+TEST_CASE("bad input: an unwritable output folder leaves nothing behind", "[bad_input]") {
+  TempDir tmp;
+  const fs::path out = tmp.path() / "locked";
+  fs::create_directories(out);
+  fs::permissions(out, fs::perms::owner_read | fs::perms::owner_exec);
+  if (running_as_root()) {
+    WARN("running as root: folder permissions do not apply, skipping the unwritable-folder case");
+    return;
+  }
+  const Run r = run_guarded("run " + kCorpus + "/run_small.xml --duration 10ms --out '" + out.string() + "'");
+  check_no_crash_no_hang(r);
+  CHECK(r.exit_code == 1);
+  CHECK(first_diagnostic(r) == "error: output folder '" + out.string() + "' is not writable");
+  check_no_output(out);
+}
+
+TEST_CASE("bad input: an output folder under an unreadable folder", "[bad_input]") {
+  TempDir tmp;
+  const fs::path locked = tmp.path() / "locked";
+  fs::create_directories(locked);
+  fs::permissions(locked, fs::perms::none);
+  if (running_as_root()) {
+    WARN("running as root: folder permissions do not apply, skipping the unreachable-folder case");
+    return;
+  }
+  const Run r = run_guarded("run " + kCorpus + "/run_small.xml --duration 10ms --out '" + (locked / "out").string() + "'");
+  check_no_crash_no_hang(r);
+  CHECK(r.exit_code == 1);
+  CHECK_THAT(first_diagnostic(r), Catch::StartsWith("error: cannot create output folder '" + (locked / "out").string() + "': "));
+}

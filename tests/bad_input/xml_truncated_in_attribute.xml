@@ -1,0 +1,2 @@
+<chart name="c" baseClock="125us">
+  <runtimeGroups><group number="1" sampling="1m

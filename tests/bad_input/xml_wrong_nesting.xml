@@ -1,0 +1,9 @@
+<chart name="c" baseClock="125us">
+  <runtimeGroups><group number="1" sampling="1ms"/></runtimeGroups>
+  <blocks>
+    <block type="INT" name="i">
+      <pin name="X" value="1">
+    </block>
+      </pin>
+  </blocks>
+</chart>
