@@ -85,9 +85,10 @@ class SourceMap {
   SourceLoc at(const pugi::xml_node& n, std::string_view attr) const {
     const std::ptrdiff_t start = n.offset_debug();
     if (start < 0) return at(n);
-    const std::size_t end = text_.find('>', static_cast<std::size_t>(start));
+    // Search the start tag only: an attribute the element lacks must not cost a scan to the end of the file.
+    const std::string_view tag = text_.substr(0, text_.find('>', static_cast<std::size_t>(start)));
     std::size_t pos = static_cast<std::size_t>(start);
-    while ((pos = text_.find(attr, pos)) != std::string_view::npos && pos < end) {
+    while ((pos = tag.find(attr, pos)) != std::string_view::npos) {
       const char before = text_[pos - 1];
       std::size_t after = pos + attr.size();
       while (after < text_.size() && (text_[after] == ' ' || text_[after] == '\t' || text_[after] == '\n')) ++after;

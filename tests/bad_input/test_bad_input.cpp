@@ -220,3 +220,17 @@ TEST_CASE("bad input: an output folder under an unreadable folder", "[bad_input]
   CHECK(r.exit_code == 1);
   CHECK_THAT(first_diagnostic(r), Catch::StartsWith("error: cannot create output folder '" + (locked / "out").string() + "': "));
 }
+
+// Huge inputs are generated, not committed. The hang guard is the only clock.
+TEST_CASE("bad input: 200 000 blocks in one chart", "[bad_input]") {
+  TempDir tmp;
+  std::string blocks = "<block type=\"ADD\" name=\"b0\"/>\n";
+  for (int k = 1; k < 200'000; ++k)
+    blocks += "<block type=\"ADD\" name=\"b" + std::to_string(k) + "\"><pin name=\"X1\" from=\"b" +
+              std::to_string(k - 1) + ".Y\"/></block>\n";
+  const std::string path = tmp.write("many.xml", chart_with(blocks));
+  const Run r = run_guarded("check '" + path + "'");
+  check_no_crash_no_hang(r);
+  CHECK(r.exit_code == 0);
+  CHECK(first_diagnostic(r) == "ok: chart 'big': 200000 blocks, 1 runtime group(s), base clock 125 µs");
+}
