@@ -1,0 +1,462 @@
+// fbchart sweep: run a chart for every combination of parameter values, in
+// parallel, and tabulate and plot summary figures against the parameters.
+// fbchart sweep-merge: join the shards of a sweep run on several machines.
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "engine/compiler.hpp"
+#include "engine/text.hpp"
+#include "engine/units.hpp"
+#include "runtime/chart_args.hpp"
+#include "runtime/command.hpp"
+#include "runtime/output.hpp"
+#include "runtime/svg_plot.hpp"
+#include "runtime/sweep.hpp"
+#include "runtime/trace.hpp"
+
+namespace fbc {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr std::int64_t kMaxTicks = 20'000'000'000;
+const std::string kCsv = "sweep.csv", kSvg = "sweep.svg", kShard = "shard.txt";
+
+struct SweepArgs {
+  ChartArgs chart;
+  std::vector<std::string> vary;
+  std::string duration = "1s";
+  std::vector<std::string> trace;   // signals: max, min, rms, final of each
+  std::vector<std::string> metric;  // KIND:SIGNAL or KIND:A-B
+  unsigned jobs = 0;                // 0: all cores
+  std::string shard;                // "i/N"
+  std::string out = "out/sweep";
+  bool force = false;
+};
+
+std::vector<std::string> comma_list(const std::vector<std::string>& v) {
+  std::vector<std::string> out;
+  for (const auto& s : v) {
+    std::size_t start = 0;
+    while (start <= s.size()) {
+      const std::size_t comma = std::min(s.find(',', start), s.size());
+      if (comma > start) out.push_back(s.substr(start, comma - start));
+      start = comma + 1;
+    }
+  }
+  return out;
+}
+
+// The figures against the first parameter, one line per combination of the others.
+std::string plot_table(const SweepTable& t) {
+  std::vector<PlotPanel> panels;
+  if (t.params == 0) return svg_panels(panels);
+  std::vector<std::string> keys;  // the other parameters' values, in order of appearance
+  std::map<std::string, std::size_t> key_index;
+  std::vector<std::size_t> row_key;
+  for (const auto& r : t.rows) {
+    std::string key;
+    for (std::size_t p = 2; p <= t.params; ++p) key += fmt::format("{}{}={}", key.empty() ? "" : ", ", t.header[p], r[p]);
+    auto [it, fresh] = key_index.emplace(key, keys.size());
+    if (fresh) keys.push_back(key);
+    row_key.push_back(it->second);
+  }
+  for (std::size_t col = t.params + 1; col < t.header.size(); ++col) {
+    PlotPanel panel{t.header[col], t.header[1], t.header[col], {}};
+    for (const auto& k : keys) panel.series.push_back({k, {}});
+    for (std::size_t r = 0; r < t.rows.size(); ++r)
+      panel.series[row_key[r]].points.emplace_back(std::strtod(t.rows[r][1].c_str(), nullptr),
+                                                   std::strtod(t.rows[r][col].c_str(), nullptr));
+    panels.push_back(std::move(panel));
+  }
+  return svg_panels(panels);
+}
+
+bool parse_shard(const std::string& s, std::size_t& i, std::size_t& n) {
+  const auto slash = s.find('/');
+  if (slash == std::string::npos) return false;
+  try {
+    std::size_t u1 = 0, u2 = 0;
+    const std::string a = s.substr(0, slash), b = s.substr(slash + 1);
+    i = std::stoul(a, &u1);
+    n = std::stoul(b, &u2);
+    return u1 == a.size() && u2 == b.size() && n >= 1 && i >= 1 && i <= n;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+struct ParamValue {
+  std::string text;  // as written
+  double value = 0;  // as compiled
+};
+
+struct Varied {
+  std::string name, unit;
+  DataType type = DataType::REAL;
+  bool structural = false;
+  std::vector<ParamValue> values;
+};
+
+class ProgressBar {
+ public:
+  ProgressBar(std::size_t total, std::ostream& err) : total_(total), err_(err), on_(isatty(STDERR_FILENO) != 0) {}
+  void show(std::size_t done) {
+    if (!on_) return;
+    constexpr std::size_t kWidth = 40;
+    const std::size_t fill = total_ ? done * kWidth / total_ : kWidth;
+    err_ << fmt::format("\r[{}{}] {}/{} variants", std::string(fill, '#'), std::string(kWidth - fill, '.'), done, total_)
+         << std::flush;
+  }
+  bool on() const { return on_; }
+  void finish() {
+    if (on_) err_ << '\n';
+  }
+
+ private:
+  std::size_t total_;
+  std::ostream& err_;
+  bool on_;
+};
+
+int sweep(const SweepArgs& a, std::ostream& out, std::ostream& err) {
+  std::string why;
+  if (a.vary.empty()) {
+    err << "error: nothing to sweep: give --vary NAME=v1,v2,... (or NAME=from:to:step)\n";
+    return kExitInvalid;
+  }
+  std::vector<VaryParam> vary;
+  for (const auto& v : a.vary) {
+    auto p = parse_vary(v, &why);
+    if (!p) {
+      err << "error: " << why << '\n';
+      return kExitInvalid;
+    }
+    for (const auto& q : vary)
+      if (q.name == p->name) {
+        err << fmt::format("error: --vary {} is given twice; put all its values in one list\n", p->name);
+        return kExitInvalid;
+      }
+    vary.push_back(std::move(*p));
+  }
+  std::size_t shard_i = 1, shard_n = 1;
+  if (!a.shard.empty() && !parse_shard(a.shard, shard_i, shard_n)) {
+    err << fmt::format("error: --shard {}: write i/N with 1 <= i <= N, e.g. --shard 2/8\n", a.shard);
+    return kExitInvalid;
+  }
+  const auto duration = parse_duration_ns(a.duration, &why);
+  if (!duration || *duration <= 0) {
+    err << fmt::format("error: --duration {}: {}\n", a.duration, duration ? "must be positive" : why);
+    return kExitInvalid;
+  }
+  const auto base = build_chart(a.chart, err);
+  if (!base) return kExitInvalid;
+  if (*duration % base->base_clock_ns != 0 || *duration / base->base_clock_ns > kMaxTicks) {
+    err << fmt::format("error: --duration {} must be a whole number of base-clock ticks ({}), at most {}\n", a.duration,
+                       format_duration(base->base_clock_ns), kMaxTicks);
+    return kExitInvalid;
+  }
+  const std::int64_t ticks = *duration / base->base_clock_ns;
+
+  // Every value of every parameter, checked by compiling it: the same checks
+  // and the same value as --set gives.
+  std::vector<Varied> varied;
+  for (const auto& v : vary) {
+    const ParamInfo* p = base->find_param(v.name);
+    if (!p) {
+      std::vector<std::string_view> names;
+      for (const auto& q : base->params) names.push_back(q.name);
+      const std::string hint = did_you_mean(v.name, names);
+      err << fmt::format("error: --vary {}: chart '{}' has no parameter '{}'{}\n", v.name, base->name, v.name,
+                         hint.empty() ? "; fbchart check lists them" : "; " + hint);
+      return kExitInvalid;
+    }
+    for (const auto& s : a.chart.set)
+      if (s.substr(0, s.find('=')) == v.name) {
+        err << fmt::format("error: --vary {} and --set {} name the same parameter\n", v.name, s);
+        return kExitInvalid;
+      }
+    Varied w{v.name, p->unit, p->type, p->structural, {}};
+    for (const auto& text : v.values) {
+      ChartArgs one = a.chart;
+      one.set.push_back(v.name + "=" + text);
+      std::ostringstream diag;
+      const auto c = build_chart(one, diag);
+      if (!c) {
+        err << fmt::format("error: --vary {}={}:\n{}", v.name, text, diag.str());
+        return kExitInvalid;
+      }
+      w.values.push_back({text, c->find_param(v.name)->value});
+    }
+    varied.push_back(std::move(w));
+  }
+
+  std::vector<MetricSpec> specs;
+  for (const auto& s : comma_list(a.trace))
+    for (auto& m : generic_metrics(s)) specs.push_back(std::move(m));
+  for (const auto& s : a.metric) {
+    auto m = parse_metric(s, &why);
+    if (!m) {
+      err << "error: " << why << '\n';
+      return kExitInvalid;
+    }
+    specs.push_back(std::move(*m));
+  }
+  if (specs.empty())
+    for (const auto& o : base->outputs)
+      for (auto& m : generic_metrics(o.name)) specs.push_back(std::move(m));
+  if (specs.empty()) {
+    err << "error: no figures: the chart has no outputs; name signals with --trace or --metric\n";
+    return kExitInvalid;
+  }
+  const auto probe = MetricSet::bind(*base, specs, &why);
+  if (!probe) {
+    err << "error: " << why << '\n';
+    return kExitInvalid;
+  }
+
+  const std::size_t total = variant_count(vary);
+  std::vector<std::size_t> mine;
+  for (std::size_t k = shard_i - 1; k < total; k += shard_n) mine.push_back(k);
+  std::vector<std::string> files{kCsv};
+  files.push_back(shard_n > 1 ? kShard : kSvg);
+  if (!prepare_output_dir(a.out, files, a.force, &why)) {
+    err << "error: " << why << '\n';
+    return kExitFailure;
+  }
+
+  // One compiled chart per combination of structural values; the others are set on a context.
+  std::mutex charts_mutex;
+  std::map<std::string, std::shared_ptr<const CompiledChart>> charts;
+  auto chart_for = [&](const std::vector<std::size_t>& idx, std::string* fail) -> std::shared_ptr<const CompiledChart> {
+    ChartArgs args = a.chart;
+    std::string key;
+    for (std::size_t p = 0; p < varied.size(); ++p)
+      if (varied[p].structural) {
+        args.set.push_back(varied[p].name + "=" + varied[p].values[idx[p]].text);
+        key += args.set.back() + "\n";
+      }
+    if (key.empty()) return base;
+    {
+      std::lock_guard lock(charts_mutex);
+      if (auto it = charts.find(key); it != charts.end()) return it->second;
+    }
+    std::ostringstream diag;
+    auto c = build_chart(args, diag);
+    if (!c) {
+      *fail = diag.str();
+      return nullptr;
+    }
+    std::lock_guard lock(charts_mutex);
+    return charts.emplace(key, c).first->second;
+  };
+
+  std::vector<std::vector<std::string>> rows(mine.size());
+  std::vector<std::string> failures(mine.size());
+  std::atomic<std::size_t> next{0}, done{0};
+  std::atomic<bool> failed{false};
+  auto worker = [&] {
+    for (std::size_t j; (j = next++) < mine.size() && !failed;) {
+      const std::size_t k = mine[j];
+      const auto idx = variant_indices(vary, k);
+      std::string fail;
+      const auto c = chart_for(idx, &fail);
+      auto metrics = c ? MetricSet::bind(*c, specs, &fail) : std::nullopt;
+      if (!c || !metrics) {
+        failures[j] = fmt::format("variant {}: {}", k, fail);
+        failed = true;
+        break;
+      }
+      Context ctx(c);
+      for (std::size_t p = 0; p < varied.size(); ++p)
+        if (!varied[p].structural) ctx.set_param(*c->find_param(varied[p].name), varied[p].values[idx[p]].value);
+      ctx.reset();
+      for (std::int64_t t = 0; t < ticks; ++t) {
+        ctx.step();
+        metrics->sample(ctx);
+      }
+      std::vector<std::string>& row = rows[j];
+      row.push_back(std::to_string(k));
+      for (std::size_t p = 0; p < varied.size(); ++p)
+        row.push_back(format_value(varied[p].values[idx[p]].value, varied[p].type));
+      const auto values = metrics->values(static_cast<double>(c->base_clock_ns) * 1e-9);
+      const auto types = metrics->types();
+      for (std::size_t m = 0; m < values.size(); ++m) row.push_back(format_value(values[m], types[m]));
+      ++done;
+    }
+  };
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t jobs = std::min<std::size_t>(a.jobs ? a.jobs : cores, std::max<std::size_t>(mine.size(), 1));
+  const auto t0 = std::chrono::steady_clock::now();
+  {
+    ProgressBar bar(mine.size(), err);
+    std::vector<std::thread> pool;
+    for (std::size_t t = 0; t < jobs; ++t) pool.emplace_back(worker);
+    while (bar.on() && done < mine.size() && !failed) {
+      bar.show(done);
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    for (auto& t : pool) t.join();
+    bar.show(done);
+    bar.finish();
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  for (const auto& f : failures)
+    if (!f.empty()) {
+      err << "error: " << f;
+      if (f.back() != '\n') err << '\n';
+      return kExitInvalid;
+    }
+
+  SweepTable table;
+  table.params = varied.size();
+  table.header.push_back("variant");
+  for (const auto& v : varied) table.header.push_back(v.unit.empty() ? v.name : fmt::format("{} [{}]", v.name, v.unit));
+  const auto units = probe->units();
+  for (std::size_t m = 0; m < specs.size(); ++m)
+    table.header.push_back(units[m].empty() ? specs[m].label() : fmt::format("{} [{}]", specs[m].label(), units[m]));
+  table.rows = std::move(rows);
+
+  const std::string dir = a.out;
+  std::vector<std::pair<std::string, std::string>> writes{{kCsv, table.csv()}};
+  if (shard_n > 1)
+    writes.emplace_back(kShard, fmt::format("fbchart sweep shard\nshard {}/{}\nvariants {}\nparams {}\n", shard_i,
+                                            shard_n, total, table.params));
+  else
+    writes.emplace_back(kSvg, plot_table(table));
+  for (const auto& [name, content] : writes)
+    if (!write_file_atomic((fs::path(dir) / name).string(), content, &why)) {
+      err << "error: " << why << '\n';
+      return kExitFailure;
+    }
+  out << table.aligned();
+  out << fmt::format("swept chart '{}': {} variant(s){} of {} simulated each, {} job(s), {:.2f} s wall; wrote {}\n",
+                     base->name, mine.size(),
+                     shard_n > 1 ? fmt::format(" (shard {}/{} of {})", shard_i, shard_n, total) : std::string(),
+                     format_duration(*duration), jobs, wall,
+                     (fs::path(dir) / kCsv).string() +
+                         (shard_n > 1 ? "" : ", " + (fs::path(dir) / kSvg).string()));
+  return kExitOk;
+}
+
+struct MergeArgs {
+  std::vector<std::string> shards;  // shard output folders
+  std::string out = "out/sweep";
+  bool force = false;
+};
+
+int merge(const MergeArgs& a, std::ostream& out, std::ostream& err) {
+  std::string why;
+  std::vector<SweepTable> tables;
+  std::size_t shard_n = 0, total = 0, params = 0;
+  std::vector<bool> seen;
+  for (const auto& dir : a.shards) {
+    const std::string meta_path = (fs::path(dir) / kShard).string(), csv_path = (fs::path(dir) / kCsv).string();
+    std::ifstream meta_in(meta_path);
+    std::string line, word;
+    std::size_t i = 0, n = 0, k = 0, p = 0;
+    bool header = false;
+    std::string shard;
+    while (std::getline(meta_in, line)) {
+      std::istringstream ls(line);
+      ls >> word;
+      if (word == "fbchart") header = true;
+      else if (word == "shard") ls >> shard;
+      else if (word == "variants") ls >> k;
+      else if (word == "params") ls >> p;
+    }
+    if (!header || !parse_shard(shard, i, n)) {
+      err << fmt::format("error: {}: no shard of a sweep here ({} is missing or unreadable)\n", dir, meta_path);
+      return kExitInvalid;
+    }
+    if (tables.empty()) {
+      shard_n = n, total = k, params = p;
+      seen.assign(n, false);
+    } else if (n != shard_n || k != total || p != params) {
+      err << fmt::format("error: {}: shard {} of a different sweep ({} variants in {} shards; the first has {} in {})\n",
+                         dir, shard, k, n, total, shard_n);
+      return kExitInvalid;
+    }
+    if (seen[i - 1]) {
+      err << fmt::format("error: {}: shard {} is given twice\n", dir, shard);
+      return kExitInvalid;
+    }
+    seen[i - 1] = true;
+    std::ifstream csv_in(csv_path, std::ios::binary);
+    std::ostringstream text;
+    text << csv_in.rdbuf();
+    auto t = csv_in ? parse_sweep_csv(text.str(), params, csv_path, &why) : std::nullopt;
+    if (!csv_in) why = "cannot read " + csv_path;
+    if (!t) {
+      err << "error: " << why << '\n';
+      return kExitInvalid;
+    }
+    tables.push_back(std::move(*t));
+  }
+  for (std::size_t i = 0; i < seen.size(); ++i)
+    if (!seen[i]) {
+      err << fmt::format("error: shard {}/{} is missing\n", i + 1, shard_n);
+      return kExitInvalid;
+    }
+  auto merged = merge_tables(tables, total, &why);
+  if (!merged) {
+    err << "error: " << why << '\n';
+    return kExitInvalid;
+  }
+  if (!prepare_output_dir(a.out, {kCsv, kSvg}, a.force, &why)) {
+    err << "error: " << why << '\n';
+    return kExitFailure;
+  }
+  for (const auto& [name, content] : {std::pair{kCsv, merged->csv()}, std::pair{kSvg, plot_table(*merged)}})
+    if (!write_file_atomic((fs::path(a.out) / name).string(), content, &why)) {
+      err << "error: " << why << '\n';
+      return kExitFailure;
+    }
+  out << merged->aligned();
+  out << fmt::format("merged {} shard(s), {} variant(s): wrote {}, {}\n", tables.size(), merged->rows.size(),
+                     (fs::path(a.out) / kCsv).string(), (fs::path(a.out) / kSvg).string());
+  return kExitOk;
+}
+
+const CommandRegistration reg{
+    {"sweep", "run a chart for every combination of parameter values; tabulate and plot summary figures", 50,
+     [](CLI::App& cmd) {
+       auto a = std::make_shared<SweepArgs>();
+       add_chart_options(cmd, a->chart);
+       cmd.add_option("--vary", a->vary,
+                      "NAME=v1,v2,... or NAME=from:to:step (units allowed); several: every combination");
+       cmd.add_option("--duration", a->duration, "simulated time of each variant")->capture_default_str();
+       cmd.add_option("--trace", a->trace, "signals whose max, min, rms and final value are tabulated");
+       cmd.add_option("--metric", a->metric,
+                      "a figure KIND:SIGNAL or KIND:A-B; KIND: max min mean rms final maxabs time");
+       cmd.add_option("--jobs", a->jobs, "variants run in parallel (default: all cores)");
+       cmd.add_option("--shard", a->shard, "run only shard i of N: the variants k with k % N == i-1");
+       cmd.add_option("--out", a->out, "output folder")->capture_default_str();
+       cmd.add_flag("--force", a->force, "overwrite existing results in the output folder");
+       return [a] { return sweep(*a, std::cout, std::cerr); };
+     }}};
+
+const CommandRegistration merge_reg{
+    {"sweep-merge", "join the shards of a sweep (folders of fbchart sweep --shard) into one table and plot", 51,
+     [](CLI::App& cmd) {
+       auto a = std::make_shared<MergeArgs>();
+       cmd.add_option("shards", a->shards, "shard output folders")->required();
+       cmd.add_option("--out", a->out, "output folder")->capture_default_str();
+       cmd.add_flag("--force", a->force, "overwrite existing results in the output folder");
+       return [a] { return merge(*a, std::cout, std::cerr); };
+     }}};
+
+}  // namespace
+}  // namespace fbc

@@ -1,0 +1,104 @@
+// Parameter sweeps: the variants (the cartesian product of --vary lists and
+// ranges), the summary figures of one run (metrics over traced signals), and
+// the result table, written as CSV and merged from shards.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "engine/compiled_chart.hpp"
+#include "engine/context.hpp"
+
+namespace fbc {
+
+// One --vary: a parameter and its values as written ("2ms", "0.5").
+struct VaryParam {
+  std::string name;
+  std::vector<std::string> values;
+};
+
+// "Ts=1ms,2ms,4ms" or "k=10:50:10" (from:to:step, both ends included, units allowed: 1ms:4ms:1ms).
+std::optional<VaryParam> parse_vary(std::string_view spec, std::string* why);
+
+// Number of variants, and variant k's value index per parameter: the first
+// --vary changes slowest, the last fastest (nested loops in the order given).
+std::size_t variant_count(const std::vector<VaryParam>& vary);
+std::vector<std::size_t> variant_indices(const std::vector<VaryParam>& vary, std::size_t k);
+
+// A summary figure of one run, from the signal values after every tick
+// (every tick: a signal holds between its group's runs, so these are time averages):
+// max, min, mean, rms, final, maxabs of a signal or of a difference a-b, and
+// time: how long a signal is nonzero (a BOOL set), in s.
+struct MetricSpec {
+  enum class Kind { Max, Min, Mean, Rms, Final, MaxAbs, Time };
+  Kind kind = Kind::Max;
+  std::string a, b;  // signal names; b empty unless a difference
+  std::string label() const;  // "maxabs(omega_r-omega_em)"
+};
+
+// "maxabs:omega_r-omega_em", "rms:omega_r", "time:dyn.limit.QU".
+std::optional<MetricSpec> parse_metric(std::string_view spec, std::string* why);
+
+// max, min, rms and final of one signal.
+std::vector<MetricSpec> generic_metrics(const std::string& signal);
+
+// Metrics bound to a compiled chart's signals, accumulated tick by tick.
+class MetricSet {
+ public:
+  // Fails (why) when a signal is not in the chart.
+  static std::optional<MetricSet> bind(const CompiledChart& c, const std::vector<MetricSpec>& specs, std::string* why);
+
+  void reset();
+  void sample(const Context& ctx) {
+    ++n_;
+    for (Acc& m : acc_) {
+      const double v = m.b ? ctx.read(m.a->slot) - ctx.read(m.b->slot) : ctx.read(m.a->slot);
+      m.max = v > m.max ? v : m.max;
+      m.min = v < m.min ? v : m.min;
+      m.sum += v;
+      m.sum2 += v * v;
+      m.nonzero += v != 0;
+      m.last = v;
+    }
+  }
+  std::vector<double> values(double tick_s) const;  // one per spec, after the run
+  std::vector<std::string> units() const;           // one per spec
+  // The type a figure is written in: the signal's where the figure is one of its
+  // values (max, min, final of a REAL is a REAL), else LREAL (a mean, a difference).
+  std::vector<DataType> types() const;
+
+ private:
+  struct Acc {
+    MetricSpec spec;
+    const SignalInfo* a = nullptr;
+    const SignalInfo* b = nullptr;
+    double max = 0, min = 0, sum = 0, sum2 = 0, last = 0;
+    std::uint64_t nonzero = 0;
+  };
+  std::vector<Acc> acc_;
+  std::uint64_t n_ = 0;
+};
+
+// The result table: a header, then one row per variant, all as text; the
+// first column is the variant index, then `params` parameter columns, then the
+// figures. A single run, and the merge of its shards, give the same bytes.
+struct SweepTable {
+  std::vector<std::string> header;
+  std::size_t params = 0;
+  std::vector<std::vector<std::string>> rows;
+
+  std::string csv() const;
+  std::string aligned() const;  // for the terminal
+};
+
+std::optional<SweepTable> parse_sweep_csv(std::string_view text, std::size_t params, const std::string& source,
+                                          std::string* why);
+
+// Joins shard tables (same header) into one, rows by variant index; all of
+// 0 ... expected-1 must be there exactly once.
+std::optional<SweepTable> merge_tables(const std::vector<SweepTable>& shards, std::size_t expected, std::string* why);
+
+}  // namespace fbc
