@@ -1,0 +1,209 @@
+#include "runtime/port/lint.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+#include <map>
+#include <regex>
+#include <set>
+#include <tuple>
+
+#include "engine/units.hpp"
+#include "runtime/port/port_model.hpp"
+#include "runtime/trace.hpp"
+
+namespace fbc::port {
+
+namespace {
+
+using LocKey = std::tuple<std::string, int, int>;
+LocKey key_of(const SourceLoc& l) { return {l.file ? *l.file : std::string(), l.line, l.column}; }
+
+// Every block declaration reachable from the chart (sub-charts and <use> replacements too), by
+// place: a compiled block keeps only its declaration's place.
+void collect_blocks(const ChartDoc& d, std::map<LocKey, const BlockDecl*>& out, int depth = 0) {
+  if (depth > 32) return;
+  for (const auto& item : d.items) {
+    if (const auto* b = std::get_if<BlockDecl>(&item)) {
+      out[key_of(b->loc)] = b;
+      continue;
+    }
+    const auto& s = std::get<SubchartDecl>(item);
+    if (s.chart) collect_blocks(*s.chart, out, depth + 1);
+    for (const auto& u : s.uses)
+      if (u.chart) collect_blocks(*u.chart, out, depth + 1);
+  }
+}
+
+bool is_software(std::int64_t ns, const LintOptions& o) {
+  return o.software_step_ns > 0 && ns % o.software_step_ns == 0;
+}
+
+// "TI >= TA" in a pin's doc ("limited to TI >= TA"): the internal limit DCC applies, with an
+// optional factor "TA·max(1, 2·D)" naming another connector.
+struct TaLimit {
+  bool found = false;
+  std::string factor_pin;
+};
+TaLimit ta_limit(const PinSpec& p) {
+  static const std::regex re(R"(limited to (\w+) >= TA(·max\(1, 2·(\w+)\))?)");
+  std::smatch m;
+  const std::string doc(p.doc);
+  if (!std::regex_search(doc, m, re) || m[1] != std::string(p.name)) return {};
+  return {true, m[3].matched ? m[3].str() : std::string()};
+}
+
+bool constant_value(const Source& s, double* v) {
+  if (s.kind != Source::Kind::Constant && s.kind != Source::Kind::Default && s.kind != Source::Kind::Param)
+    return false;
+  *v = s.value;
+  return true;
+}
+
+}  // namespace
+
+std::string Finding::str() const { return fmt::format("{}: error: {} [{}]", loc.str(), message, rule); }
+
+std::string sampling_setting(std::int64_t ns, const LintOptions& o) {
+  if (ns < o.min_sampling_ns) return {};
+  if (is_software(ns, o))
+    return fmt::format("software, value {} ({} × {})", 1000 + ns / o.software_step_ns, ns / o.software_step_ns,
+                       format_duration(o.software_step_ns));
+  if (ns % o.basic_clock_ns == 0)
+    return fmt::format("hardware, n = {} ({} × {})", ns / o.basic_clock_ns, ns / o.basic_clock_ns,
+                       format_duration(o.basic_clock_ns));
+  return {};
+}
+
+std::vector<Finding> lint_dcc(const ChartDoc& doc, const CompiledChart& c, const std::vector<Diagnostic>& warnings,
+                              const LintOptions& o) {
+  std::vector<Finding> f;
+  const PortChart pc = make_port_chart(c, doc);
+  std::map<LocKey, const BlockDecl*> decls;
+  collect_blocks(doc, decls);
+
+  // Sampling times, at the top chart's <group> (sub-chart groups map onto these).
+  std::vector<std::int64_t> hw;
+  for (const auto& g : doc.groups) {
+    const auto cg = std::find_if(c.groups.begin(), c.groups.end(), [&](auto& x) { return x.number == g.number; });
+    if (cg == c.groups.end()) continue;
+    const std::int64_t ns = cg->sampling_ns;
+    const SourceLoc at = g.sampling_loc.line ? g.sampling_loc : g.loc;
+    if (ns < o.min_sampling_ns) {
+      f.push_back({at, "sampling-time",
+                   fmt::format("runtime group {}: sampling time {} is under {}, the shortest DCC takes", g.number,
+                               format_duration(ns), format_duration(o.min_sampling_ns))});
+      continue;
+    }
+    if (sampling_setting(ns, o).empty()) {
+      f.push_back({at, "sampling-time",
+                   fmt::format("runtime group {}: sampling time {} is neither a hardware time (n × basic clock {}) "
+                               "nor a software time (k × {})",
+                               g.number, format_duration(ns), format_duration(o.basic_clock_ns),
+                               format_duration(o.software_step_ns))});
+      continue;
+    }
+    if (!is_software(ns, o) && std::find(hw.begin(), hw.end(), ns) == hw.end()) {
+      hw.push_back(ns);
+      if (static_cast<int>(hw.size()) == o.hw_times + 1) {
+        std::string list;
+        for (auto t : hw) list += (list.empty() ? "" : ", ") + format_duration(t);
+        f.push_back({at, "hardware-times",
+                     fmt::format("runtime group {}: {} distinct hardware sampling times ({}); the target allows {} "
+                                 "(--hw-times)",
+                                 g.number, hw.size(), list, o.hw_times)});
+      }
+    }
+  }
+
+  // Feedback loops: the compiler's warnings name every block of the loop.
+  for (const auto& w : warnings)
+    if (w.severity == Severity::Warning) f.push_back({w.loc, "feedback", w.message});
+
+  // Chart name (assumed rule: that of instance names, up to 22 characters like a CFC chart).
+  if (doc.name.size() > 22)
+    f.push_back({doc.loc, "name", fmt::format("chart name '{}' has {} characters; DCC takes up to 22", doc.name,
+                                              doc.name.size())});
+
+  for (const auto& b : pc.blocks) {
+    const auto d = decls.find(key_of(b.loc));
+    const BlockDecl* decl = d == decls.end() ? nullptr : d->second;
+    if (!b.type->dcc_standard)
+      f.push_back({decl ? decl->type_loc : b.loc, "non-dcc-block",
+                   fmt::format("'{}': {} is a simulation-only block (drive/plant set), not a DCC standard block; "
+                               "it stands for the real drive or machine and is not ported",
+                               b.name, b.type->name)});
+    const bool ok_chars = std::isalpha(static_cast<unsigned char>(b.dcc_name[0])) &&
+                          std::all_of(b.dcc_name.begin(), b.dcc_name.end(), [](char ch) {
+                            return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_';
+                          });
+    if (b.dcc_name.size() > o.max_name || !ok_chars)
+      f.push_back({b.loc, "name",
+                   fmt::format("'{}': DCC instance name '{}' {}; DCC takes 1 to {} characters, letters, digits and "
+                               "'_', starting with a letter (assumed rule)",
+                               b.name, b.dcc_name,
+                               !ok_chars ? std::string("has a character DCC rejects")
+                                         : fmt::format("has {} characters", b.dcc_name.size()),
+                               o.max_name)});
+    bool lreal = false;
+    for (const auto& p : b.type->pins) lreal |= p.type == DataType::LREAL;
+    if (lreal && b.type->dcc_standard)
+      f.push_back({b.loc, "lreal",
+                   fmt::format("'{}': {} has LREAL connectors; the converter computes REAL (32 bit), so results "
+                               "differ from the simulation in the last digits",
+                               b.name, b.type->name)});
+
+    // Internal limits that depend on TA: a set value below them is not what runs.
+    const double ta = static_cast<double>(pc.groups[static_cast<std::size_t>(b.group)].sampling_ns) * 1e-9;
+    for (std::size_t k = 0; k < b.type->pins.size(); ++k) {
+      const PinSpec& p = b.type->pins[k];
+      if (p.dir != PinDir::In) continue;
+      const TaLimit lim = ta_limit(p);
+      double v = 0;
+      if (!lim.found || !constant_value(b.in[k], &v)) continue;
+      double factor = 1;
+      if (!lim.factor_pin.empty()) {
+        const int fk = b.type->pin_index(lim.factor_pin);
+        double fv = 0;
+        if (fk < 0 || !constant_value(b.in[static_cast<std::size_t>(fk)], &fv)) continue;
+        factor = std::max(1.0, 2 * fv);
+      }
+      const double min = ta * factor;
+      // REAL on the converter: compare as float, so 1 ms == 0.001f is not a finding.
+      if (static_cast<float>(v) >= static_cast<float>(min)) continue;
+      SourceLoc at = b.loc;
+      if (decl)
+        for (const auto& pin : decl->pins)
+          if (pin.pin == p.name) at = pin.source.loc.line ? pin.source.loc : pin.loc;
+      f.push_back({at, "internal-limit",
+                   fmt::format("'{}'.{} = {} s{} is below {} = {} s; DCC limits it internally to {} >= {}", b.name,
+                               p.name, format_value(v, p.type),
+                               b.in[k].kind == Source::Kind::Default ? " (default)"
+                               : b.in[k].kind == Source::Kind::Param
+                                   ? fmt::format(" (parameter {})", pc.params[static_cast<std::size_t>(b.in[k].index)].name)
+                                   : std::string(),
+                               lim.factor_pin.empty() ? "TA" : fmt::format("TA·max(1, 2·{})", lim.factor_pin),
+                               format_value(min, DataType::REAL), p.name,
+                               lim.factor_pin.empty() ? "TA" : "TA·max(1, 2·" + lim.factor_pin + ")")});
+    }
+  }
+
+  auto lreal_decl = [&](const auto& decls_of, std::string_view what) {
+    for (const auto& x : decls_of)
+      if (x.type == DataType::LREAL)
+        f.push_back({x.loc, "lreal",
+                     fmt::format("{} '{}' is LREAL; the converter computes REAL (32 bit): declare it REAL", what,
+                                 x.name)});
+  };
+  lreal_decl(doc.params, "parameter");
+  lreal_decl(doc.inputs, "interface input");
+  lreal_decl(doc.outputs, "interface output");
+
+  std::stable_sort(f.begin(), f.end(), [](const Finding& a, const Finding& b) {
+    return key_of(a.loc) < key_of(b.loc);
+  });
+  return f;
+}
+
+}  // namespace fbc::port

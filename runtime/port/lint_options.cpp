@@ -1,0 +1,51 @@
+#include "runtime/port/lint_options.hpp"
+
+#include <fmt/format.h>
+
+#include <CLI/CLI.hpp>
+#include <ostream>
+
+#include "engine/units.hpp"
+#include "runtime/target.hpp"
+
+namespace fbc {
+
+// The rules the lint and the port sheet assume: the target's (built-in: CU320-2 SERVO, 250 µs,
+// 11 hardware times with two kept free), then the command line's.
+bool lint_options(const std::string& target, const std::string& basic_clock, int hw_times, port::LintOptions& o,
+                  std::ostream& err) {
+  std::string why;
+  Target t = default_target();
+  if (!target.empty()) {
+    auto loaded = load_target(target, &why);
+    if (!loaded) {
+      err << "error: --target: " << why << '\n';
+      return false;
+    }
+    t = *loaded;
+  }
+  o.basic_clock_ns = t.basic_clock_ns;
+  o.min_sampling_ns = t.min_sampling_ns;
+  o.software_step_ns = t.software_step_ns;
+  o.hw_times = t.sampling_time_budget();
+  if (!basic_clock.empty()) {
+    const auto bc = parse_duration_ns(basic_clock, &why);
+    if (!bc || *bc <= 0) {
+      err << fmt::format("error: --basic-clock {}: {}\n", basic_clock, bc ? "must be positive" : why);
+      return false;
+    }
+    o.basic_clock_ns = *bc;
+  }
+  if (hw_times >= 0) o.hw_times = hw_times;
+  return true;
+}
+
+void add_lint_options(CLI::App& cmd, std::string& target, std::string& basic_clock, int& hw_times) {
+  cmd.add_option("--target", target, "target file with the basic clock and sampling-time budget "
+                 "(default: built-in CU320-2, SERVO)");
+  cmd.add_option("--basic-clock", basic_clock, "basic clock for hardware sampling times (default: the target's, 250us)");
+  cmd.add_option("--hw-times", hw_times,
+                 "distinct hardware sampling times the charts may use (default: the target's, 11 - 2 kept free)");
+}
+
+}  // namespace fbc

@@ -1,0 +1,101 @@
+// The chart as DCC would hold it: one flat chart (sub-charts flattened, as the
+// compiler does), every input connector with where its value comes from, the
+// interface with its BICO wiring. Every exporter (port sheet, Openness,
+// PLCopen, drawing) reads this, so they all say the same about a chart.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/compiled_chart.hpp"
+#include "engine/model.hpp"
+
+namespace fbc::port {
+
+struct Source {
+  enum class Kind { Default, Constant, Param, Input, Block };
+  Kind kind = Kind::Default;
+  double value = 0;  // Default, Constant: the value; Param: the parameter's value
+  int index = -1;    // Param: into PortChart::params; Input: into inputs; Block: the writing block
+  int pin = -1;      // Block: the output's pin index
+  bool feedback = false;  // Block: reads the previous execution (same group, runs later or is itself)
+};
+
+struct PortBlock {
+  std::string name;      // qualified, as in traces: "load.omega"
+  std::string dcc_name;  // the instance name in the ported chart: '.' becomes '_'
+  const BlockType* type = nullptr;
+  int group = 0;  // index into PortChart::groups
+  int seq = 0;    // 1-based position in its group's run sequence
+  std::vector<Source> in;  // per pin (outputs: Kind::Default, unused)
+  SourceLoc loc;
+};
+
+struct PortGroup {
+  int number = 0;
+  std::int64_t sampling_ns = 0;
+  std::vector<int> blocks;  // in run sequence
+};
+
+struct PortParam {
+  std::string name, dcc_name;
+  DataType type = DataType::REAL;
+  std::string unit, doc;
+  double value = 0;
+};
+
+struct PortInput {
+  std::string name;
+  DataType type = DataType::REAL;
+  std::string unit, doc, bico;
+  double initial = 0;                        // its default
+  std::vector<std::pair<int, int>> readers;  // (block, pin) it feeds
+};
+
+struct PortOutput {
+  std::string name;
+  DataType type = DataType::REAL;
+  std::string unit, doc, bico;
+  Source from;
+};
+
+struct PortChart {
+  std::string name;
+  std::int64_t base_clock_ns = 0;
+  std::vector<PortGroup> groups;  // by number
+  std::vector<PortBlock> blocks;  // in chart order: by group, then run sequence
+  std::vector<PortParam> params;
+  std::vector<PortInput> inputs;
+  std::vector<PortOutput> outputs;
+};
+
+// `doc` gives what the compiled chart no longer has (docs, bico). `bico_overrides`
+// ("omega_r" -> "r0063") replace or add the interface's bico= attributes.
+PortChart make_port_chart(const CompiledChart& c, const ChartDoc& doc,
+                          const std::map<std::string, std::string>& bico_overrides = {});
+
+// "load.omega" -> "load_omega"
+std::string dcc_name(const std::string& qualified);
+
+// "block.PIN", "parameter k = 50 rad/s", "input omega_r", "0.5 s", "default 1 s": the source in words.
+std::string describe(const PortChart& c, const Source& s, DataType t, const std::string& unit);
+
+// The first published parameter number (p21500 upward).
+inline constexpr int kFirstPublished = 21500;
+
+// A published connector: which block pin gets which parameter number, and what it is wired to.
+struct Published {
+  int number = 0;
+  int block = -1, pin = -1;
+  bool input = true;     // input: p<number> <- bico; output: bico <- r<number>
+  std::string bico;      // empty: wiring not given
+  std::string signal;    // the interface signal
+};
+
+// Inputs first (every connector an input feeds, in interface order), then outputs.
+std::vector<Published> published(const PortChart& c);
+
+}  // namespace fbc::port
