@@ -20,6 +20,14 @@ std::vector<std::string> lines_of(const std::string& s) {
   return v;
 }
 
+// The CSV lines of a trace, without its '#' provenance lines.
+std::vector<std::string> csv_lines(const std::string& s) {
+  std::vector<std::string> v;
+  for (auto& l : lines_of(s))
+    if (l.rfind("# ", 0) != 0) v.push_back(l);
+  return v;
+}
+
 std::vector<std::string> split(const std::string& s, char sep) {
   std::vector<std::string> v;
   std::string cur;
@@ -91,7 +99,7 @@ TEST_CASE("run: a CSV trace with units, one row per sample, and a summary line",
   REQUIRE(r.exit_code == 0);
   CHECK_THAT(r.out, Catch::StartsWith("ran 'small' for 20 ms: 80 ticks of 250 µs; group 1 (1 ms) 20x; traced 4 "
                                       "signal(s) x 20 rows to "));
-  const auto csv = lines_of(read_file(out + "/trace.csv"));
+  const auto csv = csv_lines(read_file(out + "/trace.csv"));
   REQUIRE(csv.size() == 21);
   CHECK(csv[0] == "time [s],ramp.Y,w [rad/s],rate [rad/s],ramp.QU");
   // Row k is taken after the group's k-th execution at t = k ms: Y = (k+1) * 2 * 0.001 in float32.
@@ -106,6 +114,23 @@ TEST_CASE("run: a CSV trace with units, one row per sample, and a summary line",
   }
 }
 
+TEST_CASE("run: every output names its fbchart version, chart files with SHA-256, parameters, status", "[cli]") {
+  TempDir dir;
+  const auto chart = dir.write("small.xml", kSmall);
+  const auto out = dir.file("out");
+  REQUIRE(run_fbchart("run '" + chart + "' --duration 5ms --set rate=3 --plot --out '" + out + "'").exit_code == 0);
+  const auto head = lines_of(read_file(out + "/trace.csv"));
+  REQUIRE(head.size() > 5);
+  CHECK(std::regex_match(head[0], std::regex("# fbchart [0-9]+\\.[0-9]+\\.[0-9]+")));
+  CHECK(std::regex_match(head[1], std::regex("# chart: " + chart + " sha256:[0-9a-f]{64}")));
+  CHECK(head[2] == "# set: rate=3");
+  CHECK(head[3] == "# parameters: rate=3[rad/s]");
+  CHECK(head[4] == "# status: complete");
+  // The plot carries the same lines.
+  const std::string svg = read_file(out + "/plot.svg");
+  CHECK_THAT(svg, Catch::Contains(head[1]) && Catch::Contains("# status: complete") && Catch::Contains("<polyline"));
+}
+
 TEST_CASE("run: results are not overwritten without --force", "[cli]") {
   TempDir dir;
   const auto chart = dir.write("small.xml", kSmall);
@@ -118,7 +143,7 @@ TEST_CASE("run: results are not overwritten without --force", "[cli]") {
   CHECK(read_file(out + "/trace.csv") == first);
   const auto forced = run_fbchart("run '" + chart + "' --duration 9ms --out '" + out + "' --force");
   CHECK(forced.exit_code == 0);
-  CHECK(lines_of(read_file(out + "/trace.csv")).size() == 10);
+  CHECK(csv_lines(read_file(out + "/trace.csv")).size() == 10);
   // Same input, same bytes out.
   const auto out2 = dir.file("out2");
   REQUIRE(run_fbchart("run '" + chart + "' --duration 9ms --out '" + out2 + "'").exit_code == 0);
@@ -132,7 +157,7 @@ TEST_CASE("run: --set overrides a parameter, with units", "[cli]") {
   const auto r = run_fbchart("run '" + chart + "' --duration 10ms --set rate=60rpm --out '" + out + "'");
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
-  const auto csv = lines_of(read_file(out + "/trace.csv"));
+  const auto csv = csv_lines(read_file(out + "/trace.csv"));
   // 60 rpm = 2π rad/s; 10 executions of 1 ms.
   CHECK(std::stod(split(csv.back(), ',')[1]) == Approx(10 * 0.001 * 6.283185307).epsilon(1e-5));
   const auto bad = run_fbchart("run '" + chart + "' --set rte=1 --out '" + out + "' --force");
@@ -241,7 +266,7 @@ TEST_CASE("the main job of `make demo` runs and shows emulation working", "[cli]
   const auto r = run_fbchart(command);
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
-  const auto csv = lines_of(read_file(dir.file("demo") + "/trace.csv"));
+  const auto csv = csv_lines(read_file(dir.file("demo") + "/trace.csv"));
   REQUIRE(csv[0] == "time [s],omega_ref [rad/s],omega_r [rad/s],omega_em [rad/s],Tm [N·m],Tl [N·m],Text [N·m]");
   // Jem = Jm and Bem = Bm: once settled, the dyno torque is Text alone, the DUT torque Bem·ω + Text,
   // and the bench speed tracks the emulated one.

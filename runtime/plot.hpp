@@ -1,0 +1,43 @@
+// Line plots as SVG: stacked panels sharing the time axis, in the style of a
+// paper's figures. Small and dependency-free; deterministic bytes.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace fbc::plot {
+
+struct Series {
+  std::string label;
+  std::vector<double> x, y;
+  std::string color = "#1f77b4";
+  bool dashed = false;
+  double width = 1.4;
+};
+
+struct Panel {
+  std::string title;
+  std::string y_label;
+  std::vector<Series> series;
+  std::vector<std::pair<double, double>> bands;  // shaded x ranges, e.g. where a limit is hit
+  std::string band_label;
+  std::optional<std::pair<double, double>> x_range;  // a zoomed panel; default: all data
+};
+
+struct Figure {
+  std::string title;
+  std::string subtitle;
+  std::string x_label = "time [s]";
+  std::vector<Panel> panels;
+  int width = 960;
+  int panel_height = 250;
+};
+
+std::string render_svg(const Figure& f);
+
+// Round axis steps (1, 2, 5 · 10^n) covering [lo, hi] with about n ticks.
+std::vector<double> nice_ticks(double lo, double hi, int n);
+
+}  // namespace fbc::plot

@@ -1,0 +1,76 @@
+#include "runtime/run_checks.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "runtime/sha256.hpp"
+#include "runtime/trace.hpp"
+#include "runtime/version.hpp"
+
+namespace fbc {
+
+FaultMonitor::FaultMonitor(const CompiledChart& c) : chart_(c) {
+  // By convention a plant model's BOOL output FAULT latches when it diverges (docs/plant.md).
+  for (const auto& b : c.blocks) {
+    if (!b.type->plant) continue;
+    const int k = b.type->pin_index("FAULT");
+    if (k >= 0 && b.type->pins[static_cast<std::size_t>(k)].type == DataType::BOOL) fault_flags_.push_back(c.pin_slot(b, k));
+  }
+}
+
+std::string FaultMonitor::describe(Slot s) const {
+  const SignalInfo* any = nullptr;
+  for (const auto& sg : chart_.signals) {
+    if (!(sg.slot == s)) continue;
+    if (sg.block >= 0 && chart_.blocks[static_cast<std::size_t>(sg.block)].name + "." ==
+                             sg.name.substr(0, chart_.blocks[static_cast<std::size_t>(sg.block)].name.size() + 1))
+      return fmt::format("{} ({})", sg.name, chart_.blocks[static_cast<std::size_t>(sg.block)].type->name);
+    if (!any) any = &sg;
+  }
+  return any ? any->name : fmt::format("signal {}#{}", type_name(s.type), s.index);
+}
+
+std::optional<std::string> FaultMonitor::check(const Context& ctx) const {
+  const SignalArrays& a = ctx.arrays();
+  const CompiledChart& c = chart_;
+  const std::string at = format_seconds((ctx.tick() - 1) * c.base_clock_ns);
+  const auto bad = [](double v) { return std::isnan(v) ? "NaN" : v > 0 ? "+INF" : "-INF"; };
+  for (std::uint32_t k = 0; k < c.slot_counts[static_cast<int>(DataType::REAL)]; ++k)
+    if (!std::isfinite(a.r[k]))
+      return fmt::format("numeric fault at t = {} s: {} is {}", at, describe({DataType::REAL, k}), bad(a.r[k]));
+  for (std::uint32_t k = 0; k < c.slot_counts[static_cast<int>(DataType::LREAL)]; ++k)
+    if (!std::isfinite(a.lr[k]))
+      return fmt::format("numeric fault at t = {} s: {} is {}", at, describe({DataType::LREAL, k}), bad(a.lr[k]));
+  for (const Slot& s : fault_flags_)
+    if (a.b[s.index])
+      return fmt::format("numeric fault at t = {} s: {} is set: the plant model diverged or left its range (see "
+                         "docs/plant.md)",
+                         at, describe(s));
+  return std::nullopt;
+}
+
+std::vector<std::string> provenance(const CompiledChart& c, const std::vector<std::string>& set_args) {
+  std::vector<std::string> lines;
+  lines.push_back(fmt::format("fbchart {}", version()));
+  for (std::size_t k = 0; k < c.files.size(); ++k) {
+    std::ifstream in(c.files[k], std::ios::binary);
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    lines.push_back(fmt::format("{}: {} sha256:{}", k == 0 ? "chart" : "file", c.files[k], sha256_hex(ss.str())));
+  }
+  if (!set_args.empty()) {
+    std::string s = "set:";
+    for (const auto& a : set_args) s += " " + a;
+    lines.push_back(s);
+  }
+  std::string p = "parameters:";
+  for (const auto& prm : c.params)
+    p += fmt::format(" {}={}{}", prm.name, format_value(prm.value, prm.type), prm.unit.empty() ? "" : "[" + prm.unit + "]");
+  lines.push_back(p);
+  return lines;
+}
+
+}  // namespace fbc

@@ -1,0 +1,59 @@
+// A run of a compiled chart from the command line's point of view: what to
+// run and trace (from the arguments and the chart's <experiment>), the run
+// itself with its fault watch, and the files it leaves.
+#pragma once
+
+#include <cstdint>
+#include <iosfwd>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/compiled_chart.hpp"
+#include "runtime/experiment_report.hpp"
+#include "runtime/trace.hpp"
+#include "runtime/trace_table.hpp"
+
+namespace fbc {
+
+struct RunPlan {
+  std::int64_t duration_ns = 0;
+  std::int64_t ticks = 0;
+  std::int64_t sample_ticks = 1;
+  std::vector<const SignalInfo*> signals;
+};
+
+// Empty strings/lists take the experiment's values, then the defaults (1 s; the
+// fastest group's sampling time; the roles and the experiment's trace, else the
+// chart's outputs). Reports bad values to err and returns nullopt.
+std::optional<RunPlan> plan_run(const CompiledChart& c, const std::string& duration, const std::string& sample,
+                                const std::vector<std::string>& trace, std::ostream& err);
+
+struct RunResult {
+  Trace trace;
+  std::optional<std::string> fault;  // the run stopped here
+  std::vector<std::uint64_t> runs;   // executions per group
+};
+
+RunResult simulate(const std::shared_ptr<const CompiledChart>& c, const RunPlan& plan);
+
+// The files a run writes into its output folder.
+struct RunOutputs {
+  bool summary = false;  // summary.csv (experiments)
+  bool plot = false;     // plot.svg
+};
+std::vector<std::string> output_names(const RunOutputs& o);
+
+// Writes trace.csv and, as asked, summary.csv and plot.svg, each carrying the
+// provenance and the run's status. Returns the summary figures (empty without
+// an experiment), or nullopt after reporting a write error.
+std::optional<std::vector<SummaryFigure>> write_run_outputs(const CompiledChart& c, const RunResult& r,
+                                                            const RunOutputs& o, const std::string& dir,
+                                                            const std::vector<std::string>& set_args,
+                                                            std::ostream& err);
+
+// Where the trace header carries "status: ...".
+std::string status_line(const RunResult& r);
+
+}  // namespace fbc

@@ -1,0 +1,109 @@
+#include "runtime/trace_table.hpp"
+
+#include <charconv>
+#include <sstream>
+
+#include <fmt/format.h>
+
+namespace fbc {
+
+int TraceTable::find(std::string_view name) const {
+  for (std::size_t k = 0; k < names.size(); ++k)
+    if (names[k] == name) return static_cast<int>(k);
+  return -1;
+}
+
+TraceTable to_table(const Trace& t, std::int64_t base_clock_ns) {
+  TraceTable tt;
+  for (const SignalInfo* s : t.signals()) {
+    tt.names.push_back(s->name);
+    tt.units.push_back(s->unit);
+  }
+  tt.columns.assign(t.signals().size(), {});
+  for (auto& c : tt.columns) c.reserve(t.rows());
+  tt.time.reserve(t.rows());
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    tt.time.push_back(static_cast<double>(t.tick(r) * base_clock_ns) * 1e-9);
+    for (std::size_t c = 0; c < t.signals().size(); ++c) tt.columns[c].push_back(t.value(r, c));
+  }
+  return tt;
+}
+
+namespace {
+
+std::vector<std::string_view> split(std::string_view line) {
+  std::vector<std::string_view> f;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = line.find(',', start);
+    f.push_back(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
+    if (comma == std::string_view::npos) return f;
+    start = comma + 1;
+  }
+}
+
+bool number(std::string_view s, double* v) {
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), *v);
+  return ec == std::errc() && end == s.data() + s.size();
+}
+
+}  // namespace
+
+std::optional<TraceTable> read_trace_csv(const std::string& text, const std::string& path, std::string* why) {
+  TraceTable t;
+  std::istringstream in(text);
+  std::string line;
+  int lineno = 0;
+  bool header = false;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.rfind("# ", 0) == 0) {
+      t.comments.push_back(line.substr(2));
+      continue;
+    }
+    if (line.empty()) continue;
+    const auto fields = split(line);
+    if (!header) {
+      if (fields.empty() || fields[0] != "time [s]") {
+        *why = fmt::format("{}:{}: not an fbchart trace: the header starts with '{}', expected 'time [s]'", path,
+                           lineno, fields.empty() ? "" : fields[0]);
+        return std::nullopt;
+      }
+      for (std::size_t k = 1; k < fields.size(); ++k) {
+        const std::string_view f = fields[k];
+        const auto open = f.rfind(" [");
+        if (open != std::string_view::npos && f.back() == ']') {
+          t.names.emplace_back(f.substr(0, open));
+          t.units.emplace_back(f.substr(open + 2, f.size() - open - 3));
+        } else {
+          t.names.emplace_back(f);
+          t.units.emplace_back();
+        }
+      }
+      t.columns.assign(t.names.size(), {});
+      header = true;
+      continue;
+    }
+    if (fields.size() != t.names.size() + 1) {
+      *why = fmt::format("{}:{}: {} fields, the header has {}", path, lineno, fields.size(), t.names.size() + 1);
+      return std::nullopt;
+    }
+    double v = 0;
+    for (std::size_t k = 0; k < fields.size(); ++k) {
+      if (!number(fields[k], &v)) {
+        *why = fmt::format("{}:{}: field {} '{}' is not a number", path, lineno, k + 1, fields[k]);
+        return std::nullopt;
+      }
+      if (k == 0) t.time.push_back(v);
+      else t.columns[k - 1].push_back(v);
+    }
+  }
+  if (!header) {
+    *why = fmt::format("{}: empty: no header line", path);
+    return std::nullopt;
+  }
+  return t;
+}
+
+}  // namespace fbc
