@@ -66,7 +66,7 @@ class BlockIo {
   template <class S> S& state() const { return *static_cast<S*>(state_); }
 
  private:
-  const SignalArrays& a_;
+  SignalArrays a_;  // the base pointers themselves: one load fewer per connector access
   const std::uint32_t* pins_;
   void* state_;
   double ta_;

@@ -25,7 +25,8 @@ Context::Context(std::shared_ptr<const CompiledChart> chart)
     const double ta = static_cast<double>(g.sampling_ns) * 1e-9;
     for (std::uint32_t id : g.sequence) {
       const CompiledBlock& b = c.blocks[id];
-      exec_.push_back({b.type->step, c.pin_slots.data() + b.pin_begin, state_.get() + b.state_offset, ta});
+      const BlockIo io(arrays_, c.pin_slots.data() + b.pin_begin, state_.get() + b.state_offset, ta);
+      exec_.push_back({b.type->step, io});
     }
   }
   for (std::size_t k = 0; k < c.groups.size(); ++k) {

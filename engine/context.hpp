@@ -28,10 +28,7 @@ class Context {
     const std::int64_t k = tick_;
     for (auto& g : groups_) {
       if (k % g.period != 0) continue;
-      for (const Exec* e = g.begin; e != g.end; ++e) {
-        BlockIo io(arrays_, e->pins, e->state, e->ta);
-        e->step(io);
-      }
+      for (Exec* e = g.begin; e != g.end; ++e) e->step(e->io);
       ++g.runs;
     }
     ++tick_;
@@ -54,16 +51,16 @@ class Context {
   const SignalArrays& arrays() const { return arrays_; }
 
  private:
+  // A block's step and its connectors, state and TA, bound once: the cyclic path
+  // only calls.
   struct Exec {
     BlockFn step;
-    const std::uint32_t* pins;
-    void* state;
-    double ta;
+    BlockIo io;
   };
   struct GroupRun {
     std::int64_t period;
-    const Exec* begin;
-    const Exec* end;
+    Exec* begin;
+    Exec* end;
     std::uint64_t runs;
   };
 
