@@ -167,8 +167,9 @@ class Compiler {
       if (!v) return std::nullopt;  // reported where the parameter is declared
       value = *v;
     }
+    // A REAL parameter holds 1 ms as 1.0000000475e-3 s: round to whole ns within float precision.
     const double ns = std::round(value * 1e9);
-    if (ns <= 0 || std::abs(value * 1e9 - ns) > 1e-3) {
+    if (ns <= 0 || std::abs(value * 1e9 - ns) > 1e-6 * ns) {
       diags_.error(g.sampling_loc, fmt::format("<group> {}: parameter '{}' = {} s is not a positive whole number of "
                                                "nanoseconds",
                                                g.number, p->name, value));
@@ -304,7 +305,8 @@ class Compiler {
       const auto own = std::find_if(sc.doc->groups.begin(), sc.doc->groups.end(),
                                     [&](auto& gd) { return gd.number == *g; });
       const auto& top = out_->groups[static_cast<std::size_t>(group_index(*g))];
-      if (own != sc.doc->groups.end() && own->sampling_ns != top.sampling_ns) {
+      // A sub-chart group timed by a parameter (sampling="Ts") takes the including chart's time.
+      if (own != sc.doc->groups.end() && own->sampling_param.empty() && own->sampling_ns != top.sampling_ns) {
         diags_.error(b.group_loc,
                      fmt::format("<block> '{}': group {} is {} in this sub-chart but {} in the chart that runs it; "
                                  "give the <subchart> a group=\"...\" or make the times equal",

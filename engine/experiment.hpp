@@ -21,6 +21,7 @@ struct ExperimentSpec {
   std::string saturated;                                // BOOL: the dyno torque reference is at its limit
   std::optional<std::int64_t> detail_from_ns, detail_to_ns;  // the zoomed panel
   std::optional<double> frequency_hz;  // tracking at this frequency: amplitude ratio and phase of ωr/ωem
+  std::string real;                    // the same DUT on its real load (a chart file, relative to this one)
   std::string doc;
   SourceLoc loc;
 };

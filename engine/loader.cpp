@@ -36,7 +36,7 @@ const std::vector<ElementRule>& rules() {
        {"runtimeGroups", "parameters", "interface", "blocks", "experiment"}},
       {"experiment",
        {"duration", "sample", "trace", "speedRef", "speedActual", "speedEmulated", "torqueDut", "torqueDyno",
-        "saturated", "detailFrom", "detailTo", "frequency", "doc"},
+        "saturated", "detailFrom", "detailTo", "frequency", "real", "doc"},
        {}},
       {"runtimeGroups", {}, {"group"}},
       {"group", {"number", "sampling", "doc"}, {}},
@@ -374,6 +374,7 @@ class Loader {
     x.torque_dut = e.attribute("torqueDut").value();
     x.torque_dyno = e.attribute("torqueDyno").value();
     x.saturated = e.attribute("saturated").value();
+    x.real = e.attribute("real").value();
     if (const auto f = e.attribute("frequency")) {
       std::string why;
       const auto q = parse_quantity(f.value(), &why);

@@ -12,6 +12,7 @@
 #include <iostream>
 #include <map>
 #include <mutex>
+#include <numeric>
 #include <sstream>
 #include <thread>
 
@@ -21,7 +22,10 @@
 #include "runtime/chart_args.hpp"
 #include "runtime/command.hpp"
 #include "runtime/output.hpp"
-#include "runtime/svg_plot.hpp"
+#include "runtime/experiment_report.hpp"
+#include "runtime/plot.hpp"
+#include "runtime/run_checks.hpp"
+#include "runtime/simulation.hpp"
 #include "runtime/sweep.hpp"
 #include "runtime/trace.hpp"
 
@@ -31,13 +35,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr std::int64_t kMaxTicks = 20'000'000'000;
 const std::string kCsv = "sweep.csv", kSvg = "sweep.svg", kShard = "shard.txt";
 
 struct SweepArgs {
   ChartArgs chart;
   std::vector<std::string> vary;
-  std::string duration = "1s";
+  std::string duration;             // empty: the experiment's, else 1 s
   std::vector<std::string> trace;   // signals: max, min, rms, final of each
   std::vector<std::string> metric;  // KIND:SIGNAL or KIND:A-B
   unsigned jobs = 0;                // 0: all cores
@@ -59,10 +62,16 @@ std::vector<std::string> comma_list(const std::vector<std::string>& v) {
   return out;
 }
 
-// The figures against the first parameter, one line per combination of the others.
-std::string plot_table(const SweepTable& t) {
-  std::vector<PlotPanel> panels;
-  if (t.params == 0) return svg_panels(panels);
+constexpr const char* kColors[] = {"#1f5fb4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2",
+                                   "#17becf"};
+
+// The figures against the first parameter, one panel each, one line per
+// combination of the other parameters; empty cells (a figure a run did not give) are left out.
+std::string plot_table(const SweepTable& t, const std::string& chart) {
+  plot::Figure f;
+  f.title = fmt::format("sweep of chart '{}': {} variant(s)", chart, t.rows.size());
+  if (t.params == 0) return plot::render_svg(f);
+  f.x_label = t.header[1];
   std::vector<std::string> keys;  // the other parameters' values, in order of appearance
   std::map<std::string, std::size_t> key_index;
   std::vector<std::size_t> row_key;
@@ -74,14 +83,40 @@ std::string plot_table(const SweepTable& t) {
     row_key.push_back(it->second);
   }
   for (std::size_t col = t.params + 1; col < t.header.size(); ++col) {
-    PlotPanel panel{t.header[col], t.header[1], t.header[col], {}};
-    for (const auto& k : keys) panel.series.push_back({k, {}});
-    for (std::size_t r = 0; r < t.rows.size(); ++r)
-      panel.series[row_key[r]].points.emplace_back(std::strtod(t.rows[r][1].c_str(), nullptr),
-                                                   std::strtod(t.rows[r][col].c_str(), nullptr));
-    panels.push_back(std::move(panel));
+    if (t.header[col] == "complete") continue;  // the run's status, not a figure
+    plot::Panel panel{t.header[col], t.header[col], {}, {}, {}, {}};
+    for (std::size_t k = 0; k < keys.size(); ++k) {
+      plot::Series se;
+      se.label = keys[k].empty() ? t.header[col] : keys[k];
+      se.color = kColors[k % std::size(kColors)];
+      panel.series.push_back(std::move(se));
+    }
+    for (std::size_t r = 0; r < t.rows.size(); ++r) {
+      if (t.rows[r][col].empty()) continue;
+      plot::Series& se = panel.series[row_key[r]];
+      se.x.push_back(std::strtod(t.rows[r][1].c_str(), nullptr));
+      se.y.push_back(std::strtod(t.rows[r][col].c_str(), nullptr));
+    }
+    f.panels.push_back(std::move(panel));
   }
-  return svg_panels(panels);
+  return plot::render_svg(f);
+}
+
+// The experiment summary's figures for this chart: those summarize() gives when
+// every role's signal is there and moves (so a run that, say, never saturates
+// leaves its cells empty rather than changing the columns).
+std::vector<SummaryFigure> experiment_columns(const ExperimentSpec& x, const RunPlan& plan) {
+  TraceTable probe;
+  constexpr int kRows = 64;
+  for (int k = 0; k < kRows; ++k) probe.time.push_back(0.001 * k);
+  for (const SignalInfo* s : plan.signals) {
+    probe.names.push_back(s->name);
+    probe.units.push_back(s->unit);
+    std::vector<double> v;
+    for (int k = 0; k < kRows; ++k) v.push_back(1.5 + std::sin(0.3 * k + static_cast<double>(probe.names.size())));
+    probe.columns.push_back(std::move(v));
+  }
+  return summarize(x, probe);
 }
 
 bool parse_shard(const std::string& s, std::size_t& i, std::size_t& n) {
@@ -156,19 +191,8 @@ int sweep(const SweepArgs& a, std::ostream& out, std::ostream& err) {
     err << fmt::format("error: --shard {}: write i/N with 1 <= i <= N, e.g. --shard 2/8\n", a.shard);
     return kExitInvalid;
   }
-  const auto duration = parse_duration_ns(a.duration, &why);
-  if (!duration || *duration <= 0) {
-    err << fmt::format("error: --duration {}: {}\n", a.duration, duration ? "must be positive" : why);
-    return kExitInvalid;
-  }
   const auto base = build_chart(a.chart, err);
   if (!base) return kExitInvalid;
-  if (*duration % base->base_clock_ns != 0 || *duration / base->base_clock_ns > kMaxTicks) {
-    err << fmt::format("error: --duration {} must be a whole number of base-clock ticks ({}), at most {}\n", a.duration,
-                       format_duration(base->base_clock_ns), kMaxTicks);
-    return kExitInvalid;
-  }
-  const std::int64_t ticks = *duration / base->base_clock_ns;
 
   // Every value of every parameter, checked by compiling it: the same checks
   // and the same value as --set gives.
@@ -203,21 +227,23 @@ int sweep(const SweepArgs& a, std::ostream& out, std::ostream& err) {
     varied.push_back(std::move(w));
   }
 
+  // The figures: --trace and --metric, else the experiment's summary, else the outputs'.
   std::vector<MetricSpec> specs;
-  for (const auto& s : comma_list(a.trace))
-    for (auto& m : generic_metrics(s)) specs.push_back(std::move(m));
-  for (const auto& s : a.metric) {
-    auto m = parse_metric(s, &why);
+  for (const auto& t : comma_list(a.trace))
+    for (auto& m : generic_metrics(t)) specs.push_back(std::move(m));
+  for (const auto& t : a.metric) {
+    auto m = parse_metric(t, &why);
     if (!m) {
       err << "error: " << why << '\n';
       return kExitInvalid;
     }
     specs.push_back(std::move(*m));
   }
-  if (specs.empty())
+  const bool experiment = specs.empty() && base->experiment;
+  if (specs.empty() && !experiment)
     for (const auto& o : base->outputs)
       for (auto& m : generic_metrics(o.name)) specs.push_back(std::move(m));
-  if (specs.empty()) {
+  if (specs.empty() && !experiment) {
     err << "error: no figures: the chart has no outputs; name signals with --trace or --metric\n";
     return kExitInvalid;
   }
@@ -225,6 +251,26 @@ int sweep(const SweepArgs& a, std::ostream& out, std::ostream& err) {
   if (!probe) {
     err << "error: " << why << '\n';
     return kExitInvalid;
+  }
+  std::vector<std::string> watched;  // what plan_run checks and the experiment mode traces
+  for (const auto& m : specs)
+    for (const std::string* n : {&m.a, &m.b})
+      if (!n->empty()) watched.push_back(*n);
+  const auto base_plan = plan_run(*base, a.duration, "", watched, err);
+  if (!base_plan) return kExitInvalid;
+  const std::int64_t ticks = base_plan->ticks;
+  std::vector<std::string> columns, units;
+  std::vector<DataType> types;
+  if (experiment) {
+    for (const auto& f : experiment_columns(*base->experiment, *base_plan)) {
+      columns.push_back(f.name);
+      units.push_back(f.unit);
+      types.push_back(DataType::LREAL);
+    }
+  } else {
+    for (const auto& m : specs) columns.push_back(m.label());
+    units = probe->units();
+    types = probe->types();
   }
 
   const std::size_t total = variant_count(vary);
@@ -265,6 +311,7 @@ int sweep(const SweepArgs& a, std::ostream& out, std::ostream& err) {
 
   std::vector<std::vector<std::string>> rows(mine.size());
   std::vector<std::string> failures(mine.size());
+  std::vector<std::pair<std::size_t, std::string>> notes;  // variants stopped by a numeric fault
   std::atomic<std::size_t> next{0}, done{0};
   std::atomic<bool> failed{false};
   auto worker = [&] {
@@ -279,21 +326,48 @@ int sweep(const SweepArgs& a, std::ostream& out, std::ostream& err) {
         failed = true;
         break;
       }
+      std::ostringstream plan_err;
+      const auto plan = plan_run(*c, a.duration, "", watched, plan_err);
+      if (!plan) {
+        failures[j] = fmt::format("variant {}: {}", k, plan_err.str());
+        failed = true;
+        break;
+      }
       Context ctx(c);
       for (std::size_t p = 0; p < varied.size(); ++p)
         if (!varied[p].structural) ctx.set_param(*c->find_param(varied[p].name), varied[p].values[idx[p]].value);
       ctx.reset();
-      for (std::int64_t t = 0; t < ticks; ++t) {
+      // As fbchart run: a trace (for the experiment summary) and the fault watch at each trace sample.
+      const std::int64_t sample = plan->sample_ticks;
+      Trace trace(experiment ? plan->signals : std::vector<const SignalInfo*>{}, sample,
+                  experiment ? static_cast<std::size_t>((ticks + sample - 1) / sample) : 0);
+      const FaultMonitor monitor(*c);
+      std::optional<std::string> fault;
+      for (std::int64_t t = 0; t < ticks && !fault; ++t) {
         ctx.step();
         metrics->sample(ctx);
+        if (experiment) trace.after_step(ctx);
+        if (t % sample == 0) fault = monitor.check(ctx);
       }
       std::vector<std::string>& row = rows[j];
       row.push_back(std::to_string(k));
       for (std::size_t p = 0; p < varied.size(); ++p)
         row.push_back(format_value(varied[p].values[idx[p]].value, varied[p].type));
-      const auto values = metrics->values(static_cast<double>(c->base_clock_ns) * 1e-9);
-      const auto types = metrics->types();
-      for (std::size_t m = 0; m < values.size(); ++m) row.push_back(format_value(values[m], types[m]));
+      if (experiment) {
+        const auto figures = summarize(*c->experiment, to_table(trace, c->base_clock_ns));
+        for (const auto& name : columns) {
+          const SummaryFigure* f = find_figure(figures, name);
+          row.push_back(f ? format_value(f->value, DataType::LREAL) : std::string());
+        }
+      } else {
+        const auto values = metrics->values(static_cast<double>(c->base_clock_ns) * 1e-9);
+        for (std::size_t m = 0; m < values.size(); ++m) row.push_back(format_value(values[m], types[m]));
+      }
+      row.push_back(fault ? "0" : "1");
+      if (fault) {
+        std::lock_guard lock(charts_mutex);
+        notes.push_back({k, *fault});
+      }
       ++done;
     }
   };
@@ -324,28 +398,31 @@ int sweep(const SweepArgs& a, std::ostream& out, std::ostream& err) {
   table.params = varied.size();
   table.header.push_back("variant");
   for (const auto& v : varied) table.header.push_back(v.unit.empty() ? v.name : fmt::format("{} [{}]", v.name, v.unit));
-  const auto units = probe->units();
-  for (std::size_t m = 0; m < specs.size(); ++m)
-    table.header.push_back(units[m].empty() ? specs[m].label() : fmt::format("{} [{}]", specs[m].label(), units[m]));
+  for (std::size_t m = 0; m < columns.size(); ++m)
+    table.header.push_back(units[m].empty() ? columns[m] : fmt::format("{} [{}]", columns[m], units[m]));
+  table.header.push_back("complete");
   table.rows = std::move(rows);
 
   const std::string dir = a.out;
   std::vector<std::pair<std::string, std::string>> writes{{kCsv, table.csv()}};
   if (shard_n > 1)
-    writes.emplace_back(kShard, fmt::format("fbchart sweep shard\nshard {}/{}\nvariants {}\nparams {}\n", shard_i,
-                                            shard_n, total, table.params));
+    writes.emplace_back(kShard, fmt::format("fbchart sweep shard\nshard {}/{}\nvariants {}\nparams {}\nchart {}\n",
+                                            shard_i, shard_n, total, table.params, base->name));
   else
-    writes.emplace_back(kSvg, plot_table(table));
+    writes.emplace_back(kSvg, plot_table(table, base->name));
   for (const auto& [name, content] : writes)
     if (!write_file_atomic((fs::path(dir) / name).string(), content, &why)) {
       err << "error: " << why << '\n';
       return kExitFailure;
     }
+  std::sort(notes.begin(), notes.end());
+  for (const auto& [k, why_stopped] : notes)
+    err << fmt::format("warning: variant {} stopped early: {}; its row has complete = 0\n", k, why_stopped);
   out << table.aligned();
   out << fmt::format("swept chart '{}': {} variant(s){} of {} simulated each, {} job(s), {:.2f} s wall; wrote {}\n",
                      base->name, mine.size(),
                      shard_n > 1 ? fmt::format(" (shard {}/{} of {})", shard_i, shard_n, total) : std::string(),
-                     format_duration(*duration), jobs, wall,
+                     format_duration(base_plan->duration_ns), jobs, wall,
                      (fs::path(dir) / kCsv).string() +
                          (shard_n > 1 ? "" : ", " + (fs::path(dir) / kSvg).string()));
   return kExitOk;
@@ -361,6 +438,7 @@ int merge(const MergeArgs& a, std::ostream& out, std::ostream& err) {
   std::string why;
   std::vector<SweepTable> tables;
   std::size_t shard_n = 0, total = 0, params = 0;
+  std::string chart_name;
   std::vector<bool> seen;
   for (const auto& dir : a.shards) {
     const std::string meta_path = (fs::path(dir) / kShard).string(), csv_path = (fs::path(dir) / kCsv).string();
@@ -376,6 +454,7 @@ int merge(const MergeArgs& a, std::ostream& out, std::ostream& err) {
       else if (word == "shard") ls >> shard;
       else if (word == "variants") ls >> k;
       else if (word == "params") ls >> p;
+      else if (word == "chart") ls >> chart_name;
     }
     if (!header || !parse_shard(shard, i, n)) {
       err << fmt::format("error: {}: no shard of a sweep here ({} is missing or unreadable)\n", dir, meta_path);
@@ -419,7 +498,7 @@ int merge(const MergeArgs& a, std::ostream& out, std::ostream& err) {
     err << "error: " << why << '\n';
     return kExitFailure;
   }
-  for (const auto& [name, content] : {std::pair{kCsv, merged->csv()}, std::pair{kSvg, plot_table(*merged)}})
+  for (const auto& [name, content] : {std::pair{kCsv, merged->csv()}, std::pair{kSvg, plot_table(*merged, chart_name)}})
     if (!write_file_atomic((fs::path(a.out) / name).string(), content, &why)) {
       err << "error: " << why << '\n';
       return kExitFailure;
@@ -437,7 +516,7 @@ const CommandRegistration reg{
        add_chart_options(cmd, a->chart);
        cmd.add_option("--vary", a->vary,
                       "NAME=v1,v2,... or NAME=from:to:step (units allowed); several: every combination");
-       cmd.add_option("--duration", a->duration, "simulated time of each variant")->capture_default_str();
+       cmd.add_option("--duration", a->duration, "simulated time of each variant (default: the experiment's, else 1 s)");
        cmd.add_option("--trace", a->trace, "signals whose max, min, rms and final value are tabulated");
        cmd.add_option("--metric", a->metric,
                       "a figure KIND:SIGNAL or KIND:A-B; KIND: max min mean rms final maxabs time");

@@ -6,7 +6,9 @@
        Tl* = T̂m − Ĵm·dωem/dt − B̂m·ωem − (h + Ĵm·k)·e − k·(B̂m + h)·∫e dt
 
      dωem/dt is the load model's integrator input (no differentiator). The load
-     is a sub-chart; loads/linear.xml and loads/pendulum.xml are interchangeable. -->
+     is a sub-chart; loads/linear.xml and loads/pendulum.xml are interchangeable.
+     Beyond (F): ∫e holds while Tl* is at its limit (anti-windup); outside the limit
+     the chart is (F) exactly. -->
 <chart name="deml" baseClock="125us" doc="DEML with PI estimator: the dynamometer's torque reference">
   <runtimeGroups>
     <group number="1" sampling="1ms"/>
@@ -33,7 +35,11 @@
       <pin name="Text" input="Text"/>
     </subchart>
     <block type="SUB" name="error"><pin name="X1" from="load.omega_em"/><pin name="X2" input="omega_r"/></block>
-    <block type="INT" name="int_e" comment="∫e dt"><pin name="X" from="error.Y"/><pin name="TI" value="1s"/></block>
+    <!-- anti-windup, beyond (F): ∫e holds while Tl* is at its limit, so the loop recovers when it leaves it -->
+    <block type="NSW" name="e_int_in" comment="e, or 0 while Tl* is limited">
+      <pin name="X0" from="error.Y"/><pin name="X1" value="0"/><pin name="I" from="sat.Q" feedback="true"/>
+    </block>
+    <block type="INT" name="int_e" comment="∫e dt"><pin name="X" from="e_int_in.Y"/><pin name="TI" value="1s"/></block>
     <!-- the two gains, from the parameters -->
     <block type="MUL" name="Jk"><pin name="X1" param="Jm_hat"/><pin name="X2" param="k"/></block>
     <block type="ADD" name="gain_p" comment="h + Ĵm·k"><pin name="X1" param="h"/><pin name="X2" from="Jk.Y"/></block>

@@ -9,9 +9,10 @@
 <chart name="ideal_bench" baseClock="125us" doc="DEML on an ideal bench of free blocks">
   <runtimeGroups>
     <group number="1" sampling="125us" doc="bench mechanics and the DUT's speed controller"/>
-    <group number="2" sampling="1ms" doc="the DEML chart"/>
+    <group number="2" sampling="Ts" doc="the DEML chart"/>
   </runtimeGroups>
   <parameters>
+    <param name="Ts" value="1ms" unit="s" doc="sampling time of the DEML chart"/>
     <param name="Jm" value="0.0112" unit="kg·m²" doc="bench inertia (both machines and clutch)"/>
     <param name="Bm" value="0.01" unit="N·m·s/rad" doc="bench viscous friction"/>
     <param name="Kp" value="0.3" unit="N·m·s/rad" doc="DUT speed controller gain p1460"/>

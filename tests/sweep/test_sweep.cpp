@@ -4,9 +4,9 @@
 
 #include <cmath>
 #include <regex>
+#include <sstream>
 
 #include "engine/context.hpp"
-#include "runtime/svg_plot.hpp"
 #include "runtime/sweep.hpp"
 #include "tests/support/chart_fixture.hpp"
 
@@ -137,15 +137,6 @@ TEST_CASE("sweep: shards merge into the table of a single run; a missing or doub
   CHECK(back->rows == m->rows);
 }
 
-TEST_CASE("sweep: nice ticks and one line per series in the plot", "[sweep]") {
-  CHECK(nice_ticks(0, 1) == std::vector<double>{0, 0.2, 0.4, 0.6000000000000001, 0.8, 1});
-  CHECK(nice_ticks(1e-3, 8e-3).size() >= 4);
-  const std::string svg = svg_panels({{"t", "x", "y", {{"a", {{1, 2}, {2, 3}}}, {"b", {{1, 1}, {2, 0}}}}}});
-  CHECK_THAT(svg, Catch::StartsWith("<svg"));
-  CHECK(count_of(svg, "<polyline") == 2);
-  CHECK(count_of(svg, "<circle") == 4);
-}
-
 TEST_CASE("sweep: a structural parameter recompiles, the others are set; both give what --set gives", "[sweep][cli]") {
   TempDir dir;
   const std::string chart = dir.write("ts.xml", kTsChart);
@@ -155,15 +146,43 @@ TEST_CASE("sweep: a structural parameter recompiles, the others are set; both gi
   REQUIRE(r.exit_code == 0);
   // 10 ms: the Ts group runs 10 times at 1 ms, 5 at 2 ms; w = rate x 10 ms, summed in float32.
   CHECK(read_file(dir.file("a/sweep.csv")) ==
-        "variant,Ts [s],rate [rad/s],final(runs),final(w) [rad/s]\n"
-        "0,0.001,1,10,0.010000001\n1,0.001,3,10,0.030000003\n2,0.002,1,5,0.010000001\n3,0.002,3,5,0.030000003\n");
+        "variant,Ts [s],rate [rad/s],final(runs),final(w) [rad/s],complete\n"
+        "0,0.001,1,10,0.010000001,1\n1,0.001,3,10,0.030000003,1\n2,0.002,1,5,0.010000001,1\n3,0.002,3,5,0.030000003,1\n");
   // rate=3 through --set (compiled in) instead of set on a context: the same figures.
   r = run_fbchart("sweep '" + chart + "' --set rate=3 --vary Ts=1ms,2ms --duration 10ms --metric final:runs "
                   "--metric final:w --out '" + dir.file("b") + "'");
   REQUIRE(r.exit_code == 0);
   CHECK(read_file(dir.file("b/sweep.csv")) ==
-        "variant,Ts [s],final(runs),final(w) [rad/s]\n0,0.001,10,0.030000003\n1,0.002,5,0.030000003\n");
+        "variant,Ts [s],final(runs),final(w) [rad/s],complete\n0,0.001,10,0.030000003,1\n1,0.002,5,0.030000003,1\n");
   CHECK(count_of(read_file(dir.file("a/sweep.svg")), "<polyline") == 4);  // 2 figures x 2 rates
+}
+
+TEST_CASE("sweep: an experiment's summary figures, the same as fbchart run gives", "[sweep][cli]") {
+  TempDir dir;
+  auto r = run_fbchart("sweep charts/experiments/fig13.xml --vary Ts=1ms,2ms --duration 3s --out '" + dir.file("s") + "'");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto table = parse_sweep_csv(read_file(dir.file("s/sweep.csv")), 1, "sweep.csv", &r.err);
+  REQUIRE(table);
+  REQUIRE(table->rows.size() == 2);
+  CHECK(table->header[2] == "tracking_error_max [rpm]");
+  CHECK(table->header.back() == "complete");
+  r = run_fbchart("run charts/experiments/fig13.xml --set Ts=2ms --duration 3s --out '" + dir.file("r") + "'");
+  REQUIRE(r.exit_code == 0);
+  std::size_t compared = 0;
+  std::istringstream summary(read_file(dir.file("r/summary.csv")));
+  for (std::string line; std::getline(summary, line);) {
+    if (line.empty() || line[0] == '#' || line.rfind("figure,", 0) == 0) continue;
+    const std::string name = line.substr(0, line.find(','));
+    const std::string value = line.substr(name.size() + 1, line.find(',', name.size() + 1) - name.size() - 1);
+    for (std::size_t c = 0; c < table->header.size(); ++c)
+      if (table->header[c].rfind(name + " [", 0) == 0 || table->header[c] == name) {
+        INFO(name);
+        CHECK(std::stod(table->rows[1][c]) == std::stod(value));
+        ++compared;
+      }
+  }
+  CHECK(compared >= 6);
 }
 
 TEST_CASE("sweep: the table is the same whatever the job count, and merged shards give it too", "[sweep][cli]") {

@@ -1,0 +1,38 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- Fig. 7: the DUT ramps to 1200 rpm in 1 s (from 0.5 s; p1120 = 1.25 s for 1500 rpm) on the
+     linear load Jem = Jm.
+     The bench (bench.xml): S120 DUT (Kp = 0.3 N·m·s/rad, Tn = 21 ms, ±8 N·m) and S120
+     dynamometer (±7.3 N·m) on one shaft (J = 0.0112 kg·m², B = 0.01 N·m·s/rad, 1.2 N·m
+     friction); the DEML chart (k = 50 rad/s, h = 1.3 N·m·s/rad) at Ts = 1 ms
+     (another with "set Ts=2ms" on the command line). docs/experiments.md explains the choices. -->
+<chart name="fig07" baseClock="125us" doc="1 s ramp to 1200 rpm, linear load Jem = Jm">
+  <runtimeGroups>
+    <group number="1" sampling="125us" doc="drives, mechanics, setpoints"/>
+    <group number="2" sampling="Ts" doc="the DCC chart"/>
+  </runtimeGroups>
+  <parameters>
+    <param name="Ts" value="1ms" unit="s" doc="sampling time of the DCC chart"/>
+  </parameters>
+  <interface>
+    <output name="n_set" unit="rpm" from="bench.n_set" doc="DUT speed reference after its ramp"/>
+    <output name="n_r" unit="rpm" from="bench.n_r" doc="bench speed"/>
+    <output name="n_em" unit="rpm" from="bench.n_em" doc="emulated load speed"/>
+    <output name="T_dut" type="LREAL" unit="N·m" from="bench.T_dut" doc="DUT torque"/>
+    <output name="T_dyno" type="LREAL" unit="N·m" from="bench.T_dyno" doc="dynamometer torque"/>
+    <output name="saturated" type="BOOL" from="bench.saturated" doc="dynamometer torque reference at its limit"/>
+  </interface>
+  <blocks>
+    <block type="PROFILE" name="n_ref" group="1" comment="setpoint 1200 rpm from 0.5 s; the DUT's ramp makes it 1 s">
+      <pin name="N" value="2"/>
+      <pin name="T1" value="0.5s"/><pin name="Y1" value="0"/>
+      <pin name="T2" value="0.5s"/><pin name="Y2" value="1200"/>
+    </block>
+    <subchart name="bench" file="bench.xml">
+      <param name="ramp" value="1.25"/>
+      <pin name="n_ref" from="n_ref.Y"/>
+    </subchart>
+  </blocks>
+  <experiment duration="3s" speedRef="n_set" speedActual="n_r" speedEmulated="n_em"
+              torqueDut="T_dut" torqueDyno="T_dyno" saturated="saturated"
+              detailFrom="1.3s" detailTo="1.8s" doc="1 s ramp to 1200 rpm, linear load Jem = Jm"/>
+</chart>
