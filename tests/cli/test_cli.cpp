@@ -59,8 +59,8 @@ TEST_CASE("check: ok with a summary, exit 0", "[cli]") {
   const auto r = run_fbchart("check charts/deml/deml.xml");
   INFO(r.err);
   CHECK(r.exit_code == 0);
-  CHECK_THAT(r.out, Catch::StartsWith("ok: chart 'deml': 20 blocks, 1 runtime group(s), base clock 125 µs"));
-  CHECK_THAT(r.out, Catch::Contains("group 1 (1 ms): every 8 base-clock tick(s), 20 block(s)"));
+  CHECK_THAT(r.out, Catch::StartsWith("ok: chart 'deml': 21 blocks, 1 runtime group(s), base clock 125 µs"));
+  CHECK_THAT(r.out, Catch::Contains("group 1 (1 ms): every 8 base-clock tick(s), 21 block(s)"));
   CHECK_THAT(r.out, Catch::Contains("    k = 50 rad/s"));
 }
 
