@@ -5,7 +5,7 @@
 BUILD ?= build
 JOBS ?= $(shell nproc)
 DEBIAN_PACKAGES := cmake make g++ libpugixml-dev libeigen3-dev catch2 libfmt-dev libcli11-dev libxml2-utils
-DEMO_OUT ?= out/ideal_bench
+DEMO_OUT ?= out/fig13
 
 .PHONY: setup build demo test clean
 
@@ -23,9 +23,9 @@ build: setup
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo
 	cmake --build $(BUILD) -j $(JOBS)
 
-# The main job on the shipped reference chart: the DEML chart on an ideal bench.
+# The main job on the shipped reference chart: Fig. 13, the DEML chart emulating a pendulum on S120 drives.
 demo: build
-	./$(BUILD)/fbchart run charts/experiments/ideal_bench.xml --duration 3s --out $(DEMO_OUT) --force
+	./$(BUILD)/fbchart run charts/experiments/fig13.xml --out $(DEMO_OUT) --force
 
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)

@@ -40,7 +40,7 @@
       <pin name="Text" from="Text.Y"/>
     </subchart>
   </blocks>
-  <experiment duration="1.5s" speedRef="n_set" speedActual="n_r" speedEmulated="n_em"
+  <experiment duration="1.5s" sample="1ms" speedRef="n_set" speedActual="n_r" speedEmulated="n_em"
               torqueDut="T_dut" torqueDyno="T_dyno" saturated="saturated"
               detailFrom="0.45s" detailTo="0.7s" doc="speed step, linear load Jem = Jm, Bem = Bm, Text = 3 N·m at 0.5 s"/>
 </chart>

@@ -32,7 +32,7 @@
       <pin name="n_ref" from="n_ref.Y"/>
     </subchart>
   </blocks>
-  <experiment duration="3s" speedRef="n_set" speedActual="n_r" speedEmulated="n_em"
+  <experiment duration="3s" sample="1ms" speedRef="n_set" speedActual="n_r" speedEmulated="n_em"
               torqueDut="T_dut" torqueDyno="T_dyno" saturated="saturated"
               detailFrom="1.3s" detailTo="1.8s" doc="1 s ramp to 1200 rpm, linear load Jem = Jm"/>
 </chart>

@@ -41,7 +41,7 @@
       <pin name="Text" from="Text.Y"/>
     </subchart>
   </blocks>
-  <experiment duration="6s" speedRef="n_set" speedActual="n_r" speedEmulated="n_em"
+  <experiment duration="6s" sample="1ms" speedRef="n_set" speedActual="n_r" speedEmulated="n_em"
               torqueDut="T_dut" torqueDyno="T_dyno" saturated="saturated"
               detailFrom="2.4s" detailTo="3.4s" doc="ramp and reversal, Jem = 3·Jm, Text = 3 N·m at 4 s"/>
 </chart>

@@ -33,7 +33,7 @@
       <pin name="n_ref" from="n_ref.Y"/>
     </subchart>
   </blocks>
-  <experiment duration="4s" speedRef="n_set" speedActual="n_r" speedEmulated="n_em"
+  <experiment duration="4s" sample="1ms" speedRef="n_set" speedActual="n_r" speedEmulated="n_em"
               torqueDut="T_dut" torqueDyno="T_dyno" saturated="saturated"
               detailFrom="2s" detailTo="3s" doc="ramp to 300 rpm, pendulum mem = 0.5 kg"/>
 </chart>

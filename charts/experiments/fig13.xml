@@ -33,7 +33,7 @@
       <pin name="n_ref" from="n_ref.Y"/>
     </subchart>
   </blocks>
-  <experiment duration="6s" speedRef="n_set" speedActual="n_r" speedEmulated="n_em"
+  <experiment duration="6s" sample="1ms" speedRef="n_set" speedActual="n_r" speedEmulated="n_em"
               torqueDut="T_dut" torqueDyno="T_dyno" saturated="saturated"
               detailFrom="3s" detailTo="3.5s" doc="ramp 1 s ... 4 s to 300 rpm, pendulum mem = 1.5 kg"/>
 </chart>

@@ -38,7 +38,7 @@
       <pin name="n_ref" from="n_ref.Y"/>
     </subchart>
   </blocks>
-  <experiment duration="10s" speedRef="n_set" speedActual="n_r" speedEmulated="n_em"
+  <experiment duration="10s" sample="1ms" speedRef="n_set" speedActual="n_r" speedEmulated="n_em"
               torqueDut="T_dut" torqueDyno="T_dyno" saturated="saturated"
               detailFrom="5.8s" detailTo="9.5s" doc="ramp 1 s ... 5 s to 1500 rpm and brake, pendulum mem = 1.5 kg: the dyno saturates"/>
 </chart>

@@ -40,7 +40,7 @@
       <pin name="n_ref" from="n_ref.Y"/>
     </subchart>
   </blocks>
-  <experiment duration="4s" speedRef="n_set" speedActual="n_r" speedEmulated="n_em"
+  <experiment duration="4s" sample="1ms" speedRef="n_set" speedActual="n_r" speedEmulated="n_em"
               torqueDut="T_dut" torqueDyno="T_dyno" saturated="saturated"
               detailFrom="3s" detailTo="4s" frequency="10Hz" doc="sinusoidal speed 300 ± 100 rpm at 10 Hz, pendulum mem = 1.5 kg"/>
 </chart>

@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <sstream>
 
@@ -267,14 +268,17 @@ TEST_CASE("the main job of `make demo` runs and shows emulation working", "[cli]
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   const auto csv = csv_lines(read_file(dir.file("demo") + "/trace.csv"));
-  REQUIRE(csv[0] == "time [s],omega_ref [rad/s],omega_r [rad/s],omega_em [rad/s],Tm [N·m],Tl [N·m],Text [N·m]");
-  // Jem = Jm and Bem = Bm: once settled, the dyno torque is Text alone, the DUT torque Bem·ω + Text,
-  // and the bench speed tracks the emulated one.
-  const auto last = split(csv.back(), ',');
-  const double w = std::stod(last[2]), wem = std::stod(last[3]), tm = std::stod(last[4]), tl = std::stod(last[5]);
-  CHECK(std::stod(last[0]) > 2.5);
-  CHECK(w == Approx(1200 * 2 * 3.14159265358979 / 60).margin(0.05));
-  CHECK(std::abs(w - wem) < 0.01);
-  CHECK(tl == Approx(3.0).margin(0.01));
-  CHECK(tm == Approx(0.01 * wem + 3.0).margin(0.01));
+  REQUIRE(csv[0] == "time [s],n_set [rpm],n_r [rpm],n_em [rpm],T_dut [N·m],T_dyno [N·m],saturated");
+  CHECK(csv.size() == 6001);  // 6 s sampled every 1 ms, and the header
+  // The summary says emulation works: the bench follows the emulated pendulum within a few rpm.
+  std::map<std::string, double> fig;
+  for (const auto& l : csv_lines(read_file(dir.file("demo") + "/summary.csv"))) {
+    const auto f = split(l, ',');
+    if (f.size() >= 2 && f[0] != "figure") fig[f[0]] = std::stod(f[1]);
+  }
+  CHECK(fig.at("tracking_error_max") < 5.0);
+  CHECK(fig.at("saturation_time") == 0);
+  CHECK(fig.at("dut_torque_peak") > 3.0);  // the pendulum's gravity torque alone is m·g·l = 3.09 N·m
+  CHECK_THAT(read_file(dir.file("demo") + "/plot.svg"), Catch::Contains("emulated ωem"));
+  CHECK_THAT(r.out, Catch::Contains("tracking_error_max"));
 }
