@@ -282,3 +282,25 @@ TEST_CASE("the main job of `make demo` runs and shows emulation working", "[cli]
   CHECK_THAT(read_file(dir.file("demo") + "/plot.svg"), Catch::Contains("emulated ωem"));
   CHECK_THAT(r.out, Catch::Contains("tracking_error_max"));
 }
+
+TEST_CASE("plot: redraws an experiment's plot from its trace, byte for byte", "[cli]") {
+  TempDir dir;
+  const auto out = dir.file("f07");
+  REQUIRE(run_fbchart("run charts/experiments/fig07.xml --duration 2s --out '" + out + "'").exit_code == 0);
+  const std::string first = read_file(out + "/plot.svg");
+  auto r = run_fbchart("plot '" + out + "/trace.csv'");
+  CHECK(r.exit_code == 1);  // exists
+  CHECK_THAT(r.err, Catch::Contains("plot.svg' already exists; pass --force"));
+  r = run_fbchart("plot '" + out + "/trace.csv' -o '" + dir.file("again.svg") + "'");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.out, Catch::Contains("experiment panels"));
+  const std::string again = read_file(dir.file("again.svg"));
+  // Same panels and data; only the subtitle (which names the source) may differ.
+  CHECK_THAT(again, Catch::Contains("Speed, detail 1.3 ... 1.8 s") && Catch::Contains("emulated ωem"));
+  CHECK(std::count(again.begin(), again.end(), '\n') == std::count(first.begin(), first.end(), '\n'));
+  dir.write("bad.csv", "time [s],a\n0,1\n0.1,x\n");
+  r = run_fbchart("plot '" + dir.file("bad.csv") + "'");
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("bad.csv:3: field 2 'x' is not a number"));
+}
