@@ -206,8 +206,9 @@ class Compiler {
     return {std::make_shared<const std::string>(location_of_set(name)), 0, 0};
   }
 
-  static std::string hint_or_list(std::string_view name, const std::vector<std::string_view>& names,
-                                  std::string_view what) {
+  std::string hint_or_list(std::string_view name, const std::vector<std::string_view>& names,
+                           std::string_view what) const {
+    if (diags_.full()) return {};  // the message is only counted
     std::string h = did_you_mean(name, names);
     if (!h.empty()) return h;
     if (names.empty()) return fmt::format("it has no {}", what);
@@ -579,8 +580,10 @@ class Compiler {
       return src;
     }
     std::vector<std::string_view> names;
-    for (const auto& [n, i] : sc.blocks) names.push_back(n);
-    for (const auto& [n, i] : sc.subs) names.push_back(n);
+    if (!diags_.full()) {  // else the hint is not shown: spare the list of every block
+      for (const auto& [n, i] : sc.blocks) names.push_back(n);
+      for (const auto& [n, i] : sc.subs) names.push_back(n);
+    }
     diags_.error(ps.loc, fmt::format("{}: from=\"{}\": no block or sub-chart '{}' in chart '{}'; {}", what, ps.text,
                                      head, sc.doc->name, hint_or_list(head, names, "blocks")));
     return std::nullopt;
@@ -792,6 +795,10 @@ class Compiler {
       const std::string pin = qualified(fb) + "." + std::string(fb.type->pins[k].name);
       const std::string from = qualified(src);
       const SourceLoc at = binding ? binding->loc : fb.decl->loc;
+      if (diags_.full()) {  // only counted: spare the loop search, a path search per edge
+        diags_.warning(at, {});
+        return;
+      }
       const auto loop = find_path(v, u);
       if (loop.empty()) {
         diags_.warning(at, fmt::format("{} reads {} of the previous cycle: '{}' runs after '{}' in group {} "

@@ -17,17 +17,26 @@ std::string Diagnostic::str() const {
 }
 
 void Diagnostics::add(Severity s, const SourceLoc& at, std::string message) {
+  if (s != Severity::Note) dropping_ = full();
   if (s == Severity::Error) ++errors_;
   if (s == Severity::Warning) ++warnings_;
+  if (dropping_) {
+    if (s != Severity::Note) ++dropped_;
+    return;
+  }
+  if (message.size() > kMaxMessage) {
+    const std::size_t size = message.size();
+    std::size_t cut = kMaxMessage;
+    while (cut > 0 && (static_cast<unsigned char>(message[cut]) & 0xC0) == 0x80) --cut;  // not inside a UTF-8 character
+    message = fmt::format("{}... ({} bytes cut)", message.substr(0, cut), size - cut);
+  }
   list_.push_back({s, at, std::move(message)});
 }
 
 void Diagnostics::promote_warnings() {
   for (auto& d : list_)
-    if (d.severity == Severity::Warning) {
-      d.severity = Severity::Error;
-      ++errors_;
-    }
+    if (d.severity == Severity::Warning) d.severity = Severity::Error;
+  errors_ += warnings_;  // the dropped ones too
   warnings_ = 0;
 }
 

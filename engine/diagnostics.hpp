@@ -32,6 +32,15 @@ class Diagnostics {
   void note(const SourceLoc& at, std::string message) { add(Severity::Note, at, std::move(message)); }
   void add(Severity s, const SourceLoc& at, std::string message);
 
+  // Only the first kMaxShown errors and warnings are kept (with their notes); the rest are counted, so a
+  // chart with a hundred thousand mistakes is reported as fast as one with a few. A message longer than
+  // kMaxMessage bytes (a 50 MB name echoed back) is cut.
+  static constexpr int kMaxShown = 100;
+  static constexpr std::size_t kMaxMessage = 1000;
+  // Further errors and warnings are only counted: callers may skip working out their place and hints.
+  bool full() const { return errors_ + warnings_ >= kMaxShown; }
+  int dropped() const { return dropped_; }
+
   bool has_errors() const { return errors_ > 0; }
   int error_count() const { return errors_; }
   int warning_count() const { return warnings_; }
@@ -43,6 +52,8 @@ class Diagnostics {
   std::vector<Diagnostic> list_;
   int errors_ = 0;
   int warnings_ = 0;
+  int dropped_ = 0;
+  bool dropping_ = false;  // the last error or warning was dropped, and so are its notes
 };
 
 }  // namespace fbc

@@ -186,6 +186,10 @@ class Loader {
     for (const auto& a : n.attributes()) {
       const std::string_view name = a.name();
       if (std::find(r->attributes.begin(), r->attributes.end(), name) != r->attributes.end()) continue;
+      if (diags_.full()) {  // only counted now: spare the search for its place
+        diags_.error(at(n), {});
+        continue;
+      }
       std::string hint = did_you_mean(name, r->attributes);
       if (hint.empty()) hint = r->attributes.empty() ? "it takes none" : "valid: " + join_quoted(r->attributes);
       diags_.error(map_->at(n, name), fmt::format("<{}>: unknown attribute '{}'; {}", n.name(), name, hint));

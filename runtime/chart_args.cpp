@@ -37,6 +37,8 @@ std::shared_ptr<const CompiledChart> build_chart(const ChartArgs& a, std::ostrea
   std::shared_ptr<const CompiledChart> c;
   if (!d.has_errors()) c = compile_file(a.chart, opt, d);
   for (const auto& x : d.all()) err << x.str() << '\n';
+  if (d.dropped() > 0)
+    err << fmt::format("note: {} more error(s) and warning(s) not shown\n", d.dropped());
   if (d.has_errors()) {
     err << fmt::format("{}: {} error(s), {} warning(s)\n", a.chart, d.error_count(), d.warning_count());
     return nullptr;
