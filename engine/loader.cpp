@@ -507,6 +507,7 @@ class Loader {
 
   std::vector<PinBinding> read_pins(const pugi::xml_node& e, const std::string& owner) {
     std::vector<PinBinding> pins;
+    std::map<std::string, int> first_line;  // pin name -> line of its first <pin>
     for (const auto& p : e.children("pin")) {
       check_shape(p);
       PinBinding b;
@@ -526,14 +527,11 @@ class Loader {
           diags_.error(at(p, "feedback"), fmt::format("<pin> {}.{}: feedback=\"true\" goes with from=\"...\"",
                                                       owner, b.pin));
       }
-      bool dup = false;
-      for (const auto& o : pins)
-        if (o.pin == b.pin) {
-          diags_.error(b.loc, fmt::format("<pin> {}.{} is set twice (first at line {}); keep one", owner, b.pin,
-                                          o.loc.line));
-          dup = true;
-        }
-      if (!dup) pins.push_back(std::move(b));
+      if (const auto [it, fresh] = first_line.emplace(b.pin, b.loc.line); !fresh)
+        diags_.error(b.loc, fmt::format("<pin> {}.{} is set twice (first at line {}); keep one", owner, b.pin,
+                                        it->second));
+      else
+        pins.push_back(std::move(b));
     }
     return pins;
   }
