@@ -81,8 +81,9 @@ class SourceMap {
   }
   // The element's '<'.
   SourceLoc at(const pugi::xml_node& n) const { return at_offset(n.offset_debug() - 1); }
-  // The attribute's name inside the element's start tag (pugixml keeps no attribute offsets).
-  SourceLoc at(const pugi::xml_node& n, std::string_view attr) const {
+  // The attribute's name inside the element's start tag (pugixml keeps no attribute offsets);
+  // `skip` > 0: its (skip + 1)-th occurrence there.
+  SourceLoc at(const pugi::xml_node& n, std::string_view attr, int skip = 0) const {
     const std::ptrdiff_t start = n.offset_debug();
     if (start < 0) return at(n);
     // Search the start tag only: an attribute the element lacks must not cost a scan to the end of the file.
@@ -93,7 +94,7 @@ class SourceMap {
       std::size_t after = pos + attr.size();
       while (after < text_.size() && (text_[after] == ' ' || text_[after] == '\t' || text_[after] == '\n')) ++after;
       if ((before == ' ' || before == '\t' || before == '\n' || before == '\r') && after < text_.size() &&
-          text_[after] == '=')
+          text_[after] == '=' && skip-- == 0)
         return at_offset(static_cast<std::ptrdiff_t>(pos));
       pos += attr.size();
     }
@@ -183,8 +184,14 @@ class Loader {
   void check_shape(const pugi::xml_node& n) {
     const ElementRule* r = rule_for(n);
     if (!r) return;
+    std::map<std::string_view, int> seen;  // attribute name -> times given so far
     for (const auto& a : n.attributes()) {
       const std::string_view name = a.name();
+      if (const int before = seen[name]++; before > 0) {
+        diags_.error(diags_.full() ? at(n) : map_->at(n, name, before),
+                     fmt::format("<{}>: attribute '{}' is given twice; keep one", n.name(), name));
+        continue;
+      }
       if (std::find(r->attributes.begin(), r->attributes.end(), name) != r->attributes.end()) continue;
       if (diags_.full()) {  // only counted now: spare the search for its place
         diags_.error(at(n), {});
