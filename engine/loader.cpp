@@ -151,13 +151,31 @@ class Loader {
     auto file = std::make_shared<const std::string>(path);
     SourceMap map(text, file);
     pugi::xml_document doc;
-    const auto res = doc.load_buffer(text.data(), text.size(), pugi::parse_default | pugi::parse_declaration,
+    // parse_fragment keeps text outside the root element, which pugixml otherwise drops unseen.
+    const auto res = doc.load_buffer(text.data(), text.size(),
+                                     pugi::parse_default | pugi::parse_declaration | pugi::parse_fragment,
                                      pugi::encoding_utf8);
     if (!res) {
       diags_.error(map.at_offset(res.offset), fmt::format("malformed XML: {}", res.description()));
       return nullptr;
     }
     const pugi::xml_node root = doc.document_element();
+    if (!root) {
+      diags_.error(map.at_offset(static_cast<std::ptrdiff_t>(text.size())), "malformed XML: No document element found");
+      return nullptr;
+    }
+    for (const auto& n : doc.children()) {
+      if ((n.type() == pugi::node_pcdata || n.type() == pugi::node_cdata) &&
+          std::string_view(n.value()).find_first_not_of(" \t\r\n") != std::string_view::npos) {
+        diags_.error(map.at_offset(n.offset_debug()), "malformed XML: text outside the <chart> element");
+        return nullptr;
+      }
+      if (n.type() == pugi::node_element && n != root) {
+        diags_.error(map.at(n), fmt::format("malformed XML: a second root element <{}>; a chart file holds one <chart>",
+                                            n.name()));
+        return nullptr;
+      }
+    }
     if (std::string_view(root.name()) != "chart") {
       diags_.error(map.at(root), fmt::format("root element is <{}>; a chart file starts with <chart>", root.name()));
       return nullptr;
