@@ -150,6 +150,15 @@ class Loader {
     const int errors_before = diags_.error_count();
     auto file = std::make_shared<const std::string>(path);
     SourceMap map(text, file);
+    if (const std::size_t bad = invalid_utf8_at(text); bad != std::string::npos) {
+      const auto byte = static_cast<unsigned char>(text[bad]);
+      const bool utf16 = text.size() >= 2 && ((text[0] == '\xFF' && text[1] == '\xFE') || (text[0] == '\xFE' && text[1] == '\xFF'));
+      diags_.error(map.at_offset(static_cast<std::ptrdiff_t>(bad)),
+                   utf16       ? std::string("the file is UTF-16; save it as UTF-8")
+                   : byte == 0 ? std::string("a NUL byte; a chart file is UTF-8 text")
+                               : fmt::format("byte 0x{:02X} is not UTF-8; save the file as UTF-8", byte));
+      return nullptr;
+    }
     pugi::xml_document doc;
     // parse_fragment keeps text outside the root element, which pugixml otherwise drops unseen.
     const auto res = doc.load_buffer(text.data(), text.size(),

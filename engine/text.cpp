@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
 #include <numeric>
 
 namespace fbc {
@@ -56,6 +57,29 @@ std::string did_you_mean(std::string_view name, const std::vector<std::string_vi
   if (near.empty()) return {};
   std::vector<std::string_view> v(near.begin(), near.end());
   return (v.size() == 1 ? "did you mean " : "did you mean one of ") + join_quoted(v) + "?";
+}
+
+std::size_t invalid_utf8_at(std::string_view s) {
+  for (std::size_t k = 0; k < s.size();) {
+    const auto c = static_cast<unsigned char>(s[k]);
+    if (c == 0) return k;
+    if (c < 0x80) {
+      ++k;
+      continue;
+    }
+    const std::size_t n = (c & 0xE0) == 0xC0 ? 1 : (c & 0xF0) == 0xE0 ? 2 : (c & 0xF8) == 0xF0 ? 3 : 0;
+    if (n == 0 || k + n >= s.size()) return k;
+    std::uint32_t cp = c & (0x3Fu >> n);
+    for (std::size_t j = 1; j <= n; ++j) {
+      const auto d = static_cast<unsigned char>(s[k + j]);
+      if ((d & 0xC0) != 0x80) return k;
+      cp = cp << 6 | (d & 0x3Fu);
+    }
+    const std::uint32_t min = n == 1 ? 0x80 : n == 2 ? 0x800 : 0x10000;
+    if (cp < min || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return k;  // overlong, too large, surrogate
+    k += n + 1;
+  }
+  return std::string_view::npos;
 }
 
 }  // namespace fbc

@@ -18,4 +18,7 @@ std::string did_you_mean(std::string_view name, const std::vector<std::string_vi
 
 std::string join_quoted(const std::vector<std::string_view>& names, std::string_view sep = ", ");
 
+// Offset of the first byte that is not part of a valid UTF-8 character (or is NUL); npos if none.
+std::size_t invalid_utf8_at(std::string_view text);
+
 }  // namespace fbc
