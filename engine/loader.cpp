@@ -129,8 +129,10 @@ class Loader {
     }
     if (auto it = cache_.find(key); it != cache_.end()) return it->second;
 
-    std::ifstream in(path, std::ios::binary);
-    if (!in || fs::is_directory(path, ec)) {
+    // A regular file only: a folder cannot be read, /dev/zero has no end, opening a FIFO waits for a writer.
+    std::ifstream in;
+    if (fs::is_regular_file(path, ec)) in.open(path, std::ios::binary);
+    if (!in.is_open() || !in) {
       SourceLoc here = from.file ? from : SourceLoc{std::make_shared<const std::string>(path), 0, 0};
       diags_.error(here, fmt::format("cannot read chart file '{}': {}", path,
                                      !fs::exists(path, ec) ? "no such file" : "not a readable file"));
