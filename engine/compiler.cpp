@@ -167,6 +167,11 @@ class Compiler {
       if (!v) return std::nullopt;  // reported where the parameter is declared
       value = *v;
     }
+    if (!(std::abs(value) < 9.2e9)) {  // 292 years: beyond whole nanoseconds in 64 bits
+      diags_.error(g.sampling_loc, fmt::format("<group> {}: parameter '{}' = {} s is too long for a sampling time",
+                                               g.number, p->name, value));
+      return std::nullopt;
+    }
     // A REAL parameter holds 1 ms as 1.0000000475e-3 s: round to whole ns within float precision.
     const double ns = std::round(value * 1e9);
     if (ns <= 0 || std::abs(value * 1e9 - ns) > 1e-6 * ns) {
