@@ -35,5 +35,6 @@
   </blocks>
   <experiment duration="6s" sample="1ms" speedRef="n_set" speedActual="n_r" speedEmulated="n_em"
               torqueDut="T_dut" torqueDyno="T_dyno" saturated="saturated"
-              detailFrom="3s" detailTo="3.5s" doc="ramp 1 s ... 4 s to 300 rpm, pendulum mem = 1.5 kg"/>
+              detailFrom="3s" detailTo="3.5s" real="real/fig13.xml"
+              doc="ramp 1 s ... 4 s to 300 rpm, pendulum mem = 1.5 kg"/>
 </chart>

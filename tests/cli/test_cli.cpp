@@ -239,15 +239,15 @@ TEST_CASE("the README's fbchart commands run as documented", "[cli][docs]") {
   }
   REQUIRE(commands.size() >= 4);
   TempDir dir;
+  // In order, in one temp folder: a later command may read what an earlier one wrote.
   for (auto c : commands) {
-    DYNAMIC_SECTION(c) {
-      c = std::regex_replace(c, std::regex("--out out/"), "--out '" + dir.path().string() + "/");
-      c = std::regex_replace(c, std::regex("--out '([^ ]*)"), "--out '$1'");
-      const auto r = run_fbchart(c);
-      INFO(r.err);
-      CHECK(r.exit_code == 0);
-      CHECK_FALSE(r.out.empty());
-    }
+    INFO("README command: fbchart " << c);
+    // Every out/... path into the temp folder (which has no spaces), in and out alike.
+    c = std::regex_replace(c, std::regex("(^| )out/"), "$1" + dir.path().string() + "/");
+    const auto r = run_fbchart(c);
+    INFO(r.err);
+    CHECK(r.exit_code == 0);
+    CHECK_FALSE(r.out.empty());
   }
 }
 
@@ -303,4 +303,29 @@ TEST_CASE("plot: redraws an experiment's plot from its trace, byte for byte", "[
   r = run_fbchart("plot '" + dir.file("bad.csv") + "'");
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Catch::Contains("bad.csv:3: field 2 'x' is not a number"));
+}
+
+TEST_CASE("twin: the DUT on the dynamometer against the DUT on the real pendulum", "[cli][deml]") {
+  TempDir dir;
+  auto figures = [&](const std::string& extra, const std::string& name) {
+    const auto r = run_fbchart("twin charts/experiments/fig13.xml " + extra + " --out '" + dir.file(name) + "'");
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    std::map<std::string, double> fig;
+    for (const auto& l : csv_lines(read_file(dir.file(name) + "/twin_summary.csv"))) {
+      const auto f = split(l, ',');
+      if (f.size() >= 2 && f[0] != "figure") fig[f[0]] = std::stod(f[1]);
+    }
+    CHECK_THAT(read_file(dir.file(name) + "/twin.svg"), Catch::Contains("real load"));
+    return fig;
+  };
+  const auto good = figures("", "good");
+  CHECK(good.at("speed_difference_max") < 5.0);   // rpm, with 300 rpm and ±50 rpm pendulum swings
+  CHECK(good.at("torque_difference_max") < 0.5);  // N·m, against peaks of 8 N·m
+  // A detuned estimator (a 10x slower feedback gain) emulates worse: the comparison sees it.
+  const auto slow = figures("--set bench.dyn.k=5", "slow");
+  CHECK(slow.at("speed_difference_rms") > 2 * good.at("speed_difference_rms"));
+  const auto r = run_fbchart("twin charts/experiments/fig07.xml --out '" + dir.file("none") + "'");
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("its <experiment> names no real counterpart"));
 }
