@@ -1,0 +1,25 @@
+// The port sheet: what an engineer follows to rebuild a chart in the DCC editor.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "runtime/port/document.hpp"
+#include "runtime/port/lint.hpp"
+#include "runtime/port/port_model.hpp"
+
+namespace fbc::port {
+
+struct SheetInfo {
+  std::string source;  // the chart file, as given
+  LintOptions lint;  // the sampling-time rules assumed
+  std::vector<Finding> findings;  // of lint --dcc
+};
+
+Document port_sheet(const PortChart& c, const SheetInfo& info);
+
+// The steps no documented Openness call does, in the order to do them; the
+// Openness export refers to them by number.
+std::vector<std::string> manual_steps(const PortChart& c);
+
+}  // namespace fbc::port

@@ -1,0 +1,256 @@
+// fbchart export: port sheet, Openness C#, PLCopen XML (schema, round trip, identical simulation).
+#include <catch2/catch.hpp>
+
+#include <fmt/format.h>
+
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <regex>
+
+#include "engine/compiler.hpp"
+#include "engine/context.hpp"
+#include "engine/loader.hpp"
+#include "runtime/port/openness.hpp"
+#include "runtime/port/plcopen.hpp"
+#include "runtime/port/port_model.hpp"
+#include "runtime/port/port_sheet.hpp"
+#include "tests/support/chart_fixture.hpp"
+
+using namespace fbc;
+using namespace fbc::testing;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Loaded {
+  std::shared_ptr<const ChartDoc> doc;
+  std::shared_ptr<const CompiledChart> chart;
+};
+
+Loaded load(const std::string& path) {
+  Diagnostics d;
+  Loaded l;
+  l.doc = load_chart_file(path, d);
+  if (l.doc) l.chart = compile(*l.doc, {}, d);
+  return l;
+}
+
+Loaded load_text(const std::string& xml, const std::string& path) {
+  Diagnostics d;
+  Loaded l;
+  l.doc = load_chart_text(xml, path, d);
+  INFO(diag_text(d));
+  REQUIRE(l.doc);
+  l.chart = compile(*l.doc, {}, d);
+  REQUIRE(l.chart);
+  CHECK(d.warning_count() == 0);
+  return l;
+}
+
+// Every chart file under charts/ that compiles on its own (sub-charts with open inputs are skipped).
+std::vector<std::string> shipped_charts() {
+  std::vector<std::string> v;
+  for (const auto& e : fs::recursive_directory_iterator(source_dir() + "/charts"))
+    if (e.path().extension() == ".xml" && load(e.path().string()).chart) v.push_back(e.path().string());
+  std::sort(v.begin(), v.end());
+  return v;
+}
+
+std::size_t count(const std::string& s, const std::string& what) {
+  std::size_t n = 0;
+  for (auto p = s.find(what); p != std::string::npos; p = s.find(what, p + 1)) ++n;
+  return n;
+}
+
+const char* kWired = R"(<chart name="wired" baseClock="250us">
+  <runtimeGroups><group number="1" sampling="1ms"/><group number="2" sampling="16ms"/></runtimeGroups>
+  <parameters><param name="gain" value="2.5"/></parameters>
+  <interface>
+    <input name="w" unit="rad/s" bico="r0063"/>
+    <output name="T" unit="N·m" from="lim.Y" bico="p1503"/>
+    <output name="slow" from="avg.Y"/>
+  </interface>
+  <blocks>
+    <block type="MUL" name="g" group="1"><pin name="X1" input="w"/><pin name="X2" param="gain"/></block>
+    <block type="LIM" name="lim" group="1"><pin name="X" from="g.Y"/><pin name="LU" value="7.3"/><pin name="LL" value="-7.3"/></block>
+    <block type="PT1" name="avg" group="2"><pin name="X" from="lim.Y"/><pin name="T" value="0.1s"/></block>
+  </blocks>
+</chart>
+)";
+
+}  // namespace
+
+TEST_CASE("port sheet: groups, blocks in run sequence with every connector, BICO, manual steps", "[port]") {
+  const auto l = load_text(kWired, "wired.xml");
+  const auto pc = port::make_port_chart(*l.chart, *l.doc);
+  const std::string md = port::port_sheet(pc, {"wired.xml", {}, {}}).markdown();
+  INFO(md);
+  CHECK_THAT(md, Catch::Contains("| 1 | 1 ms | hardware, n = 4 (4 × 250 µs) | 2 |"));
+  CHECK_THAT(md, Catch::Contains("| 2 | 16 ms | software, value 1002 (2 × 8 ms) | 1 |"));
+  CHECK_THAT(md, Catch::Contains("#### 2. `lim`: LIM"));
+  CHECK_THAT(md, Catch::Contains("| X | in | REAL | g.Y |"));
+  CHECK_THAT(md, Catch::Contains("| X2 | in | REAL | 2.5 (parameter gain) |"));
+  CHECK_THAT(md, Catch::Contains("| LU | in | REAL | 7.3 |"));
+  CHECK_THAT(md, Catch::Contains("| Y | out | REAL | → avg.X, interface output T |"));
+  CHECK_THAT(md, Catch::Contains("| p21500 | g.X1 | input w | p21500 ← r0063 |"));
+  CHECK_THAT(md, Catch::Contains("| r21501 | lim.Y | output T | p1503 ← r21501 |"));
+  CHECK_THAT(md, Catch::Contains("| r21502 | avg.Y | output slow | ? ← r21502 (not given) |"));
+  CHECK_THAT(md, Catch::Contains("Interconnect `lim.Y` → `avg.X`."));
+  CHECK_THAT(md, Catch::Contains("sample and hold"));  // the cross-group assumption applies here
+  CHECK_THAT(md, !Catch::Contains("one-cycle delay"));  // no loop in this chart
+  const std::string html = port::port_sheet(pc, {"wired.xml", {}, {}}).html("x");
+  CHECK_THAT(html, Catch::Contains("<td>p21500 ← r0063</td>"));
+  CHECK_THAT(html, Catch::Contains("<h4>2. <code>lim</code>: LIM</h4>"));
+}
+
+TEST_CASE("port sheet CLI: --bico wires the DEML chart, Markdown or HTML, no overwrite without --force", "[port]") {
+  TempDir dir;
+  const std::string out = dir.file("deml.md");
+  auto r = run_fbchart("export --to port-sheet charts/deml/deml.xml --bico omega_r=r0063 --bico Tl_ref=p1503 -o " + out);
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const std::string md = read_file(out);
+  CHECK_THAT(md, Catch::Contains("p21500 ← r0063"));
+  CHECK_THAT(md, Catch::Contains("output Tl_ref | p1503 ← r"));
+  CHECK_THAT(md, Catch::Contains("(reads the previous cycle: a loop)"));
+  CHECK(run_fbchart("export --to port-sheet charts/deml/deml.xml -o " + out).exit_code == 1);
+  CHECK(run_fbchart("export --to port-sheet charts/deml/deml.xml --force -o " + out).exit_code == 0);
+  r = run_fbchart("export --to port-sheet charts/deml/deml.xml --format html");
+  CHECK_THAT(r.out, Catch::StartsWith("<!DOCTYPE html>"));
+  CHECK(run_fbchart("export --to port-sheet charts/deml/deml.xml --bico nothing=r1").exit_code == 2);
+}
+
+TEST_CASE("openness: deterministic, every block, pin value, interconnection and BICO wire", "[port]") {
+  for (const auto& path : shipped_charts()) {
+    INFO(path);
+    const auto l = load(path);
+    const auto pc = port::make_port_chart(*l.chart, *l.doc, {{"omega_r", "r0063"}});
+    const std::string cs = port::openness_csharp(pc, path, {});
+    CHECK(cs == port::openness_csharp(port::make_port_chart(*l.chart, *l.doc, {{"omega_r", "r0063"}}), path, {}));
+    CHECK(count(cs, "chart.Blocks.Create(") == pc.blocks.size());
+    std::size_t values = 0, wires = 0;
+    for (const auto& b : pc.blocks) {
+      CHECK_THAT(cs, Catch::Contains(fmt::format("var b_{} = chart.Blocks.Create(\"{}\");", b.dcc_name, b.type->name)));
+      for (std::size_t k = 0; k < b.in.size(); ++k) {
+        const auto kind = b.in[k].kind;
+        if (b.type->pins[k].dir == PinDir::Out) continue;
+        if (kind == port::Source::Kind::Constant || kind == port::Source::Kind::Param) {
+          ++values;
+          CHECK_THAT(cs, Catch::Contains(fmt::format("SetPinValue(b_{}, \"{}\", ", b.dcc_name, b.type->pins[k].name)));
+        }
+        if (kind == port::Source::Kind::Block) {
+          ++wires;
+          const auto& from = pc.blocks[static_cast<std::size_t>(b.in[k].index)];
+          CHECK_THAT(cs, Catch::Contains(fmt::format("// {} <- {}.{}: manual step", b.type->pins[k].name, from.dcc_name,
+                                                     from.type->pins[static_cast<std::size_t>(b.in[k].pin)].name)));
+        }
+      }
+    }
+    CHECK(count(cs, "SetPinValue(b_") == values);
+    CHECK(count(cs, ": manual step ") == wires);
+    CHECK(count(cs, ".Publish(true, ") == port::published(pc).size());
+    // Only the calls dcc-facts.md names.
+    const std::regex call(R"(\.(\w+)\()");
+    for (auto it = std::sregex_iterator(cs.begin(), cs.end(), call); it != std::sregex_iterator(); ++it) {
+      const std::string m = (*it)[1];
+      CHECK((m == "Create" || m == "Publish" || m == "Find"));
+    }
+  }
+  const auto l = load(source_dir() + "/charts/deml/deml.xml");
+  const std::string cs = port::openness_csharp(port::make_port_chart(*l.chart, *l.doc, {{"omega_r", "r0063"}}), "d", {});
+  CHECK_THAT(cs, Catch::Contains("driveObject.Parameters.Find(\"p21500\").Value = driveObject.Parameters.Find(\"r0063\");"));
+  CHECK_THAT(cs, Catch::Contains("var chart = charts.Create(\"deml\");"));
+}
+
+TEST_CASE("plcopen: export -> import -> export is identical and simulates bit for bit alike", "[port]") {
+  TempDir dir;
+  const auto charts = shipped_charts();
+  REQUIRE(charts.size() >= 3);
+  for (const auto& path : charts) {
+    INFO(path);
+    const auto a = load(path);
+    const std::string x1 = port::plcopen_export(port::make_port_chart(*a.chart, *a.doc));
+    Diagnostics d;
+    const std::string chart = port::plcopen_import(x1, "x1.xml", d);
+    INFO(diag_text(d) << chart);
+    REQUIRE(!chart.empty());
+    const auto b = load_text(chart, dir.file("imported.xml"));
+    const std::string x2 = port::plcopen_export(port::make_port_chart(*b.chart, *b.doc));
+    CHECK(x1 == x2);
+
+    // Same run: every interface output and every block output, each tick.
+    REQUIRE(a.chart->base_clock_ns == b.chart->base_clock_ns);
+    std::vector<std::pair<Slot, Slot>> pairs;
+    for (const auto& blk : a.chart->blocks)
+      for (const auto& pin : blk.type->pins) {
+        const std::string n = std::string(".") + std::string(pin.name);
+        const auto* s = a.chart->find_signal(blk.name + n);
+        const auto* t = b.chart->find_signal(port::dcc_name(blk.name) + n);
+        REQUIRE(s);
+        REQUIRE(t);
+        pairs.push_back({s->slot, t->slot});
+      }
+    for (const auto& o : a.chart->outputs) {
+      const auto* t = b.chart->find_signal(o.name);
+      REQUIRE(t);
+      pairs.push_back({o.slot, t->slot});
+    }
+    Context ca(a.chart), cb(b.chart);
+    for (int k = 0; k < 4000; ++k) {
+      ca.step();
+      cb.step();
+      for (const auto& [sa, sb] : pairs) {
+        const double va = ca.read(sa), vb = cb.read(sb);
+        if (std::memcmp(&va, &vb, sizeof va) != 0) {
+          FAIL_CHECK("tick " << k << ": " << va << " != " << vb);
+          k = 4000;
+          break;
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("plcopen: the export validates against the TC6 2.01 schema", "[port]") {
+  const std::string xsd = source_dir() + "/../shared/plcopen/tc6_xml_v201.xsd";
+  if (!fs::exists(xsd) || std::system("xmllint --version >/dev/null 2>&1") != 0) {
+    WARN("skipped: " << xsd << " or xmllint is absent");
+    return;
+  }
+  TempDir dir;
+  for (const auto& path : shipped_charts()) {
+    static int n = 0;
+    const std::string out = dir.file(std::to_string(++n) + ".plcopen.xml");
+    const auto r = run_fbchart("export --to plcopen " + path + " -o " + out);
+    INFO(path << r.err);
+    REQUIRE(r.exit_code == 0);
+    CHECK(std::system(("xmllint --noout --schema " + xsd + " " + out + " 2>/dev/null").c_str()) == 0);
+  }
+}
+
+TEST_CASE("plcopen: structure of the export; import CLI and its errors", "[port]") {
+  const auto l = load_text(kWired, "wired.xml");
+  const std::string x = port::plcopen_export(port::make_port_chart(*l.chart, *l.doc));
+  CHECK_THAT(x, Catch::Contains("<task name=\"group1\" interval=\"T#1ms\" priority=\"1\"><pouInstance name=\"g1\" "
+                                "typeName=\"wired_g1\"/></task>"));
+  CHECK_THAT(x, Catch::Contains("<task name=\"group2\" interval=\"T#16ms\""));
+  CHECK_THAT(x, Catch::Contains("<block localId=\"2\" typeName=\"LIM\" instanceName=\"lim\" executionOrderId=\"2\">"));
+  CHECK_THAT(x, Catch::Contains("<expression>lim_Y</expression></outVariable>"));  // into group 2 by a global
+  CHECK_THAT(x, Catch::Contains("<variable formalParameter=\"X\"><connectionPointIn><connection refLocalId=\"1\" "
+                                "formalParameter=\"Y\"/></connectionPointIn></variable>"));
+  CHECK_THAT(x, Catch::Contains("<expression>7.3</expression>"));
+  TempDir dir;
+  const std::string p = dir.write("x.xml", x);
+  const std::string out = dir.file("back.xml");
+  auto r = run_fbchart("import plcopen " + p + " -o " + out);
+  INFO(r.err);
+  CHECK(r.exit_code == 0);
+  CHECK_THAT(read_file(out), Catch::Contains("<block type=\"PT1\" name=\"avg\" group=\"2\"><pin name=\"X\" from=\"lim.Y\"/>"));
+  CHECK(run_fbchart("import plcopen " + p + " -o " + out).exit_code == 1);  // exists, no --force
+  const std::string broken = dir.write("broken.xml", "<project>\n  <instances>\n</project>\n");
+  r = run_fbchart("import plcopen " + broken);
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("broken.xml:3:"));
+  CHECK(run_fbchart("import plcopen " + dir.file("none.xml")).exit_code == 1);
+}
