@@ -32,3 +32,16 @@ test: build
 
 clean:
 	rm -rf $(BUILD)
+
+# Benchmarks, on demand only: a Release build (-O2) in its own folder; prints the figures and their
+# ratios to the baselines (docs/performance.md). BENCH_ARGS go to Google Benchmark, e.g.
+# make bench BENCH_ARGS='--benchmark_filter="engine|hand"'
+BENCH_BUILD ?= build-bench
+BENCH_ARGS ?=
+.PHONY: bench
+bench:
+	@$(MAKE) --no-print-directory setup DEBIAN_PACKAGES="$(DEBIAN_PACKAGES) libbenchmark-dev"
+	cmake -S . -B $(BENCH_BUILD) -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O2 -DNDEBUG" \
+	  -DFBCHART_BENCH=ON -DBUILD_TESTING=OFF
+	cmake --build $(BENCH_BUILD) -j $(JOBS) --target fbchart_bench
+	./$(BENCH_BUILD)/bench/fbchart_bench $(BENCH_ARGS)

@@ -1,0 +1,253 @@
+// fbchart benchmarks (make bench): figures and ratios, never asserted.
+//
+//   engine/N        block evaluations per second on the synthetic chart of N blocks
+//   hand/N          the same chart written by hand in C++ (the baseline)
+//   compile/N       load + compile of the synthetic chart from its file
+//   ideal_bench     the DEML chart on the ideal bench: simulated seconds per wall second
+//   fig13           the Fig. 13 experiment (when charts/experiments/fig13.xml is there)
+//   contexts        one compiled chart run in several threads (sweeps scale so)
+//
+// After the runs, a summary prints the ratios and the targets.
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <thread>
+#include <string>
+#include <vector>
+
+#include "bench/synthetic.hpp"
+#include "engine/compiler.hpp"
+#include "engine/context.hpp"
+#include "runtime/host_timing.hpp"
+
+namespace {
+
+using fbc::CompiledChart;
+using fbc::Context;
+
+const std::vector<std::int64_t> kSizes = {1'000, 10'000, 100'000};
+
+std::string source_dir() { return FBCHART_SOURCE_DIR; }
+
+std::string synthetic_file(std::size_t n) {
+  const auto dir = std::filesystem::temp_directory_path() / "fbchart-bench";
+  std::filesystem::create_directories(dir);
+  const auto path = (dir / ("synthetic_" + std::to_string(n) + ".xml")).string();
+  if (!std::filesystem::exists(path)) std::ofstream(path) << fbc::bench::synthetic_xml(n);
+  return path;
+}
+
+std::shared_ptr<const CompiledChart> compile_or_die(const std::string& path) {
+  fbc::Diagnostics d;
+  auto c = fbc::compile_file(path, {}, d);
+  if (!c) {
+    for (const auto& x : d.all()) std::fprintf(stderr, "%s\n", x.str().c_str());
+    throw std::runtime_error("cannot compile " + path);
+  }
+  return c;
+}
+
+std::shared_ptr<const CompiledChart> synthetic(std::size_t n) {
+  static std::map<std::size_t, std::shared_ptr<const CompiledChart>> cache;
+  auto& c = cache[n];
+  if (!c) c = compile_or_die(synthetic_file(n));
+  return c;
+}
+
+// The engine and the hand-written chart must agree to the bit before either is timed.
+void check_same(std::size_t n) {
+  const auto c = synthetic(n);
+  Context ctx(c);
+  fbc::bench::HandChart hand(n);
+  for (int t = 0; t < 50; ++t) {
+    ctx.step();
+    hand.step();
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto* s = c->find_signal("b" + std::to_string(k) + ".Y");
+    if (!s || static_cast<float>(ctx.read(s->slot)) != hand.y(k))
+      throw std::runtime_error("engine and hand-written chart differ at block " + std::to_string(k));
+  }
+}
+
+void BM_engine(benchmark::State& st) {
+  const auto n = static_cast<std::size_t>(st.range(0));
+  check_same(n);
+  Context ctx(synthetic(n));
+  for (auto _ : st) ctx.step();
+  st.SetItemsProcessed(st.iterations() * st.range(0));
+  st.counters["ns/block"] = benchmark::Counter(static_cast<double>(st.iterations() * st.range(0)),
+                                               benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_engine)->Name("engine")->ArgName("N")->Arg(1'000)->Arg(10'000)->Arg(100'000);
+
+void BM_hand(benchmark::State& st) {
+  const auto n = static_cast<std::size_t>(st.range(0));
+  fbc::bench::HandChart hand(n);
+  for (auto _ : st) {
+    hand.step();
+    benchmark::ClobberMemory();
+  }
+  st.SetItemsProcessed(st.iterations() * st.range(0));
+  st.counters["ns/block"] = benchmark::Counter(static_cast<double>(st.iterations() * st.range(0)),
+                                               benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_hand)->Name("hand")->ArgName("N")->Arg(1'000)->Arg(10'000)->Arg(100'000);
+
+void BM_compile(benchmark::State& st) {
+  const auto n = static_cast<std::size_t>(st.range(0));
+  const std::string path = synthetic_file(n);
+  for (auto _ : st) benchmark::DoNotOptimize(compile_or_die(path));
+  st.counters["us/block"] = benchmark::Counter(static_cast<double>(st.iterations() * st.range(0)) * 1e-6,
+                                               benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_compile)
+    ->Name("compile")
+    ->ArgName("N")
+    ->Arg(1'000)
+    ->Arg(3'000)
+    ->Arg(10'000)
+    ->Arg(30'000)
+    ->Arg(100'000)
+    ->Unit(benchmark::kMillisecond);
+
+// One simulated second per iteration; the counter is simulated seconds per wall second.
+void run_seconds(benchmark::State& st, const std::string& path) {
+  const auto c = compile_or_die(path);
+  Context ctx(c);
+  const std::int64_t ticks = 1'000'000'000 / c->base_clock_ns;
+  for (auto _ : st) {
+    ctx.reset();
+    ctx.run_ticks(ticks);
+  }
+  st.counters["realtime"] = benchmark::Counter(static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
+}
+
+void BM_ideal_bench(benchmark::State& st) { run_seconds(st, source_dir() + "/charts/experiments/ideal_bench.xml"); }
+BENCHMARK(BM_ideal_bench)->Name("ideal_bench")->Unit(benchmark::kMillisecond);
+
+const std::string kFig13 = source_dir() + "/charts/experiments/fig13.xml";
+
+void BM_fig13(benchmark::State& st) {
+  if (!std::filesystem::exists(kFig13)) {
+    st.SkipWithError("charts/experiments/fig13.xml is not there yet");
+    return;
+  }
+  run_seconds(st, kFig13);
+}
+BENCHMARK(BM_fig13)->Name("fig13")->Unit(benchmark::kMillisecond);
+
+// Independent contexts of one compiled chart, one per thread: how a sweep scales with cores.
+void BM_contexts(benchmark::State& st) {
+  static const auto c = compile_or_die(source_dir() + "/charts/experiments/ideal_bench.xml");
+  Context ctx(c);
+  const std::int64_t ticks = 100'000'000 / c->base_clock_ns;  // 0.1 s simulated
+  for (auto _ : st) {
+    ctx.reset();
+    ctx.run_ticks(ticks);
+  }
+  st.SetItemsProcessed(st.iterations());  // variants of 0.1 s
+}
+BENCHMARK(BM_contexts)->Name("contexts")->Threads(1)->Threads(2)->Threads(4)->UseRealTime()->Unit(benchmark::kMillisecond);
+
+// Collects the runs for the summary, printing them as the console reporter does.
+class Collector : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const auto& r : runs)
+      if (!r.error_occurred && r.run_type == Run::RT_Iteration) results[r.benchmark_name()] = r;
+    ConsoleReporter::ReportRuns(runs);
+  }
+  std::map<std::string, Run> results;
+};
+
+double counter(const Collector& c, const std::string& name, const std::string& key) {
+  const auto it = c.results.find(name);
+  if (it == c.results.end()) return 0;
+  const auto k = it->second.counters.find(key);
+  return k == it->second.counters.end() ? 0 : static_cast<double>(k->second);
+}
+
+double seconds(const Collector& c, const std::string& name) {
+  const auto it = c.results.find(name);
+  if (it == c.results.end()) return 0;
+  return it->second.GetAdjustedRealTime() / benchmark::GetTimeUnitMultiplier(it->second.time_unit);
+}
+
+const char* verdict(bool met) { return met ? "met" : "MISSED"; }
+
+void fig13_split() {
+  if (!std::filesystem::exists(kFig13)) return;
+  const auto c = compile_or_die(kFig13);
+  const auto h = fbc::measure_host(c, {});
+  std::map<std::string, double> by;  // ns per simulated second
+  std::map<std::string_view, std::string_view> family;
+  for (const auto& b : c->blocks) family[b.type->name] = b.type->family;
+  for (const auto& t : h.types) {
+    const std::string_view f = family[t.type];
+    const std::string part = f == "drive" ? "drives" : f == "plant" ? "mechanics" : f == "stimulus" ? "stimulus" : "chart";
+    double executions = 0;
+    for (const auto& b : c->blocks)
+      if (b.type->name == t.type)
+        executions += 1e9 / static_cast<double>(c->groups[static_cast<std::size_t>(b.group)].sampling_ns);
+    by[part] += t.ns_per_execution * executions;
+  }
+  double sum = 0;
+  for (const auto& [part, ns] : by) sum += ns;
+  std::printf("  fig13 split (fbchart timing --host, per block type):");
+  for (const auto& [part, ns] : by) std::printf(" %s %.1f ms/s (%.0f %%);", part.c_str(), ns * 1e-6, 100 * ns / sum);
+  std::printf("\n");
+}
+
+void summary(const Collector& c) {
+  std::printf("\nsummary (this machine; figures vary from run to run)\n");
+  for (auto n : kSizes) {
+    const std::string a = "engine/N:" + std::to_string(n), b = "hand/N:" + std::to_string(n);
+    const double e = counter(c, a, "ns/block") * 1e9, h = counter(c, b, "ns/block") * 1e9;
+    if (e > 0 && h > 0)
+      std::printf("  N = %6lld: engine %.2f ns/block (%.0f M blocks/s), hand-written %.2f ns/block: ratio %.2f "
+                  "(target <= 1.5: %s)\n",
+                  static_cast<long long>(n), e, 1e3 / e, h, e / h, verdict(e / h <= 1.5));
+  }
+  const double c1k = seconds(c, "compile/N:1000"), c100k = seconds(c, "compile/N:100000");
+  for (auto n : {1'000, 3'000, 10'000, 30'000, 100'000}) {
+    const double s = seconds(c, "compile/N:" + std::to_string(n));
+    if (s > 0) std::printf("  load + compile %6d blocks: %8.2f ms, %.2f us/block\n", n, s * 1e3, s * 1e6 / n);
+  }
+  if (c1k > 0 && c100k > 0)
+    std::printf("  100 000 blocks in %.3f s (target <= 0.5 s: %s); per block x%.2f from 1 000 to 100 000 "
+                "(linear: ~1)\n",
+                c100k, verdict(c100k <= 0.5), (c100k / 1e5) / (c1k / 1e3));
+  if (const double r = counter(c, "ideal_bench", "realtime"); r > 0)
+    std::printf("  ideal bench: %.0fx real time\n", r);
+  if (const double r = counter(c, "fig13", "realtime"); r > 0) {
+    std::printf("  fig13: %.0fx real time (target >= 1000x: %s)\n", r, verdict(r >= 1000));
+    fig13_split();
+  } else {
+    std::printf("  fig13: not run (filtered out, or charts/experiments/fig13.xml missing)\n");
+  }
+  const double t1 = counter(c, "contexts/real_time/threads:1", "items_per_second");
+  for (int t : {2, 4}) {
+    const double tn = counter(c, "contexts/real_time/threads:" + std::to_string(t), "items_per_second");
+    if (t1 > 0 && tn > 0)
+      std::printf("  %d threads: %.2fx the variants per second of 1 (%u cores)\n", t, tn / t1,
+                  std::thread::hardware_concurrency());
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  Collector c;
+  benchmark::RunSpecifiedBenchmarks(&c);
+  summary(c);
+  benchmark::Shutdown();
+  return 0;
+}
