@@ -43,13 +43,16 @@ std::string pin_label(const PortChart& c, const Source& s, DataType t) {
 std::string draw_svg(const PortChart& c) {
   const std::size_t n = c.blocks.size();
   std::vector<Box> box(n);
+  // Blocks are listed group by group in run sequence: reading one listed later (a loop, or a group
+  // that runs after) reads an older value. Cutting those connections leaves a DAG to lay out.
+  auto late = [](const Source& s, std::size_t reader) { return s.index >= static_cast<int>(reader); };
   // Columns by longest path over current-cycle connections (a DAG: previous-cycle reads are cut).
   for (std::size_t pass = 0; pass <= n; ++pass) {
     bool changed = false;
     for (std::size_t b = 0; b < n; ++b)
       for (std::size_t k = 0; k < c.blocks[b].in.size(); ++k) {
         const Source& s = c.blocks[b].in[k];
-        if (c.blocks[b].type->pins[k].dir != PinDir::In || s.kind != Source::Kind::Block || s.feedback) continue;
+        if (c.blocks[b].type->pins[k].dir != PinDir::In || s.kind != Source::Kind::Block || late(s, b)) continue;
         const int want = box[static_cast<std::size_t>(s.index)].column + 1;
         if (want > box[b].column) box[b].column = want, changed = true;
       }
@@ -99,7 +102,7 @@ std::string draw_svg(const PortChart& c) {
       const Source& s = c.blocks[b].in[k];
       if (c.blocks[b].type->pins[k].dir != PinDir::In) continue;
       if (s.kind == Source::Kind::Block) {
-        const bool back = s.feedback || box[static_cast<std::size_t>(s.index)].column >= box[b].column;
+        const bool back = late(s, b) || box[static_cast<std::size_t>(s.index)].column >= box[b].column;
         edges.push_back({s.index, s.pin, static_cast<int>(b), static_cast<int>(k), back,
                          back ? std::vector<int>{} : lanes_for(s.index, s.pin, box[static_cast<std::size_t>(s.index)].column, box[b].column)});
         if (!back) preds[b].push_back(edges.back().via.empty() ? s.index : edges.back().via.back());
@@ -265,7 +268,7 @@ std::string draw_svg(const PortChart& c) {
       ".title{{font-size:15px;font-weight:bold}}</style>\n"
       "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
       "<text x=\"{2}\" y=\"{3}\" class=\"title\">chart {4}: blocks labelled group/run-sequence, dashed red: "
-      "previous-cycle (feedback) connection</text>\n{5}{6}{7}{8}</svg>\n",
+      "reads a block that runs later (previous cycle, or a later group)</text>\n{5}{6}{7}{8}</svg>\n",
       width, height + 10, kMargin, kMargin - 12, html_escape(c.name), legend, wires, boxes, labels);
 }
 
