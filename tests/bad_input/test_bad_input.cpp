@@ -234,3 +234,105 @@ TEST_CASE("bad input: 200 000 blocks in one chart", "[bad_input]") {
   CHECK(r.exit_code == 0);
   CHECK(first_diagnostic(r) == "ok: chart 'big': 200000 blocks, 1 runtime group(s), base clock 125 µs");
 }
+
+// Only the first Diagnostics::kMaxShown errors are shown; the rest are counted.
+void check_capped(const Run& r, const std::string& path, int errors) {
+  const auto l = lines_of(r.err);
+  REQUIRE(l.size() >= 2);
+  CHECK(l.size() == 102);  // 100 shown, the note, the summary
+  CHECK(l[l.size() - 2] == "note: " + std::to_string(errors - 100) + " more error(s) and warning(s) not shown");
+  CHECK(l.back() == path + ": " + std::to_string(errors) + " error(s), 0 warning(s)");
+}
+
+TEST_CASE("bad input: 200 000 blocks, each with a wrong connection", "[bad_input]") {
+  TempDir tmp;
+  std::string blocks;
+  for (int k = 0; k < 200'000; ++k)
+    blocks += "<block type=\"ADD\" name=\"b" + std::to_string(k) + "\"><pin name=\"X1\" from=\"n" + std::to_string(k) +
+              ".Y\"/></block>\n";
+  const std::string path = tmp.write("wrong.xml", chart_with(blocks));
+  const Run r = run_guarded("check '" + path + "'");
+  check_no_crash_no_hang(r);
+  CHECK(r.exit_code == 2);
+  CHECK(first_diagnostic(r) == path + ":4:44: error: b0.X1 (ADD REAL): from=\"n0.Y\": no block or sub-chart 'n0' in "
+                                      "chart 'big'; did you mean 'b0'?");
+  check_capped(r, path, 200'000);
+}
+
+TEST_CASE("bad input: 100 000 unknown attributes on one element", "[bad_input]") {
+  TempDir tmp;
+  std::string attrs;
+  for (int k = 0; k < 100'000; ++k) attrs += " u" + std::to_string(k) + "=\"1\"";
+  const std::string path = tmp.write("attrs.xml", chart_with("<block type=\"ADD\" name=\"a\"" + attrs + "/>\n"));
+  const Run r = run_guarded("check '" + path + "'");
+  check_no_crash_no_hang(r);
+  CHECK(r.exit_code == 2);
+  CHECK(first_diagnostic(r) == path + ":4:28: error: <block>: unknown attribute 'u0'; valid: 'type', 'name', 'group', "
+                                      "'seq', 'comment'");
+  check_capped(r, path, 100'000);
+}
+
+TEST_CASE("bad input: 200 000 blocks each reading the next (feedback warnings), --strict", "[bad_input]") {
+  TempDir tmp;
+  std::string blocks;
+  for (int k = 0; k < 200'000; ++k)
+    blocks += "<block type=\"ADD\" name=\"b" + std::to_string(k) + "\"><pin name=\"X1\" from=\"b" +
+              std::to_string(k + 1) + ".Y\"/></block>\n";
+  blocks += "<block type=\"ADD\" name=\"b200000\"/>\n";
+  const std::string path = tmp.write("backwards.xml", chart_with(blocks));
+  const Run r = run_guarded("check --strict '" + path + "'");
+  check_no_crash_no_hang(r);
+  CHECK(r.exit_code == 2);
+  CHECK(first_diagnostic(r) == path + ":4:29: error: b0.X1 reads b1 of the previous cycle: 'b1' runs after 'b0' in "
+                                      "group 1 (one-cycle delay); move it earlier or use order=\"dataflow\"");
+  check_capped(r, path, 200'000);
+}
+
+TEST_CASE("bad input: a 50 MB attribute", "[bad_input]") {
+  TempDir tmp;
+  const std::string big(50'000'000, 'x');
+  SECTION("in a comment: fine") {
+    const std::string path = tmp.write("comment.xml", chart_with("<block type=\"ADD\" name=\"a\" comment=\"" + big + "\"/>\n"));
+    const Run r = run_guarded("check '" + path + "'");
+    check_no_crash_no_hang(r);
+    CHECK(r.exit_code == 0);
+    CHECK(first_diagnostic(r) == "ok: chart 'big': 1 blocks, 1 runtime group(s), base clock 125 µs");
+  }
+  SECTION("as a name: the message is cut") {
+    const std::string path = tmp.write("name.xml", chart_with("<block type=\"ADD\" name=\"-" + big + "\"/>\n"));
+    const Run r = run_guarded("check '" + path + "'");
+    check_no_crash_no_hang(r);
+    CHECK(r.exit_code == 2);
+    const std::string first = first_diagnostic(r);
+    CHECK_THAT(first, Catch::StartsWith(path + ":4:19: error: <block>: '-xxxxxxxx"));
+    CHECK_THAT(first, Catch::Contains("xxx... (") && Catch::EndsWith(" bytes cut)"));
+    CHECK(r.err.size() < 2000);
+  }
+}
+
+TEST_CASE("bad input: 100 000 pins on one block", "[bad_input]") {
+  TempDir tmp;
+  std::string pins;
+  for (int k = 0; k < 100'000; ++k) pins += "<pin name=\"P" + std::to_string(k) + "\" value=\"1\"/>";
+  const std::string path = tmp.write("pins.xml", chart_with("<block type=\"ADD\" name=\"a\">" + pins + "</block>\n"));
+  const Run r = run_guarded("check '" + path + "'");
+  check_no_crash_no_hang(r);
+  CHECK(r.exit_code == 2);
+  CHECK(first_diagnostic(r) == path + ":4:28: error: <pin> a.P0: ADD has no connector 'P0'; valid: 'X1', 'X2', 'X3', "
+                                      "'X4', 'Y'");
+  check_capped(r, path, 100'000);
+}
+
+TEST_CASE("bad input: a device or a FIFO as a chart is no file to read", "[bad_input]") {
+  TempDir tmp;
+  const std::string fifo = tmp.file("fifo.xml");
+  REQUIRE(mkfifo(fifo.c_str(), 0600) == 0);
+  for (const std::string& path : {std::string("/dev/zero"), fifo}) {
+    DYNAMIC_SECTION((path == fifo ? "a FIFO" : path)) {  // a fixed name: the FIFO's folder differs per run
+      const Run r = run_guarded("check '" + path + "'");
+      check_no_crash_no_hang(r);
+      CHECK(r.exit_code == 2);
+      CHECK(first_diagnostic(r) == path + ": error: cannot read chart file '" + path + "': not a readable file");
+    }
+  }
+}

@@ -1,0 +1,6 @@
+<chart name="c" baseClock="125us">
+  <runtimeGroups><group number="1" sampling="1ms"/></runtimeGroups>
+  <blocks>
+    <block type="ADD" name="a" type="SUB"/>
+  </blocks>
+</chart>

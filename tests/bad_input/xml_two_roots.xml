@@ -1,0 +1,7 @@
+<chart name="c" baseClock="125us">
+  <runtimeGroups><group number="1" sampling="1ms"/></runtimeGroups>
+  <blocks>
+    <block type="ADD" name="a"/>
+  </blocks>
+</chart>
+<chart name="d" baseClock="125us"/>
