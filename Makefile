@@ -7,7 +7,7 @@ JOBS ?= $(shell nproc)
 DEBIAN_PACKAGES := cmake make g++ libpugixml-dev libeigen3-dev catch2 libfmt-dev libcli11-dev libxml2-utils
 DEMO_OUT ?= out/fig13
 
-.PHONY: setup build demo test clean
+.PHONY: setup build demo test test-asan fuzz clean
 
 setup:
 	@missing=""; for p in $(DEBIAN_PACKAGES); do \
@@ -29,6 +29,30 @@ demo: build
 
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+
+# The whole suite again under AddressSanitizer and UndefinedBehaviorSanitizer: preset asan of
+# CMakePresets.json, in build-asan; any report fails the run (docs/hardening.md).
+test-asan: setup
+	cmake --preset asan
+	cmake --build --preset asan -j $(JOBS)
+	ctest --preset asan -j $(JOBS)
+
+# libFuzzer on the chart loader + compiler and on value parsing, FUZZ_SECONDS each, from a seed
+# corpus of the shipped charts and tests/bad_input; needs clang (installed here if missing).
+# New inputs go to $(FUZZ_BUILD)/corpus, crashes to $(FUZZ_BUILD)/crash-* (docs/hardening.md).
+FUZZ_BUILD ?= build-fuzz
+FUZZ_SECONDS ?= 60
+FUZZ_FLAGS = -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+  -artifact_prefix=$(FUZZ_BUILD)/
+fuzz:
+	@$(MAKE) --no-print-directory setup DEBIAN_PACKAGES="$(DEBIAN_PACKAGES) clang libclang-rt-14-dev"
+	cmake -S fuzz -B $(FUZZ_BUILD) -DCMAKE_CXX_COMPILER=clang++
+	cmake --build $(FUZZ_BUILD) -j $(JOBS)
+	rm -rf $(FUZZ_BUILD)/seeds && mkdir -p $(FUZZ_BUILD)/seeds $(FUZZ_BUILD)/corpus/chart $(FUZZ_BUILD)/corpus/value
+	n=0; for f in $$(find charts tests/bad_input -name '*.xml' | sort); do n=$$((n + 1)); \
+	  { printf T; cat "$$f"; } > $(FUZZ_BUILD)/seeds/top$$n; { printf S; cat "$$f"; } > $(FUZZ_BUILD)/seeds/sub$$n; done
+	./$(FUZZ_BUILD)/chart_fuzzer $(FUZZ_FLAGS) -dict=fuzz/chart.dict $(FUZZ_BUILD)/corpus/chart $(FUZZ_BUILD)/seeds
+	./$(FUZZ_BUILD)/value_fuzzer $(FUZZ_FLAGS) $(FUZZ_BUILD)/corpus/value fuzz/seeds/value
 
 clean:
 	rm -rf $(BUILD)
