@@ -203,6 +203,9 @@ std::vector<Finding> lint_dcc(const ChartDoc& doc, const CompiledChart& c, const
   std::stable_sort(f.begin(), f.end(), [](const Finding& a, const Finding& b) {
     return key_of(a.loc) < key_of(b.loc);
   });
+  // A sub-chart used twice declares its blocks once: one finding per place and message.
+  f.erase(std::unique(f.begin(), f.end(), [](const Finding& a, const Finding& b) { return a.str() == b.str(); }),
+          f.end());
   return f;
 }
 
