@@ -18,6 +18,7 @@ namespace fbc {
 namespace {
 
 constexpr std::int64_t kMaxTicks = 20'000'000'000;  // a run longer than this is surely a typo
+constexpr double kMaxTraceBytes = 4e9;              // a quarter of this machine class's memory
 
 std::vector<std::string> split_list(const std::vector<std::string>& items) {
   std::vector<std::string> names;
@@ -110,6 +111,15 @@ std::optional<RunPlan> plan_run(const CompiledChart& c, const std::string& durat
     bad = true;
   }
   if (bad) return std::nullopt;
+  // The trace is held in memory, reserved up front (the cyclic path allocates nothing): bound it.
+  const double rows = static_cast<double>((p.ticks + p.sample_ticks - 1) / p.sample_ticks);
+  const double bytes = rows * static_cast<double>(p.signals.size() + 1) * 8;
+  if (bytes > kMaxTraceBytes) {
+    err << fmt::format("error: the trace would take {:.1f} GB ({:.0f} rows x {} signals); trace fewer signals, "
+                       "sample less often (--sample) or run shorter (--duration)\n",
+                       bytes / 1e9, rows, p.signals.size());
+    return std::nullopt;
+  }
   return p;
 }
 

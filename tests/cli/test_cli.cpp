@@ -181,6 +181,9 @@ TEST_CASE("run: bad arguments are reported with what would be right", "[cli]") {
   r = run_fbchart("run '" + chart + "' --duration 1.1ms --out '" + out + "'");
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Catch::Contains("not a whole number of base-clock ticks (250 µs)"));
+  r = run_fbchart("run '" + chart + "' --duration 2000000s --sample 250us --out '" + out + "'");
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("error: the trace would take 128.0 GB (8000000000 rows x 1 signals)"));
   r = run_fbchart("run");
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Catch::Contains("chart is required"));
@@ -328,4 +331,27 @@ TEST_CASE("twin: the DUT on the dynamometer against the DUT on the real pendulum
   const auto r = run_fbchart("twin charts/experiments/fig07.xml --out '" + dir.file("none") + "'");
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Catch::Contains("its <experiment> names no real counterpart"));
+}
+
+TEST_CASE("run: a diverging plant stops the run, names block, signal and time, keeps the trace marked incomplete",
+          "[cli]") {
+  TempDir dir;
+  // 10 N·m on 0.01 kg·m²: 1000 rad/s²; the execution at t = 9 ms integrates to 10 ms and reaches the
+  // 10 rad/s speed bound.
+  const auto chart = dir.write("runaway.xml", R"(<chart name="runaway" baseClock="1ms">
+  <runtimeGroups><group number="1" sampling="1ms"/></runtimeGroups>
+  <blocks>
+    <block type="MECH_RIGID" name="shaft">
+      <pin name="T_M" value="10"/><pin name="J" value="0.01"/><pin name="B" value="0"/><pin name="W_MAX" value="10"/>
+    </block>
+  </blocks>
+</chart>)");
+  const auto out = dir.file("out");
+  const auto r = run_fbchart("run '" + chart + "' --duration 1s --trace shaft.OMEGA --out '" + out + "'");
+  CHECK(r.exit_code == 1);
+  CHECK_THAT(r.err, Catch::Contains("error: numeric fault at t = 0.009 s: shaft.FAULT (MECH_RIGID) is set"));
+  const std::string csv = read_file(out + "/trace.csv");
+  CHECK_THAT(csv, Catch::Contains("# status: incomplete: numeric fault at t = 0.009 s"));
+  const auto rows = csv_lines(csv);
+  CHECK(rows.size() == 11);  // header and t = 0 ... 9 ms: the trace up to the fault
 }
