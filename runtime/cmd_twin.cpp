@@ -25,17 +25,6 @@ struct TwinArgs {
   bool force = false;
 };
 
-// A role's column of a run, in `unit`.
-std::vector<double> role_column(const TraceTable& t, const std::string& name, std::string_view unit) {
-  const int c = t.find(name);
-  if (c < 0) return {};
-  std::vector<double> v = t.columns[static_cast<std::size_t>(c)];
-  std::string why;
-  if (const auto f = convert_to(Quantity{1.0, t.units[static_cast<std::size_t>(c)]}, unit, &why))
-    for (double& x : v) x *= *f;
-  return v;
-}
-
 int twin(const TwinArgs& a, std::ostream& out, std::ostream& err) {
   const auto emulated = build_chart(a.chart, err);
   if (!emulated) return kExitInvalid;
@@ -75,8 +64,8 @@ int twin(const TwinArgs& a, std::ostream& out, std::ostream& err) {
       return kExitFailure;
     }
   const TraceTable te = to_table(re.trace, emulated->base_clock_ns), tr = to_table(rr.trace, real->base_clock_ns);
-  const auto ne = role_column(te, x.speed_actual, "rpm"), nr = role_column(tr, x.speed_actual, "rpm");
-  const auto me = role_column(te, x.torque_dut, "N·m"), mr = role_column(tr, x.torque_dut, "N·m");
+  const auto ne = te.column_in(x.speed_actual, "rpm"), nr = tr.column_in(x.speed_actual, "rpm");
+  const auto me = te.column_in(x.torque_dut, "N·m"), mr = tr.column_in(x.torque_dut, "N·m");
   const std::size_t n = std::min({ne.size(), nr.size(), me.size(), mr.size()});
   double nmax = 0, nsq = 0, mmax = 0, msq = 0;
   std::string csv = "time [s],n_emulated [rpm],n_real [rpm],T_dut_emulated [N·m],T_dut_real [N·m]\n";

@@ -15,22 +15,6 @@ namespace fbc {
 
 namespace {
 
-// A column in `unit` (rpm for speeds), or empty when the role is unset or not traced.
-std::vector<double> column_in(const TraceTable& t, const std::string& name, std::string_view unit) {
-  if (name.empty()) return {};
-  const int c = t.find(name);
-  if (c < 0) return {};
-  std::vector<double> v = t.columns[static_cast<std::size_t>(c)];
-  const std::string& from = t.units[static_cast<std::size_t>(c)];
-  if (!unit.empty() && !from.empty() && from != unit) {
-    std::string why;
-    const auto factor = convert_to(Quantity{1.0, from}, unit, &why);
-    if (factor)
-      for (double& x : v) x *= *factor;
-  }
-  return v;
-}
-
 double peak_abs(const std::vector<double>& v, std::size_t* at) {
   double m = 0;
   for (std::size_t k = 0; k < v.size(); ++k)
@@ -69,7 +53,7 @@ Sinusoid fit_sinusoid(const std::vector<double>& t, const std::vector<double>& y
 std::vector<SummaryFigure> summarize(const ExperimentSpec& x, const TraceTable& t) {
   std::vector<SummaryFigure> f;
   const double dt = t.sample_s();
-  const auto wr = column_in(t, x.speed_actual, "rpm"), wem = column_in(t, x.speed_emulated, "rpm");
+  const auto wr = t.column_in(x.speed_actual, "rpm"), wem = t.column_in(x.speed_emulated, "rpm");
   if (!wr.empty() && wr.size() == wem.size()) {
     double max = 0, sq = 0;
     for (std::size_t k = 0; k < wr.size(); ++k) {
@@ -80,7 +64,7 @@ std::vector<SummaryFigure> summarize(const ExperimentSpec& x, const TraceTable& 
     f.push_back({"tracking_error_max", max, "rpm", "max |ωr − ωem|"});
     f.push_back({"tracking_error_rms", std::sqrt(sq / static_cast<double>(wr.size())), "rpm", "RMS of ωr − ωem"});
   }
-  const auto wref = column_in(t, x.speed_ref, "rpm");
+  const auto wref = t.column_in(x.speed_ref, "rpm");
   if (!wref.empty() && wref.size() == wr.size()) {
     double max = 0;
     for (std::size_t k = 0; k < wr.size(); ++k) max = std::max(max, std::abs(wref[k] - wr[k]));
@@ -88,7 +72,7 @@ std::vector<SummaryFigure> summarize(const ExperimentSpec& x, const TraceTable& 
   }
   for (const auto& [role, name, doc] : {std::tuple{x.torque_dut, "dut_torque", "DUT"},
                                         std::tuple{x.torque_dyno, "dyno_torque", "dynamometer"}}) {
-    const auto v = column_in(t, role, "N·m");
+    const auto v = t.column_in(role, "N·m");
     if (v.empty()) continue;
     std::size_t at = 0;
     const double peak = peak_abs(v, &at);
@@ -151,7 +135,7 @@ plot::Figure experiment_plot(const ExperimentSpec& x, const TraceTable& t, const
   fig.subtitle = subtitle;
   auto series = [&](const std::string& name, std::string_view unit, const char* label, const char* color,
                     bool dashed) -> std::optional<plot::Series> {
-    auto v = column_in(t, name, unit);
+    auto v = t.column_in(name, unit);
     if (v.empty()) return std::nullopt;
     return plot::Series{label, t.time, std::move(v), color, dashed};
   };

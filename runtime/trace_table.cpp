@@ -5,12 +5,28 @@
 
 #include <fmt/format.h>
 
+#include "engine/units.hpp"
+
 namespace fbc {
 
 int TraceTable::find(std::string_view name) const {
   for (std::size_t k = 0; k < names.size(); ++k)
     if (names[k] == name) return static_cast<int>(k);
   return -1;
+}
+
+std::vector<double> TraceTable::column_in(const std::string& name, std::string_view unit) const {
+  if (name.empty()) return {};
+  const int c = find(name);
+  if (c < 0) return {};
+  std::vector<double> v = columns[static_cast<std::size_t>(c)];
+  const std::string& from = units[static_cast<std::size_t>(c)];
+  if (!unit.empty() && !from.empty() && from != unit) {
+    std::string why;
+    if (const auto factor = convert_to(Quantity{1.0, from}, unit, &why))
+      for (double& x : v) x *= *factor;
+  }
+  return v;
 }
 
 TraceTable to_table(const Trace& t, std::int64_t base_clock_ns) {

@@ -19,6 +19,8 @@ struct TraceTable {
   std::vector<std::string> comments;        // the CSV's '#' lines, without the '# '
 
   int find(std::string_view name) const;  // column index or -1
+  // Column `name` converted to `unit` (e.g. rad/s to rpm); empty when the name is empty or not traced.
+  std::vector<double> column_in(const std::string& name, std::string_view unit) const;
   double sample_s() const { return time.size() > 1 ? time[1] - time[0] : 0; }
 };
 
