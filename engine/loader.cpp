@@ -402,12 +402,7 @@ class Loader {
     if (x.sample_ns && *x.sample_ns == 0) diags_.error(at(e, "sample"), "<experiment>: sample must be positive");
     if (x.detail_from_ns && x.detail_to_ns && *x.detail_to_ns <= *x.detail_from_ns)
       diags_.error(at(e, "detailTo"), "<experiment>: detailTo must come after detailFrom");
-    const std::string_view trace = e.attribute("trace").value();
-    for (std::size_t start = 0; start < trace.size();) {
-      const std::size_t comma = std::min(trace.find(',', start), trace.size());
-      if (comma > start) x.trace.emplace_back(trace.substr(start, comma - start));
-      start = comma + 1;
-    }
+    append_comma_list(e.attribute("trace").value(), x.trace);
     x.speed_ref = e.attribute("speedRef").value();
     x.speed_actual = e.attribute("speedActual").value();
     x.speed_emulated = e.attribute("speedEmulated").value();

@@ -41,6 +41,20 @@ std::vector<std::string> nearest_names(std::string_view name, const std::vector<
   return out;
 }
 
+void append_comma_list(std::string_view s, std::vector<std::string>& out) {
+  for (std::size_t start = 0; start < s.size();) {
+    const std::size_t comma = std::min(s.find(',', start), s.size());
+    if (comma > start) out.emplace_back(s.substr(start, comma - start));
+    start = comma + 1;
+  }
+}
+
+std::vector<std::string> comma_list(const std::vector<std::string>& args) {
+  std::vector<std::string> out;
+  for (const auto& a : args) append_comma_list(a, out);
+  return out;
+}
+
 std::string join_quoted(const std::vector<std::string_view>& names, std::string_view sep) {
   std::string s;
   for (std::size_t k = 0; k < names.size(); ++k) {

@@ -49,19 +49,6 @@ struct SweepArgs {
   bool force = false;
 };
 
-std::vector<std::string> comma_list(const std::vector<std::string>& v) {
-  std::vector<std::string> out;
-  for (const auto& s : v) {
-    std::size_t start = 0;
-    while (start <= s.size()) {
-      const std::size_t comma = std::min(s.find(',', start), s.size());
-      if (comma > start) out.push_back(s.substr(start, comma - start));
-      start = comma + 1;
-    }
-  }
-  return out;
-}
-
 constexpr const char* kColors[] = {"#1f5fb4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2",
                                    "#17becf"};
 

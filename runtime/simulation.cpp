@@ -20,19 +20,6 @@ namespace {
 constexpr std::int64_t kMaxTicks = 20'000'000'000;  // a run longer than this is surely a typo
 constexpr double kMaxTraceBytes = 4e9;              // a quarter of this machine class's memory
 
-std::vector<std::string> split_list(const std::vector<std::string>& items) {
-  std::vector<std::string> names;
-  for (const auto& t : items) {
-    std::size_t start = 0;
-    while (start <= t.size()) {
-      const std::size_t comma = std::min(t.find(',', start), t.size());
-      if (comma > start) names.push_back(t.substr(start, comma - start));
-      start = comma + 1;
-    }
-  }
-  return names;
-}
-
 std::string header(const std::vector<std::string>& lines) {
   std::string s;
   for (const auto& l : lines) s += "# " + l + "\n";
@@ -83,7 +70,7 @@ std::optional<RunPlan> plan_run(const CompiledChart& c, const std::string& durat
   }
   if (s) p.sample_ticks = *s / base;
 
-  std::vector<std::string> names = split_list(trace);
+  std::vector<std::string> names = comma_list(trace);
   if (names.empty() && x) {
     for (const std::string* role : {&x->speed_ref, &x->speed_actual, &x->speed_emulated, &x->torque_dut,
                                     &x->torque_dyno, &x->saturated})
