@@ -35,6 +35,7 @@ const BlockRegistration reg{with_state<State, reset, step>({
     .pins = {in("X", DataType::REAL, 0, "", "input"),
              in("N", DataType::INT, 1, "", "dead time in cycles of TA").range(0, kMaxCycles),
              out("Y", DataType::REAL, "", "delayed input")},
+    .states = {{"buf", offsetof(State, buf), DataType::REAL, kMaxCycles + 1}},
 })};
 
 }  // namespace

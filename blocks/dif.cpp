@@ -31,6 +31,7 @@ const BlockRegistration reg{with_state<State, reset, step>({
     .pins = {in("X", DataType::REAL, 0, "", "input"),
              in("TD", DataType::REAL, 1, "s", "derivative action time, TD >= 0").range(0, kRealMax),
              out("Y", DataType::REAL, "", "output, TD times the rate of change of X")},
+    .states = {{"x", offsetof(State, x)}},
 })};
 
 }  // namespace

@@ -39,6 +39,7 @@ const BlockRegistration reg{with_state<State, reset, step>({
              in("TD", DataType::REAL, 1, "s", "derivative action time, TD >= 0").range(0, kRealMax),
              in("T1", DataType::REAL, 0, "s", "smoothing time constant, limited to T1 >= TA").range(0, kRealMax),
              out("Y", DataType::REAL, "", "output"), out("YPT", DataType::REAL, "", "output of the smoothing stage")},
+    .states = {{"ypt", offsetof(State, ypt)}},
 })};
 
 }  // namespace

@@ -43,6 +43,7 @@ const BlockRegistration reg{with_state<State, reset, step>({
              out("Y", DataType::REAL, "", "output"),
              out("QU", DataType::BOOL, "", "Y is at the upper limit"),
              out("QL", DataType::BOOL, "", "Y is at the lower limit")},
+    .states = {{"y", offsetof(State, y)}},
 })};
 
 }  // namespace

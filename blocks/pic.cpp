@@ -78,6 +78,7 @@ const BlockRegistration reg{with_state<State, reset, step>({
              out("YI", DataType::REAL, "", "integrator output"),
              out("QU", DataType::BOOL, "", "Y is at the upper limit"),
              out("QL", DataType::BOOL, "", "Y is at the lower limit")},
+    .states = {{"yi", offsetof(State, yi)}},
 })};
 
 }  // namespace

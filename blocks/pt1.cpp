@@ -35,6 +35,7 @@ const BlockRegistration reg{with_state<State, reset, step>({
              in("SV", DataType::REAL, 0, "", "setting value"),
              in("S", DataType::BOOL, 0, "", "set: 1 sets Y = SV"),
              out("Y", DataType::REAL, "", "output")},
+    .states = {{"y", offsetof(State, y)}},
 })};
 
 }  // namespace

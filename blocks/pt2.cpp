@@ -48,6 +48,7 @@ const BlockRegistration reg{with_state<State, reset, step>({
              in("D", DataType::REAL, 1, "", "damping ratio, 1 = critically damped").range(0, kDMax),
              in("SV", DataType::REAL, 0, "", "setting value"),
              in("S", DataType::BOOL, 0, "", "set: 1 sets Y = SV"), out("Y", DataType::REAL, "", "output")},
+    .states = {{"y", offsetof(State, y)}, {"v", offsetof(State, v)}},
 })};
 
 }  // namespace

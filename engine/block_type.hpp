@@ -74,6 +74,16 @@ class BlockIo {
 
 using BlockFn = void (*)(BlockIo&);
 
+// A real-valued part of a block's state (count consecutive REAL or LREAL values
+// at offset in its State), declared so analyses such as linearisation can
+// perturb it. Logic state (flags, counters) is not declared.
+struct StateVar {
+  std::string_view name;
+  std::size_t offset = 0;
+  DataType type = DataType::REAL;  // REAL (float) or LREAL (double)
+  std::size_t count = 1;
+};
+
 struct BlockType {
   std::string_view name;        // DCC type name: "INT", "ADD_I", ...
   std::string_view family;      // "arithmetic", "closed-loop", "drive", ... (docs grouping)
@@ -85,6 +95,7 @@ struct BlockType {
   // reading them as last written is its sampling (zero-order hold), not a
   // one-cycle delay: loops closed through it are not reported as feedback.
   bool plant = false;
+  std::vector<StateVar> states{};  // its real-valued state; empty if it has none
   std::size_t state_size = 0;
   std::size_t state_align = 1;
   BlockFn init = nullptr;       // at reset, after the inputs hold their values

@@ -56,6 +56,28 @@ void Context::reset() {
   tick_ = 0;
 }
 
+Context::Snapshot Context::snapshot() const {
+  Snapshot s;
+  s.signals = std::make_unique<SignalMemory>(chart_->slot_counts);
+  s.signals->assign(memory_);
+  s.state.assign(state_.get(), state_.get() + chart_->state_size + 1);
+  s.params = param_values_;
+  for (const auto& g : groups_) s.runs.push_back(g.runs);
+  s.tick = tick_;
+  return s;
+}
+
+void Context::restore(const Snapshot& s) {
+  if (!s.signals || s.state.size() != chart_->state_size + 1 || s.params.size() != param_values_.size() ||
+      s.runs.size() != groups_.size())
+    throw std::logic_error("Context::restore: the snapshot is of another chart");
+  memory_.assign(*s.signals);
+  std::memcpy(state_.get(), s.state.data(), s.state.size());
+  param_values_ = s.params;
+  for (std::size_t k = 0; k < groups_.size(); ++k) groups_[k].runs = s.runs[k];
+  tick_ = s.tick;
+}
+
 void Context::set_param(const ParamInfo& p, double value) {
   if (p.structural)
     throw std::logic_error("parameter " + p.name + " sets a sampling time; recompile the chart to change it");

@@ -50,6 +50,26 @@ class Context {
   const CompiledChart& chart() const { return *chart_; }
   const SignalArrays& arrays() const { return arrays_; }
 
+  // A block's state (its BlockType's State, at CompiledBlock::state_offset);
+  // BlockType::states says which parts of it are real values.
+  std::byte* block_state(std::size_t block) { return state_.get() + chart_->blocks[block].state_offset; }
+  const std::byte* block_state(std::size_t block) const {
+    return state_.get() + chart_->blocks[block].state_offset;
+  }
+
+  // The whole run state (signals, block states, parameters, time), to come back
+  // to: analyses run the same chart from one operating point many times.
+  class Snapshot {
+    friend class Context;
+    std::unique_ptr<SignalMemory> signals;
+    std::vector<std::byte> state;
+    std::vector<double> params;
+    std::vector<std::uint64_t> runs;
+    std::int64_t tick = 0;
+  };
+  Snapshot snapshot() const;
+  void restore(const Snapshot& s);  // taken from a Context of the same compiled chart
+
  private:
   // A block's step and its connectors, state and TA, bound once: the cyclic path
   // only calls.

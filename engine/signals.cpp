@@ -1,5 +1,7 @@
 #include "engine/signals.hpp"
 
+#include <algorithm>
+
 namespace fbc {
 
 SignalMemory::SignalMemory(const std::uint32_t (&counts)[kDataTypeCount])
@@ -26,6 +28,14 @@ void SignalMemory::set(Slot s, double v) {
     case DataType::REAL: r_[s.index] = static_cast<float>(v); break;
     case DataType::LREAL: lr_[s.index] = v; break;
   }
+}
+
+void SignalMemory::assign(const SignalMemory& o) {
+  std::copy(o.b_.begin(), o.b_.end(), b_.begin());
+  std::copy(o.i_.begin(), o.i_.end(), i_.begin());
+  std::copy(o.d_.begin(), o.d_.end(), d_.begin());
+  std::copy(o.r_.begin(), o.r_.end(), r_.begin());
+  std::copy(o.lr_.begin(), o.lr_.end(), lr_.begin());
 }
 
 }  // namespace fbc

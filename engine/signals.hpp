@@ -35,6 +35,8 @@ class SignalMemory {
   const SignalArrays& arrays() const { return arrays_; }
   double get(Slot s) const;   // any type, widened to double (exact for all five)
   void set(Slot s, double v); // caller has range-checked v for the slot's type
+  // Every value from o, which has the same sizes; the base pointers stay.
+  void assign(const SignalMemory& o);
 
  private:
   std::vector<std::uint8_t> b_;

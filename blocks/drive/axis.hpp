@@ -6,6 +6,8 @@
 // (DUT); only the defaults differ.
 #pragma once
 
+#include <cstddef>
+
 #include "blocks/drive/encoder.hpp"
 
 namespace fbc::drive {
@@ -59,6 +61,12 @@ class DriveAxis {
   double r1539() const { return lo_; }      // N·m, effective lower torque limit
   bool at_limit() const { return at_limit_; }
   bool fault() const { return fault_; }     // latched: a non-finite input was substituted
+
+  // Its real-valued state (for linearisation): the encoder's (Encoder::reals_offset),
+  // then kReals doubles from reals_offset() in the order the members are declared.
+  static constexpr std::size_t kReals = 14;
+  static constexpr std::size_t reals_offset() { return offsetof(DriveAxis, m_); }
+  static constexpr std::size_t encoder_offset() { return offsetof(DriveAxis, enc_); }
 
  private:
   void speed_cycle(const AxisParams& p, const AxisInputs& u, double dt);

@@ -138,6 +138,17 @@ constexpr std::string_view kAlgorithm =
     "PHI, smoothed by p1441. r0080 = PT1((1 + EST_GAIN)·m + EST_OFFS, T_R0080); r0063 = PT1(ω_meas, T_R0063). "
     "ON = 0 or another p1300: no torque, integrator and ramp at 0. See docs/plant.md.";
 
+std::vector<StateVar> axis_states() {
+  using drive::DriveAxis, drive::Encoder;
+  std::vector<StateVar> v;
+  drive::add_lreal_states(v, offsetof(State, a) + DriveAxis::encoder_offset() + Encoder::reals_offset(),
+                          Encoder::kReals, {"enc_pos", "enc_w_raw", "enc_w"});
+  drive::add_lreal_states(v, offsetof(State, a) + DriveAxis::reals_offset(), DriveAxis::kReals,
+                          {"m", "m_mean", "u", "u_prev", "yi", "y_pi", "rfg", "w_raw", "w_ctrl", "n_smooth", "pos",
+                           "est", "hi", "lo"});
+  return v;
+}
+
 BlockType axis_type(std::string_view name, std::string_view summary, const Defaults& d) {
   return with_state<State, reset, step>({
       .name = name,
@@ -147,6 +158,7 @@ BlockType axis_type(std::string_view name, std::string_view summary, const Defau
       .pins = axis_pins(d),
       .dcc_standard = false,
       .plant = true,
+      .states = axis_states(),
   });
 }
 

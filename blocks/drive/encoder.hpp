@@ -3,6 +3,7 @@
 // smoothed by a first-order lag.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
 namespace fbc::drive {
@@ -26,6 +27,11 @@ class Encoder {
   double speed_raw() const { return w_raw_; } // rad/s, count difference over dt
   double speed() const { return w_; }         // rad/s, smoothed
   std::int64_t count() const { return count_; }
+
+  // Its real-valued state, doubles in this order: position, raw speed, speed
+  // (for linearisation; the count is logic state).
+  static constexpr std::size_t kReals = 3;
+  static constexpr std::size_t reals_offset() { return offsetof(Encoder, pos_); }
 
  private:
   std::int64_t count_ = 0;

@@ -14,6 +14,13 @@ struct State {
   bool fault;
 };
 
+std::vector<StateVar> encoder_states() {
+  std::vector<StateVar> v;
+  drive::add_lreal_states(v, offsetof(State, e) + drive::Encoder::reals_offset(), drive::Encoder::kReals,
+                          {"pos", "w_raw", "w"});
+  return v;
+}
+
 drive::EncoderParams params(const BlockIo& io) { return {io.dint(P0408), io.dint(P0418), io.lreal(P1441)}; }
 
 void write(BlockIo& io, const State& s) {
@@ -59,6 +66,7 @@ const BlockRegistration reg{with_state<State, reset, step>({
              out("FAULT", DataType::BOOL, "", "latched: non-finite or uncountable angle")},
     .dcc_standard = false,
     .plant = true,
+    .states = encoder_states(),
 })};
 
 }  // namespace

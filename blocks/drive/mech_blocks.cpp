@@ -61,6 +61,14 @@ struct Plant {
   Guard g;
 };
 
+// The model's real-valued state, one name per double (BlockType::states).
+template <class Model>
+std::vector<StateVar> model_states(std::initializer_list<std::string_view> names) {
+  std::vector<StateVar> v;
+  drive::add_lreal_states(v, offsetof(Plant<Model>, m) + Model::reals_offset(), Model::kReals, names);
+  return v;
+}
+
 // Writes OMEGA, PHI, N, ALPHA starting at pin index `first`.
 void write_motion(BlockIo& io, int first, double w, double phi, double alpha) {
   drive::put_lreal(io, first + OMEGA, w);
@@ -135,6 +143,7 @@ const BlockRegistration reg{with_state<B::State, B::reset, B::step>({
                   out("REST", DataType::BOOL, "", "shaft at rest (stuck)"), fault_output()}}),
     .dcc_standard = false,
     .plant = true,
+    .states = model_states<drive::RigidShaft>({"omega", "phi", "alpha", "tf"}),
 })};
 }  // namespace rigid
 
@@ -156,6 +165,7 @@ const BlockRegistration reg{with_state<B::State, B::reset, B::step>({
                  {fault_output()}}),
     .dcc_standard = false,
     .plant = true,
+    .states = model_states<drive::RigidShaft>({"omega", "phi", "alpha", "tf"}),
 })};
 }  // namespace flywheel
 
@@ -214,6 +224,7 @@ const BlockRegistration reg{with_state<State, reset, step>({
                   out("E", DataType::LREAL, "J", "mechanical energy ½·J·ω² + M·G·L·(1 − cos φ)"), fault_output()}}),
     .dcc_standard = false,
     .plant = true,
+    .states = model_states<drive::Pendulum>({"omega", "phi", "alpha"}),
 })};
 }  // namespace pendulum
 
@@ -271,6 +282,7 @@ const BlockRegistration reg{with_state<State, reset, step>({
                  {out("T_SHAFT", DataType::LREAL, "N·m", "clutch torque from side 1 to side 2"), fault_output()}}),
     .dcc_standard = false,
     .plant = true,
+    .states = model_states<drive::TwoMass>({"omega1", "omega2", "phi1", "phi2", "alpha1", "alpha2"}),
 })};
 }  // namespace twomass
 

@@ -5,6 +5,8 @@
 // doubles so a model can live in a block's trivially copyable state.
 #pragma once
 
+#include <cstddef>
+
 namespace fbc::drive {
 
 // Common to all models: speed bound and the latched fault flag.
@@ -35,6 +37,9 @@ class RigidShaft {
   double friction() const { return tf_; } // N·m, friction torque acting at the end of the advance (B·ω included)
   bool at_rest() const { return w_ == 0.0; }
   static double lambda(const RigidParams& p);  // fastest eigenvalue magnitude, 1/s
+  // Its state for linearisation: kReals doubles from reals_offset(): ω, φ, α, friction torque.
+  static constexpr std::size_t kReals = 4;
+  static constexpr std::size_t reals_offset() { return offsetof(RigidShaft, w_); }
 
  private:
   void substep(const RigidParams& p, double t, double h);
@@ -64,6 +69,9 @@ class TwoMass {
   double alpha2() const { return a_[1]; }
   double shaft_torque(const TwoMassParams& p) const;  // N·m, K·Δφ + D·Δω, transmitted from side 1 to side 2
   static double lambda(const TwoMassParams& p);
+  // Its state for linearisation: kReals doubles from reals_offset(): ω1, ω2, φ1, φ2, α1, α2.
+  static constexpr std::size_t kReals = 6;
+  static constexpr std::size_t reals_offset() { return offsetof(TwoMass, x_); }
 
  private:
   double x_[4] = {0, 0, 0, 0};  // ω1, ω2, φ1, φ2
@@ -94,6 +102,9 @@ class Pendulum {
   double gravity_torque(const PendulumParams& p) const;  // N·m, m·g·l·sin φ
   double energy(const PendulumParams& p) const;          // J, ½·J·ω² + m·g·l·(1 − cos φ)
   static double lambda(const PendulumParams& p);
+  // Its state for linearisation: kReals doubles from reals_offset(): ω, φ, α.
+  static constexpr std::size_t kReals = 3;
+  static constexpr std::size_t reals_offset() { return offsetof(Pendulum, x_); }
 
  private:
   double x_[2] = {0, 0};  // ω, φ

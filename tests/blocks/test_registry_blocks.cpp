@@ -116,3 +116,26 @@ TEST_CASE("No library block ever yields NaN or INF on a REAL output", "[blocks][
     }
   }
 }
+
+// linearize perturbs the real-valued state a block declares; a block whose
+// state is only logic (flags, counters, a time base) declares none. A new
+// stateful block must take a side here, or its dynamics would be left out.
+TEST_CASE("every block with real-valued state declares it for linearisation", "[blocks][registry][linearize]") {
+  const std::set<std::string_view> logic_only = {"DFR", "LVM", "MFP", "PDE", "PDF", "RSR", "PROFILE", "SINE"};
+  for (const BlockType* t : fbc::BlockRegistry::global().all()) {
+    if (t->name.rfind("TEST_", 0) == 0) continue;
+    INFO(t->name);
+    if (t->state_size == 0) {
+      CHECK(t->states.empty());
+      continue;
+    }
+    CHECK(logic_only.count(t->name) == (t->states.empty() ? 1u : 0u));
+    for (const fbc::StateVar& v : t->states) {
+      const std::size_t size = v.type == DataType::LREAL ? sizeof(double) : sizeof(float);
+      CHECK((v.type == DataType::REAL || v.type == DataType::LREAL));
+      CHECK(v.count >= 1);
+      CHECK(v.offset + v.count * size <= t->state_size);  // inside the State
+      CHECK(v.offset % size == 0);
+    }
+  }
+}

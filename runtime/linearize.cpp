@@ -1,0 +1,399 @@
+#include "runtime/linearize.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <numeric>
+
+#include <fmt/format.h>
+
+#include "engine/context.hpp"
+#include "engine/text.hpp"
+
+namespace fbc {
+
+namespace {
+
+constexpr std::size_t kMaxCoordinates = 20000;    // A is dense: n² doubles and O(n³) for its eigenvalues
+constexpr std::int64_t kMaxPeriodTicks = 10'000'000;
+constexpr int kStepTries = 10;                     // the step shrinks 8x per try while the slopes disagree
+
+// One real value of the run state: a block's output signal or a part of its state.
+struct Coordinate {
+  std::string name;
+  DataType type = DataType::REAL;
+  bool is_signal = true;
+  Slot slot;                 // is_signal
+  std::size_t block = 0;     // !is_signal: the block and the byte offset in its state
+  std::size_t offset = 0;
+};
+
+double get(const Context& ctx, const Coordinate& x) {
+  if (x.is_signal) return ctx.read(x.slot);
+  const std::byte* p = ctx.block_state(x.block) + x.offset;
+  if (x.type == DataType::LREAL) {
+    double v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+  }
+  float v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
+void set(Context& ctx, const Coordinate& x, double value) {
+  if (x.is_signal) return ctx.write(x.slot, value);
+  std::byte* p = ctx.block_state(x.block) + x.offset;
+  if (x.type == DataType::LREAL) {
+    std::memcpy(p, &value, sizeof value);
+  } else {
+    const auto v = static_cast<float>(value);
+    std::memcpy(p, &v, sizeof v);
+  }
+}
+
+bool is_real(DataType t) { return t == DataType::REAL || t == DataType::LREAL; }
+
+std::vector<Coordinate> coordinates(const CompiledChart& c) {
+  std::vector<Coordinate> xs;
+  for (std::size_t b = 0; b < c.blocks.size(); ++b) {
+    const CompiledBlock& blk = c.blocks[b];
+    const auto& pins = blk.type->pins;
+    for (std::size_t p = 0; p < pins.size(); ++p)
+      if (pins[p].dir == PinDir::Out && is_real(pins[p].type))
+        xs.push_back({blk.name + "." + std::string(pins[p].name), pins[p].type, true,
+                      c.pin_slot(blk, static_cast<int>(p))});
+    for (const StateVar& v : blk.type->states) {
+      const std::size_t size = v.type == DataType::LREAL ? sizeof(double) : sizeof(float);
+      for (std::size_t k = 0; k < v.count; ++k) {
+        std::string name = fmt::format("{}[{}]", blk.name, v.name);
+        if (v.count > 1) name += fmt::format("[{}]", k);
+        xs.push_back({std::move(name), v.type, false, {}, b, v.offset + k * size});
+      }
+    }
+  }
+  return xs;
+}
+
+// A handle on an input u: a parameter (set_param) or an interface input (write).
+struct Input {
+  std::string name;
+  const ParamInfo* param = nullptr;
+  Slot slot;
+  DataType type = DataType::REAL;
+};
+
+double get(const Context& ctx, const Input& u) { return ctx.read(u.param ? u.param->slot : u.slot); }
+void set(Context& ctx, const Input& u, double v) {
+  if (u.param) ctx.set_param(*u.param, v);
+  else ctx.write(u.slot, v);
+}
+
+std::optional<Input> find_input(const CompiledChart& c, const std::string& name, std::string* why) {
+  if (const ParamInfo* p = c.find_param(name)) {
+    if (p->structural) {
+      *why = fmt::format("input '{}' sets a sampling time; choose it with --set {}=... instead", name, name);
+      return std::nullopt;
+    }
+    if (!is_real(p->type)) {
+      *why = fmt::format("input '{}' is {}; only REAL or LREAL values can be perturbed", name, type_name(p->type));
+      return std::nullopt;
+    }
+    return Input{name, p, p->slot, p->type};
+  }
+  for (const SignalInfo& s : c.inputs)
+    if (s.name == name) {
+      if (!is_real(s.slot.type)) {
+        *why = fmt::format("input '{}' is {}; only REAL or LREAL values can be perturbed", name, type_name(s.slot.type));
+        return std::nullopt;
+      }
+      return Input{name, nullptr, s.slot, s.slot.type};
+    }
+  std::vector<std::string_view> names;
+  for (const auto& p : c.params)
+    if (!p.structural) names.push_back(p.name);
+  for (const auto& s : c.inputs) names.push_back(s.name);
+  *why = fmt::format("input '{}' is neither a parameter nor an interface input of chart '{}'{}", name, c.name,
+                     did_you_mean(name, names));
+  return std::nullopt;
+}
+
+// Rounding noise of a value as stored: REAL in float, LREAL in double.
+double noise(DataType t, double v) {
+  const double eps = t == DataType::REAL ? std::numeric_limits<float>::epsilon()
+                                         : std::numeric_limits<double>::epsilon();
+  return 8 * eps * std::max(std::abs(v), 1.0);
+}
+
+struct Column {
+  Eigen::VectorXd slope;
+  bool kink = false;
+};
+
+}  // namespace
+
+std::optional<LinearModel> linearize(const std::shared_ptr<const CompiledChart>& chart, const LinearizeOptions& o,
+                                     std::string* why) {
+  const CompiledChart& c = *chart;
+  LinearModel m;
+  m.period_ticks = 1;
+  for (const auto& g : c.groups) m.period_ticks = std::lcm(m.period_ticks, g.period_ticks);
+  if (m.period_ticks > kMaxPeriodTicks) {
+    *why = fmt::format("the runtime groups' sampling times have a common period of {} ticks; give them sampling "
+                       "times that are multiples of each other",
+                       m.period_ticks);
+    return std::nullopt;
+  }
+  m.period_s = static_cast<double>(m.period_ticks * c.base_clock_ns) * 1e-9;
+  const std::int64_t at = (o.at_ns + c.base_clock_ns - 1) / c.base_clock_ns;
+  m.at_tick = (at + m.period_ticks - 1) / m.period_ticks * m.period_ticks;
+
+  std::vector<Input> inputs;
+  for (const auto& name : o.inputs) {
+    auto u = find_input(c, name, why);
+    if (!u) return std::nullopt;
+    inputs.push_back(*u);
+    m.inputs.push_back(name);
+  }
+  const std::vector<Coordinate> xs = coordinates(c);
+  m.coordinates = xs.size();
+  if (xs.size() > kMaxCoordinates) {
+    *why = fmt::format("chart '{}' has {} real-valued signals and states; linearize takes at most {} (linearise a "
+                       "smaller system)",
+                       c.name, xs.size(), kMaxCoordinates);
+    return std::nullopt;
+  }
+  std::vector<std::size_t> out_index;
+  for (const auto& name : o.outputs) {
+    const SignalInfo* s = c.find_signal(name);
+    const auto it = s ? std::find_if(xs.begin(), xs.end(), [&](const Coordinate& x) { return x.is_signal && x.slot == s->slot; })
+                      : xs.end();
+    if (it == xs.end()) {
+      std::vector<std::string_view> names;
+      for (const auto& x : xs)
+        if (x.is_signal) names.push_back(x.name);
+      *why = s ? fmt::format("output '{}' is not a REAL or LREAL signal written by a block", name)
+               : fmt::format("output '{}' is not a signal of chart '{}'{}", name, c.name, did_you_mean(name, names));
+      return std::nullopt;
+    }
+    out_index.push_back(static_cast<std::size_t>(it - xs.begin()));
+    m.outputs.push_back(name);
+  }
+
+  Context ctx(chart);
+  ctx.run_ticks(m.at_tick);
+  const Context::Snapshot op = ctx.snapshot();
+  const auto n = static_cast<Eigen::Index>(xs.size());
+  auto read_all = [&] {
+    Eigen::VectorXd v(n);
+    for (Eigen::Index i = 0; i < n; ++i) v[i] = get(ctx, xs[static_cast<std::size_t>(i)]);
+    return v;
+  };
+  Eigen::VectorXd x0 = read_all();
+  ctx.run_ticks(m.period_ticks);
+  const Eigen::VectorXd x1 = read_all();
+  Eigen::VectorXd tol_noise(n);
+  for (Eigen::Index i = 0; i < n; ++i) tol_noise[i] = noise(xs[static_cast<std::size_t>(i)].type, x1[i]);
+
+  // d x(k+1) / d v by central differences, v set through `put` from its value v0;
+  // the step shrinks while the slopes from above and below disagree (a kink).
+  // Central differences at step h, and whether the slopes from above and below agree.
+  struct Probe {
+    Eigen::VectorXd slope;
+    double h = 0;       // the smaller of the two steps the values actually took
+    bool moved = false; // false: the step is below the value's resolution
+    bool agree = false;
+  };
+  // Rows computed in float carry the rounding noise of their operands, which
+  // may be far larger than the row's own value (a difference of two speeds):
+  // a row is judged against the column's largest slope and that noise too.
+  // Only the rows of the state kept are judged: a value nothing reads may be
+  // as jagged as it likes (DIV's integer quotient YIN).
+  std::vector<bool> judged(xs.size(), true);
+  auto close = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b, double h) {
+    double largest = 0;
+    for (Eigen::Index i = 0; i < n; ++i)
+      if (judged[static_cast<std::size_t>(i)]) largest = std::max({largest, std::abs(a[i]), std::abs(b[i])});
+    for (Eigen::Index i = 0; i < n; ++i)
+      if (judged[static_cast<std::size_t>(i)] && std::abs(a[i] - b[i]) > 5e-3 * (std::abs(a[i]) + std::abs(b[i])) + 1e-3 * largest + 2 * tol_noise[i] / h)
+        return false;
+    return true;
+  };
+  auto probe = [&](double v0, double h, const auto& put, const auto& now) {
+    Probe p;
+    ctx.restore(op);
+    put(v0 + h);
+    const double hp = now() - v0;
+    ctx.run_ticks(m.period_ticks);
+    const Eigen::VectorXd xp = read_all();
+    ctx.restore(op);
+    put(v0 - h);
+    const double hm = v0 - now();
+    ctx.run_ticks(m.period_ticks);
+    const Eigen::VectorXd xm = read_all();
+    p.moved = hp > 0 && hm > 0;
+    if (!p.moved) return p;
+    p.h = std::min(hp, hm);
+    p.slope = (xp - xm) / (hp + hm);
+    p.agree = close((xp - x1) / hp, (x1 - xm) / hm, p.h);
+    return p;
+  };
+  // d x(k+1) / d v for v set through `put` from its value v0. The step starts
+  // at rel_step·max(|v0|, 1) and shrinks while the slopes from above and below
+  // disagree (a limit, a switch, curvature). Then it grows toward
+  // rel_step·(the largest value in the run state) while the slope stays the
+  // same: REAL signals are float, and a small value (an error, a torque) that
+  // moves a large one (a speed) must move it well above its rounding. Growth
+  // stops where the slope changes, which also catches a limit hit on both sides.
+  const double cap = o.rel_step * std::max(x0.cwiseAbs().maxCoeff(), 1.0);
+  auto column = [&](double v0, const auto& put, const auto& now) {
+    double h = o.rel_step * std::max(std::abs(v0), 1.0);
+    Probe p = probe(v0, h, put, now);
+    for (int k = 0; !p.moved && k < kStepTries; ++k) p = probe(v0, h *= 8, put, now);
+    Column col;
+    if (!p.moved) {  // no representable step: the value is out of reach of any change
+      col.slope = Eigen::VectorXd::Zero(n);
+      return col;
+    }
+    const Probe first = p;
+    for (int k = 0; !p.agree && k < kStepTries; ++k) {
+      const Probe q = probe(v0, h / 8, put, now);
+      if (!q.moved) break;
+      h /= 8;
+      p = q;
+    }
+    if (!p.agree) {  // a kink at every scale: the mean of both sides, at the first step
+      col.slope = first.slope;
+      col.kink = true;
+      return col;
+    }
+    while (h * 8 <= cap) {
+      const Probe q = probe(v0, h * 8, put, now);
+      if (!q.agree || !close(q.slope, p.slope, p.h)) break;
+      h *= 8;
+      p = q;
+    }
+    col.slope = p.slope;
+    return col;
+  };
+
+  // First which coordinates matter: one probe each. A coordinate nothing else
+  // reads in the next period is dropped when it is overwritten (its column is
+  // zero: a pole at z = 0) or merely held (x' = x and nothing moves it: a
+  // value a block keeps but does not use, such as an ideal encoder's count);
+  // dropping one may leave others unread in turn.
+  Eigen::MatrixXd jac(n, n);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const Coordinate& x = xs[static_cast<std::size_t>(j)];
+    auto put = [&](double v) { set(ctx, x, v); };
+    auto now = [&] { return get(ctx, x); };
+    double h = o.rel_step * std::max(std::abs(x0[j]), 1.0);
+    Probe p = probe(x0[j], h, put, now);
+    for (int k = 0; !p.moved && k < kStepTries; ++k) p = probe(x0[j], h *= 8, put, now);
+    jac.col(j) = p.moved ? p.slope : Eigen::VectorXd::Zero(n);
+  }
+  std::vector<bool> keep(xs.size(), true);
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (std::size_t j = 0; j < xs.size(); ++j) {
+      if (!keep[j] || std::find(out_index.begin(), out_index.end(), j) != out_index.end()) continue;
+      const auto jj = static_cast<Eigen::Index>(j);
+      bool unread = true, unmoved = true;
+      for (std::size_t i = 0; i < xs.size(); ++i) {
+        if (!keep[i] || i == j) continue;
+        const auto ii = static_cast<Eigen::Index>(i);
+        unread = unread && jac(ii, jj) == 0.0;
+        unmoved = unmoved && jac(jj, ii) == 0.0;
+      }
+      if (unread && (jac(jj, jj) == 0.0 || (unmoved && jac(jj, jj) == 1.0))) {
+        keep[j] = false;
+        changed = true;
+      }
+    }
+  }
+  judged = keep;
+  // Then the slopes of what is kept, each with its own step.
+  for (Eigen::Index j = 0; j < n; ++j) {
+    if (!keep[static_cast<std::size_t>(j)]) continue;
+    const Coordinate& x = xs[static_cast<std::size_t>(j)];
+    const Column col = column(
+        x0[j], [&](double v) { set(ctx, x, v); }, [&] { return get(ctx, x); });
+    jac.col(j) = col.slope;
+    if (col.kink) m.kinks.push_back(x.name);
+  }
+  Eigen::MatrixXd bu(n, static_cast<Eigen::Index>(inputs.size()));
+  for (std::size_t k = 0; k < inputs.size(); ++k) {
+    const Input& u = inputs[k];
+    const double u0 = get(ctx, u);
+    const Column col = column(
+        u0, [&](double v) { set(ctx, u, v); }, [&] { return get(ctx, u); });
+    bu.col(static_cast<Eigen::Index>(k)) = col.slope;
+    if (col.kink) m.kinks.push_back(u.name);
+  }
+  ctx.restore(op);
+  if (!jac.allFinite() || !bu.allFinite()) {
+    *why = fmt::format("the chart does not stay finite around t = {} s: no linear model there",
+                       static_cast<double>(m.at_tick * c.base_clock_ns) * 1e-9);
+    return std::nullopt;
+  }
+
+  std::vector<Eigen::Index> kept;
+  for (std::size_t j = 0; j < xs.size(); ++j)
+    if (keep[j]) {
+      kept.push_back(static_cast<Eigen::Index>(j));
+      m.states.push_back(xs[j].name);
+    }
+  const auto nk = static_cast<Eigen::Index>(kept.size());
+  m.a.resize(nk, nk);
+  m.b.resize(nk, bu.cols());
+  m.c = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(out_index.size()), nk);
+  for (Eigen::Index i = 0; i < nk; ++i) {
+    for (Eigen::Index j = 0; j < nk; ++j) m.a(i, j) = jac(kept[static_cast<std::size_t>(i)], kept[static_cast<std::size_t>(j)]);
+    m.b.row(i) = bu.row(kept[static_cast<std::size_t>(i)]);
+  }
+  for (std::size_t r = 0; r < out_index.size(); ++r) {
+    const auto pos = std::find(kept.begin(), kept.end(), static_cast<Eigen::Index>(out_index[r])) - kept.begin();
+    m.c(static_cast<Eigen::Index>(r), pos) = 1.0;
+  }
+  return m;
+}
+
+std::vector<Pole> poles(const LinearModel& m) {
+  std::vector<Pole> ps;
+  if (m.a.rows() == 0) return ps;
+  const Eigen::EigenSolver<Eigen::MatrixXd> es(m.a, true);
+  const auto& ev = es.eigenvalues();
+  const auto& vecs = es.eigenvectors();
+  for (Eigen::Index k = 0; k < ev.size(); ++k) {
+    Pole p;
+    p.z = ev[k];
+    p.s = std::abs(p.z) == 0.0 ? std::complex<double>(-std::numeric_limits<double>::infinity(), 0)
+                               : std::log(p.z) / m.period_s;
+    Eigen::Index i = 0;
+    vecs.col(k).cwiseAbs().maxCoeff(&i);
+    p.dominant = m.states[static_cast<std::size_t>(i)];
+    ps.push_back(std::move(p));
+  }
+  std::stable_sort(ps.begin(), ps.end(), [](const Pole& x, const Pole& y) {
+    if (std::abs(x.z) != std::abs(y.z)) return std::abs(x.z) > std::abs(y.z);
+    return x.z.imag() > y.z.imag();
+  });
+  return ps;
+}
+
+std::complex<double> frequency_response(const LinearModel& m, std::size_t output, std::size_t input, double omega) {
+  using Cd = std::complex<double>;
+  const Cd z = std::exp(Cd(0, omega * m.period_s));
+  const Eigen::MatrixXcd lhs = z * Eigen::MatrixXcd::Identity(m.a.rows(), m.a.cols()) - m.a.cast<Cd>();
+  const Eigen::VectorXcd x = lhs.partialPivLu().solve(m.b.col(static_cast<Eigen::Index>(input)).cast<Cd>());
+  return (m.c.row(static_cast<Eigen::Index>(output)).cast<Cd>() * x).value();
+}
+
+std::complex<double> deml_f1(const F1Params& p, std::complex<double> s) {
+  const double b1 = (p.bm_hat + p.h + p.jm_hat * p.k) / p.jm, c0 = p.k * (p.bm_hat + p.h) / p.jm;
+  const double d1 = (p.bm + p.h + p.jm_hat * p.k) / p.jm;
+  return ((p.jm_hat / p.jm) * s * s + b1 * s + c0) / (s * s + d1 * s + c0);
+}
+
+}  // namespace fbc
