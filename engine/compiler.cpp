@@ -4,6 +4,7 @@
 #include <cmath>
 #include <deque>
 #include <map>
+#include <numeric>
 #include <optional>
 #include <set>
 
@@ -874,9 +875,30 @@ class Compiler {
   }
 
   // ---- output --------------------------------------------------------------
+  // A name's first 8 bytes, big-endian in an integer: it decides most name
+  // comparisons of a sort without touching the strings.
+  static std::uint64_t name_prefix(std::string_view n) {
+    std::uint64_t p = 0;
+    for (std::size_t i = 0; i < 8; ++i) p = (p << 8) | (i < n.size() ? static_cast<unsigned char>(n[i]) : 0u);
+    return p;
+  }
+  struct NameKey {
+    std::uint64_t prefix;
+    std::string_view name;
+    std::uint32_t index;
+    bool operator<(const NameKey& o) const {
+      if (prefix != o.prefix) return prefix < o.prefix;
+      const int c = name.compare(o.name);
+      return c != 0 ? c < 0 : index < o.index;
+    }
+  };
+
   void finish() {
-    std::size_t state = 0;
+    std::size_t state = 0, pins = 0;
+    for (const auto& fb : flat_) pins += fb.slots.size();
+    // Sized up front: at 100 000 blocks the regrowth of these was most of the compile time.
     out_->blocks.reserve(flat_.size());
+    out_->pin_slots.reserve(out_->pin_slots.size() + pins);
     for (const auto& fb : flat_) {
       CompiledBlock cb;
       cb.name = qualified(fb);
@@ -890,17 +912,57 @@ class Compiler {
         cb.state_offset = state;
         state += fb.type->state_size;
       }
-      for (std::size_t k = 0; k < fb.slots.size(); ++k) {
-        out_->pin_slots.push_back(fb.slots[k]);
-        const PinSpec& p = fb.type->pins[k];
-        out_->signals.push_back({cb.name + "." + std::string(p.name), {p.type, fb.slots[k]}, std::string(p.unit),
-                                 fb.owners[k]});
-      }
+      out_->pin_slots.insert(out_->pin_slots.end(), fb.slots.begin(), fb.slots.end());
       out_->blocks.push_back(std::move(cb));
     }
     out_->state_size = state;
-    std::stable_sort(out_->signals.begin(), out_->signals.end(),
-                     [](const auto& a, const auto& b) { return a.name < b.name; });
+    sort_signals(pins);
+  }
+
+  // Every signal by name (equal names: the one declared first). Sorting half a
+  // million "block.PIN" strings was a third of a 100 000-block compile; instead
+  // the blocks are sorted by name and each block's pins come in the pin order
+  // of its type sorted once. That is the same order, because names are made of
+  // letters, digits and '_' (all after '.') and a block and a sub-chart never
+  // share a qualified name. The few other signals (parameters, interface,
+  // sub-chart outputs) are sorted on their own and merged in, first on ties.
+  void sort_signals(std::size_t pins) {
+    std::vector<SignalInfo> others = std::move(out_->signals);
+    out_->signals = {};
+    std::stable_sort(others.begin(), others.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
+    std::vector<NameKey> keys;
+    keys.reserve(out_->blocks.size());
+    for (std::size_t k = 0; k < out_->blocks.size(); ++k)
+      keys.push_back({name_prefix(out_->blocks[k].name), out_->blocks[k].name, static_cast<std::uint32_t>(k)});
+    std::sort(keys.begin(), keys.end());
+    std::map<const BlockType*, std::vector<std::uint32_t>> pin_order;
+    // Written once into place: on a 100 000-block chart every extra pass over
+    // half a million signals (a copy, a merge) cost as much as the sort did.
+    std::vector<SignalInfo>& out = out_->signals;
+    out.clear();
+    out.reserve(others.size() + pins);
+    auto other = std::make_move_iterator(others.begin());
+    const auto others_end = std::make_move_iterator(others.end());
+    for (const NameKey& key : keys) {
+      const CompiledBlock& cb = out_->blocks[key.index];
+      auto [it, fresh] = pin_order.try_emplace(cb.type);
+      if (fresh) {
+        it->second.resize(cb.type->pins.size());
+        std::iota(it->second.begin(), it->second.end(), 0u);
+        std::sort(it->second.begin(), it->second.end(),
+                  [&](std::uint32_t a, std::uint32_t b) { return cb.type->pins[a].name < cb.type->pins[b].name; });
+      }
+      const FlatBlock& fb = flat_[key.index];
+      for (const std::uint32_t k : it->second) {
+        const PinSpec& p = cb.type->pins[k];
+        std::string name;
+        name.reserve(cb.name.size() + 1 + p.name.size());
+        name.append(cb.name).append(1, '.').append(p.name);
+        for (; other != others_end && !(name < other->name); ++other) out.push_back(*other);
+        out.push_back({std::move(name), {p.type, fb.slots[k]}, std::string(p.unit), fb.owners[k]});
+      }
+    }
+    for (; other != others_end; ++other) out.push_back(*other);
   }
 
   const ChartDoc& doc_;

@@ -8,6 +8,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <unordered_map>
 
 #include <fmt/format.h>
 #include <pugixml.hpp>
@@ -360,6 +361,11 @@ class Loader {
       if (sec.type() != pugi::node_element) continue;
       check_shape(sec);
       if (s == "experiment") read_experiment(sec, c);
+      if (s == "blocks") {  // sized up front: regrowing the declarations was a large part of a big load
+        std::size_t n = 0;
+        for (const auto& e : sec.children()) n += e.type() == pugi::node_element;
+        c.items.reserve(c.items.size() + n);
+      }
       for (const auto& e : sec.children()) {
         if (e.type() != pugi::node_element) continue;
         const std::string_view en = e.name();
@@ -538,7 +544,11 @@ class Loader {
 
   std::vector<PinBinding> read_pins(const pugi::xml_node& e, const std::string& owner) {
     std::vector<PinBinding> pins;
-    std::map<std::string, int> first_line;  // pin name -> line of its first <pin>
+    std::size_t n = 0;
+    for (const auto& p : e.children("pin")) n += (void(p), 1);
+    pins.reserve(n);
+    constexpr std::size_t kPinScan = 32;
+    std::unordered_map<std::string_view, std::size_t> seen;
     for (const auto& p : e.children("pin")) {
       check_shape(p);
       PinBinding b;
@@ -558,11 +568,22 @@ class Loader {
           diags_.error(at(p, "feedback"), fmt::format("<pin> {}.{}: feedback=\"true\" goes with from=\"...\"",
                                                       owner, b.pin));
       }
-      if (const auto [it, fresh] = first_line.emplace(b.pin, b.loc.line); !fresh)
+      // A block has a handful of pins: a scan beats a map and its allocations,
+      // and a map takes over for a block with very many (no quadratic time).
+      const PinBinding* first = nullptr;
+      if (n <= kPinScan) {
+        const auto it = std::find_if(pins.begin(), pins.end(), [&](const PinBinding& q) { return q.pin == b.pin; });
+        if (it != pins.end()) first = &*it;
+      } else if (const auto it = seen.find(b.pin); it != seen.end()) {
+        first = &pins[it->second];
+      }
+      if (first) {
         diags_.error(b.loc, fmt::format("<pin> {}.{} is set twice (first at line {}); keep one", owner, b.pin,
-                                        it->second));
-      else
+                                        first->loc.line));
+      } else {
         pins.push_back(std::move(b));
+        if (n > kPinScan) seen.emplace(pins.back().pin, pins.size() - 1);  // reserved: the string stays put
+      }
     }
     return pins;
   }

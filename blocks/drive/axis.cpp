@@ -71,14 +71,14 @@ void DriveAxis::step(const AxisParams& p, const AxisInputs& in, double ta) {
     pos_ = u.phi;
   }
   w_raw_ = w_meas;
-  w_ctrl_ = smooth(w_ctrl_, w_meas, ta, p.p1441);
-  n_smooth_ = smooth(n_smooth_, w_meas, ta, p.t_r0063);
+  w_ctrl_ = lag_ctrl_.smooth(w_ctrl_, w_meas, ta, p.p1441);
+  n_smooth_ = lag_r0063_.smooth(n_smooth_, w_meas, ta, p.t_r0063);
 
   const bool active = p.on && (speed_mode(p.p1300) || torque_mode(p.p1300));
   const int n = cycles(ta, p.p0115_0, kMaxCurrentCycles);
   const double h = ta / n;
   const int k_n = cycles(p.p0115_1, h, kMaxCurrentCycles);
-  const double a = p.t_iq > 0 ? std::exp(-h / p.t_iq) : 0.0;
+  const double a = decay_iq_.get(h, p.t_iq);
 
   if (!active) {  // pulses inhibited: no current, controller and ramp start from zero
     m_ = m_mean_ = u_ = u_prev_ = yi_ = y_pi_ = rfg_ = 0;
@@ -98,7 +98,7 @@ void DriveAxis::step(const AxisParams& p, const AxisInputs& in, double ta) {
   }
 
   const double est = active ? (1 + p.est_gain) * m_ + p.est_offs : 0.0;
-  est_ = smooth(est_, std::isfinite(est) ? est : 0.0, ta, p.t_r0080);
+  est_ = lag_r0080_.smooth(est_, std::isfinite(est) ? est : 0.0, ta, p.t_r0080);
 }
 
 void DriveAxis::speed_cycle(const AxisParams& p, const AxisInputs& u, double dt) {

@@ -9,6 +9,7 @@
 #include <cstddef>
 
 #include "blocks/drive/encoder.hpp"
+#include "blocks/drive/numerics.hpp"
 
 namespace fbc::drive {
 
@@ -77,6 +78,8 @@ class DriveAxis {
   double yi_ = 0, y_pi_ = 0, rfg_ = 0;
   double w_raw_ = 0, w_ctrl_ = 0, n_smooth_ = 0, pos_ = 0, est_ = 0;
   double hi_ = 0, lo_ = 0;
+  LagFactor lag_ctrl_, lag_r0063_, lag_r0080_;  // derived from ta and the times: not state
+  DecayFactor decay_iq_;
   int phase_ = 0;  // current-controller cycles since the last speed-controller cycle
   bool at_limit_ = false, fault_ = false;
 };

@@ -44,7 +44,7 @@ bool Encoder::sample(const EncoderParams& p, double phi, double dt) {
     w_raw_ = (phi - pos_) / dt;
   }
   pos_ = pos;
-  w_ = smooth(w_, w_raw_, dt, p.t_smooth);
+  w_ = lag_.smooth(w_, w_raw_, dt, p.t_smooth);
   return true;
 }
 

@@ -6,6 +6,8 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "blocks/drive/numerics.hpp"
+
 namespace fbc::drive {
 
 struct EncoderParams {
@@ -37,6 +39,7 @@ class Encoder {
   std::int64_t count_ = 0;
   double cpr_ = 0;  // counts per revolution the count was taken with
   double pos_ = 0, w_raw_ = 0, w_ = 0;
+  LagFactor lag_;  // derived from dt and the smoothing time: not state
 };
 
 }  // namespace fbc::drive

@@ -41,6 +41,41 @@ inline double smooth(double y, double x, double dt, double t) {
   return y + (1.0 - std::exp(-dt / t)) * (x - y);
 }
 
+// The factor 1 − e^(−dt/T) of smooth(), kept while dt and T stay the same: the
+// drive models smooth several values every 125 µs with unchanging times, and
+// exp() was a fifth of a bench simulation. Same arithmetic, same bits.
+class LagFactor {
+ public:
+  double smooth(double y, double x, double dt, double t) {
+    if (!(t > 0)) return x;
+    if (dt != dt_ || t != t_) {
+      dt_ = dt;
+      t_ = t;
+      f_ = 1.0 - std::exp(-dt / t);
+    }
+    return y + f_ * (x - y);
+  }
+
+ private:
+  double dt_ = -1, t_ = -1, f_ = 0;
+};
+
+// e^(−h/T) (0 for T <= 0), kept while h and T stay the same.
+class DecayFactor {
+ public:
+  double get(double h, double t) {
+    if (h != h_ || t != t_) {
+      h_ = h;
+      t_ = t;
+      a_ = t > 0 ? std::exp(-h / t) : 0.0;
+    }
+    return a_;
+  }
+
+ private:
+  double h_ = -1, t_ = -1, a_ = 0;
+};
+
 inline bool finite(double v) { return std::isfinite(v); }
 
 // A double input from outside: NaN/INF read as `substitute`, and flagged.

@@ -2,6 +2,11 @@
 // bindings, group mapping, and the errors of missing and recursive files.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
 #include "engine/context.hpp"
 #include "tests/support/chart_fixture.hpp"
 
@@ -203,4 +208,51 @@ TEST_CASE("<use> swaps a nested sub-chart's file and sets its parameters", "[eng
                                             "in chart 'deml'; did you mean 'load'?"));
   CHECK_THAT(diag_text(db), Catch::Contains("bad.xml:6:26: error: <param> mass: sub-chart 'dyn.load' (linear_load) "
                                             "has no parameter 'mass'"));
+}
+
+TEST_CASE("the signal table is sorted by name and holds every connector, parameter and interface name",
+          "[engine][subchart][signals]") {
+  // Names chosen to interleave: a block "a" beside sub-chart "a"'s blocks is impossible, but "a0", "a_x" and
+  // parameters and interface names sort between them.
+  TempDir dir;
+  dir.write("load.xml", kLoad);
+  const std::string main = dir.write("main.xml", R"(<chart name="main" baseClock="125us">
+  <runtimeGroups><group number="1" sampling="1ms"/></runtimeGroups>
+  <parameters><param name="a_p" value="4"/><param name="Z" value="1"/></parameters>
+  <interface>
+    <input name="a0_in" unit="N·m" default="2"/>
+    <output name="a_w" unit="rad/s" from="a.omega"/>
+  </interface>
+  <blocks>
+    <block type="ADD" name="a0"><pin name="X1" input="a0_in"/></block>
+    <subchart name="a" file="load.xml"><pin name="T" from="a0.Y"/></subchart>
+    <block type="MUL" name="a_x"><pin name="X1" from="a.omega"/><pin name="X2" param="a_p"/></block>
+    <block type="LIM" name="B"><pin name="X" from="a_x.Y"/></block>
+  </blocks>
+</chart>
+)");
+  Diagnostics d;
+  const auto c = compile_file(main, {}, d);
+  INFO(diag_text(d));
+  REQUIRE(c);
+  std::vector<std::string> names;
+  for (const auto& s : c->signals) names.push_back(s.name);
+  CHECK(std::is_sorted(names.begin(), names.end()));
+  // independently: every block's connectors, the parameters, the interface and the sub-chart's outputs
+  std::vector<std::string> expected;
+  for (const auto& b : c->blocks)
+    for (const auto& p : b.type->pins) expected.push_back(b.name + "." + std::string(p.name));
+  for (const auto& p : c->params) expected.push_back(p.name);
+  for (const char* n : {"a0_in", "a_w", "a.omega", "a.accel"}) expected.push_back(n);
+  std::sort(expected.begin(), expected.end());
+  std::vector<std::string> have = names;
+  have.erase(std::unique(have.begin(), have.end()), have.end());
+  INFO(fmt::format("have: {}\nexpected: {}", fmt::join(have, " "), fmt::join(expected, " ")));
+  CHECK(have == expected);
+  for (const auto& n : names) {
+    const SignalInfo* s = c->find_signal(n);
+    REQUIRE(s);
+    CHECK(s->name == n);
+  }
+  CHECK(c->find_signal("a.integ.Y")->slot == c->find_signal("a_w")->slot);
 }
