@@ -3,6 +3,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include <fmt/format.h>
@@ -160,7 +161,10 @@ std::optional<std::int64_t> parse_duration_ns(std::string_view text, std::string
   if (!s) return std::nullopt;
   const double ns = *s * 1e9;
   const double whole = std::round(ns);
-  if (std::abs(whole) > 9.2e18 || std::abs(ns - whole) > 1e-6 * std::max(1.0, std::abs(ns))) {
+  // A few units in the last place absorb the unit conversion (0.1ms is 100000.00000000001 ns in
+  // double); a real fraction of a nanosecond (1.0000005ms) is refused.
+  if (std::abs(whole) > 9.2e18 ||
+      std::abs(ns - whole) > 8 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(ns))) {
     *why = fmt::format("'{}' is not a whole number of nanoseconds", trim(text));
     return std::nullopt;
   }
