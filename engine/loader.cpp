@@ -7,7 +7,6 @@
 #include <fstream>
 #include <map>
 #include <set>
-#include <sstream>
 #include <unordered_map>
 
 #include <fmt/format.h>
@@ -139,10 +138,18 @@ class Loader {
                                      !fs::exists(path, ec) ? "no such file" : "not a readable file"));
       return nullptr;
     }
-    std::ostringstream ss;
-    ss << in.rdbuf();
+    // Read in one piece at its size (a stream copy grew and copied a 10 MB chart twice).
+    std::string text;
+    in.seekg(0, std::ios::end);
+    const std::streamoff size = in.tellg();
+    in.seekg(0, std::ios::beg);
+    if (size > 0) {
+      text.resize(static_cast<std::size_t>(size));
+      in.read(text.data(), size);
+      text.resize(static_cast<std::size_t>(in.gcount()));
+    }
     stack_.push_back(key);
-    auto chart = load_text(ss.str(), path, depth);
+    auto chart = load_text(text, path, depth);
     stack_.pop_back();
     cache_[key] = chart;
     return chart;
