@@ -41,24 +41,24 @@ constexpr PinSpec out(std::string_view name, DataType t, std::string_view unit, 
 }
 
 // What a block sees when it runs: its connectors (by declaration index), its
-// state and TA, the sampling time of its runtime group. Reads and writes go
-// straight to the signal arrays; nothing here allocates or looks anything up.
+// state and TA, the sampling time of its runtime group. Each connector is a
+// pointer straight to its value in the signal arrays, resolved once when the
+// context is made: one load to find a value, nothing allocated or looked up.
 class BlockIo {
  public:
-  BlockIo(const SignalArrays& a, const std::uint32_t* pins, void* state, double ta)
-      : a_(a), pins_(pins), state_(state), ta_(ta) {}
+  BlockIo(void* const* pins, void* state, double ta) : pins_(pins), state_(state), ta_(ta) {}
 
-  bool boolean(int p) const { return a_.b[pins_[p]] != 0; }
-  std::int16_t int16(int p) const { return a_.i[pins_[p]]; }
-  std::int32_t dint(int p) const { return a_.d[pins_[p]]; }
-  float real(int p) const { return a_.r[pins_[p]]; }
-  double lreal(int p) const { return a_.lr[pins_[p]]; }
+  bool boolean(int p) const { return *at<std::uint8_t>(p) != 0; }
+  std::int16_t int16(int p) const { return *at<std::int16_t>(p); }
+  std::int32_t dint(int p) const { return *at<std::int32_t>(p); }
+  float real(int p) const { return *at<float>(p); }
+  double lreal(int p) const { return *at<double>(p); }
 
-  void set_bool(int p, bool v) const { a_.b[pins_[p]] = v ? 1 : 0; }
-  void set_int(int p, std::int16_t v) const { a_.i[pins_[p]] = v; }
-  void set_dint(int p, std::int32_t v) const { a_.d[pins_[p]] = v; }
-  void set_real(int p, float v) const { a_.r[pins_[p]] = v; }
-  void set_lreal(int p, double v) const { a_.lr[pins_[p]] = v; }
+  void set_bool(int p, bool v) const { *at<std::uint8_t>(p) = v ? 1 : 0; }
+  void set_int(int p, std::int16_t v) const { *at<std::int16_t>(p) = v; }
+  void set_dint(int p, std::int32_t v) const { *at<std::int32_t>(p) = v; }
+  void set_real(int p, float v) const { *at<float>(p) = v; }
+  void set_lreal(int p, double v) const { *at<double>(p) = v; }
 
   float ta() const { return static_cast<float>(ta_); }  // s, as REAL: free blocks compute in float
   double ta_lreal() const { return ta_; }              // s, for the plant models
@@ -66,8 +66,8 @@ class BlockIo {
   template <class S> S& state() const { return *static_cast<S*>(state_); }
 
  private:
-  SignalArrays a_;  // the base pointers themselves: one load fewer per connector access
-  const std::uint32_t* pins_;
+  template <class T> T* at(int p) const { return static_cast<T*>(pins_[p]); }
+  void* const* pins_;
   void* state_;
   double ta_;
 };

@@ -18,6 +18,10 @@ Context::Context(std::shared_ptr<const CompiledChart> chart)
   const CompiledChart& c = *chart_;
   base_s_ = static_cast<double>(c.base_clock_ns) * 1e-9;
   state_.reset(new (std::align_val_t(kStateAlign)) std::byte[c.state_size + 1]);
+  pins_.resize(c.pin_slots.size());
+  for (const CompiledBlock& b : c.blocks)
+    for (std::size_t k = 0; k < b.type->pins.size(); ++k)
+      pins_[b.pin_begin + k] = value_address(arrays_, c.pin_slot(b, static_cast<int>(k)));
   exec_.reserve(c.blocks.size());
   std::vector<std::size_t> begin;
   for (const auto& g : c.groups) {
@@ -25,7 +29,7 @@ Context::Context(std::shared_ptr<const CompiledChart> chart)
     const double ta = static_cast<double>(g.sampling_ns) * 1e-9;
     for (std::uint32_t id : g.sequence) {
       const CompiledBlock& b = c.blocks[id];
-      const BlockIo io(arrays_, c.pin_slots.data() + b.pin_begin, state_.get() + b.state_offset, ta);
+      const BlockIo io(pins_.data() + b.pin_begin, state_.get() + b.state_offset, ta);
       exec_.push_back({b.type->step, io});
     }
   }
@@ -48,7 +52,7 @@ void Context::reset() {
     for (std::uint32_t id : g.sequence) {
       const CompiledBlock& b = c.blocks[id];
       if (!b.type->init) continue;
-      BlockIo io(arrays_, c.pin_slots.data() + b.pin_begin, state_.get() + b.state_offset, ta);
+      BlockIo io(pins_.data() + b.pin_begin, state_.get() + b.state_offset, ta);
       b.type->init(io);
     }
   }

@@ -91,6 +91,7 @@ class Context {
     void operator()(std::byte* p) const;
   };
   std::unique_ptr<std::byte[], AlignedDelete> state_;
+  std::vector<void*> pins_;  // per connector of every block (CompiledChart::pin_slots): its value's address
   std::vector<Exec> exec_;
   std::vector<GroupRun> groups_;
   std::vector<double> param_values_;

@@ -30,6 +30,17 @@ void SignalMemory::set(Slot s, double v) {
   }
 }
 
+void* value_address(const SignalArrays& a, Slot s) {
+  switch (s.type) {
+    case DataType::BOOL: return a.b + s.index;
+    case DataType::INT: return a.i + s.index;
+    case DataType::DINT: return a.d + s.index;
+    case DataType::REAL: return a.r + s.index;
+    case DataType::LREAL: return a.lr + s.index;
+  }
+  return nullptr;
+}
+
 void SignalMemory::assign(const SignalMemory& o) {
   std::copy(o.b_.begin(), o.b_.end(), b_.begin());
   std::copy(o.i_.begin(), o.i_.end(), i_.begin());

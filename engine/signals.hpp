@@ -24,6 +24,9 @@ struct SignalArrays {
   double* lr = nullptr;
 };
 
+// Where a signal's value lives, as BlockIo takes its connectors.
+void* value_address(const SignalArrays& a, Slot s);
+
 // Owning storage; sizes are fixed at construction, so the base pointers stay valid.
 class SignalMemory {
  public:

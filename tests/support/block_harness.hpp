@@ -24,7 +24,7 @@ class BlockHarness {
       slots_.push_back({p.type, counts[static_cast<int>(p.type)]++});
     }
     mem_ = std::make_unique<SignalMemory>(counts);
-    for (const auto& s : slots_) pins_.push_back(s.index);
+    for (const auto& s : slots_) pins_.push_back(value_address(mem_->arrays(), s));
     state_.resize(type_->state_size + type_->state_align);
     reset();
   }
@@ -58,13 +58,13 @@ class BlockHarness {
     void* p = state_.data();
     std::size_t space = state_.size();
     void* aligned = std::align(type_->state_align, type_->state_size, p, space);
-    return BlockIo(mem_->arrays(), pins_.data(), aligned, ta_);
+    return BlockIo(pins_.data(), aligned, ta_);
   }
 
   const BlockType* type_ = nullptr;
   double ta_;
   std::vector<Slot> slots_;
-  std::vector<std::uint32_t> pins_;
+  std::vector<void*> pins_;  // each connector's value address
   std::unique_ptr<SignalMemory> mem_;
   std::vector<unsigned char> state_;
 };
