@@ -17,6 +17,13 @@ template <DataType T> void step(BlockIo& io) {
   }
 }
 
+// X3 = X4 = +0, as most adders in a chart have them: (X1 + X2) + 0 gives the
+// same bits as ((X1 + X2) + 0) + 0 (adding +0 turns −0 into +0; a second time
+// changes nothing) with one dependent add fewer.
+void add2(BlockIo& io) { put<DataType::REAL>(io, Y, (io.real(X1) + io.real(X2)) + 0.0f); }
+
+BlockFn specialize(const FixedInputs& f) { return f.fixed_at(X3, 0.0) && f.fixed_at(X4, 0.0) ? add2 : nullptr; }
+
 std::vector<PinSpec> pins(DataType t) {
   return nary_pins(t, 0, {"summand 1", "summand 2", "summand 3", "summand 4"}, "sum");
 }
@@ -30,7 +37,8 @@ const TypedRegistration reg{
                        "±3.40282e38. Unused inputs default to 0.",
      .int_algorithm = "Y = X1 + X2 + X3 + X4, summed exactly and then saturated at the range limits of the type; "
                       "QF = 1 while Y is saturated (DCC integer rule). Unused inputs default to 0."},
-    pins};
+    pins,
+    specialize};
 
 }  // namespace
 }  // namespace fbc::blocks

@@ -26,6 +26,12 @@ template <DataType T> void step(BlockIo& io) {
   }
 }
 
+// X3 = X4 = 1, as most multipliers in a chart have them: X1·X2 is exactly
+// X1·X2·1·1, with two dependent multiplications fewer.
+void mul2(BlockIo& io) { put<DataType::REAL>(io, Y, io.real(X1) * io.real(X2)); }
+
+BlockFn specialize(const FixedInputs& f) { return f.fixed_at(X3, 1.0) && f.fixed_at(X4, 1.0) ? mul2 : nullptr; }
+
 std::vector<PinSpec> pins(DataType t) {
   return nary_pins(t, 1, {"factor 1", "factor 2", "factor 3", "factor 4"}, "product");
 }
@@ -39,7 +45,8 @@ const TypedRegistration reg{
                        "±3.40282e38. Unused inputs default to 1.",
      .int_algorithm = "Y = X1 · X2 · X3 · X4, computed exactly and then saturated at the range limits of the "
                       "type; QF = 1 while Y is saturated (DCC integer rule). Unused inputs default to 1."},
-    pins};
+    pins,
+    specialize};
 
 }  // namespace
 }  // namespace fbc::blocks

@@ -69,8 +69,10 @@ struct TypedText {
 // Registers the REAL, INT and DINT forms of one stateless algorithm
 // (e.g. ADD, ADD_I, ADD_D): steps and names in that order.
 struct TypedRegistration {
+  // real_specialize: BlockType::specialize of the REAL form, if it has one.
   TypedRegistration(const std::array<std::string_view, 3>& names, const std::array<BlockFn, 3>& steps,
-                    const TypedText& text, std::vector<PinSpec> (*pins)(DataType)) {
+                    const TypedText& text, std::vector<PinSpec> (*pins)(DataType),
+                    BlockFn (*real_specialize)(const FixedInputs&) = nullptr) {
     constexpr std::array<DataType, 3> kTypes = {DataType::REAL, DataType::INT, DataType::DINT};
     for (std::size_t k = 0; k < kTypes.size(); ++k) {
       BlockType t{.name = names[k],
@@ -79,6 +81,7 @@ struct TypedRegistration {
                   .algorithm = k == 0 ? text.real_algorithm : text.int_algorithm,
                   .pins = pins(kTypes[k])};
       t.step = steps[k];
+      if (k == 0) t.specialize = real_specialize;
       BlockRegistration{std::move(t)};
     }
   }

@@ -3,6 +3,7 @@
 // the engine knows none of them by name.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -74,6 +75,24 @@ class BlockIo {
 
 using BlockFn = void (*)(BlockIo&);
 
+// What is known of a block instance's inputs before it runs: which hold a
+// literal that nothing writes during a run (a value in the chart, a default,
+// not a parameter or an interface input), and that literal.
+class FixedInputs {
+ public:
+  FixedInputs(const std::uint8_t* fixed, const double* values) : fixed_(fixed), values_(values) {}
+  bool fixed(int p) const { return fixed_[p] != 0; }
+  double value(int p) const { return values_[p]; }
+  // Fixed at exactly v, sign of zero included (x + 0 and x + (−0) differ for x = −0).
+  bool fixed_at(int p, double v) const {
+    return fixed(p) && value(p) == v && std::signbit(value(p)) == std::signbit(v);
+  }
+
+ private:
+  const std::uint8_t* fixed_;
+  const double* values_;
+};
+
 // A real-valued part of a block's state (count consecutive REAL or LREAL values
 // at offset in its State), declared so analyses such as linearisation can
 // perturb it. Logic state (flags, counters) is not declared.
@@ -100,6 +119,10 @@ struct BlockType {
   std::size_t state_align = 1;
   BlockFn init = nullptr;       // at reset, after the inputs hold their values
   BlockFn step = nullptr;       // every execution of the block's runtime group
+  // Optional: a step for one instance that relies on its fixed inputs (an adder
+  // whose X3 and X4 are 0 adds two numbers). It must give the same bits as
+  // step; returning null keeps step.
+  BlockFn (*specialize)(const FixedInputs&) = nullptr;
 
   int pin_index(std::string_view pin) const {
     for (std::size_t k = 0; k < pins.size(); ++k)

@@ -61,6 +61,7 @@ struct CompiledChart {
   std::vector<CompiledGroup> groups;  // in the order they run within a tick
   std::vector<CompiledBlock> blocks;
   std::vector<std::uint32_t> pin_slots;
+  std::vector<std::uint8_t> pin_fixed;  // per pin: an input holding a literal nothing writes (FixedInputs)
   std::uint32_t slot_counts[kDataTypeCount] = {};
   std::vector<InitialValue> initial;  // constants, input defaults, output initial values
   std::vector<ParamInfo> params;

@@ -202,9 +202,11 @@ class Compiler {
   // ---- slots ---------------------------------------------------------------
   Slot alloc(DataType t) { return {t, out_->slot_counts[static_cast<int>(t)]++}; }
 
-  Slot constant(DataType t, double v) {
+  // A literal's slot. Fixed unless it is a top interface input (written from outside).
+  Slot constant(DataType t, double v, bool fixed = true) {
     const Slot s = alloc(t);
     out_->initial.push_back({s, v});
+    if (fixed) fixed_.push_back(s);
     return s;
   }
 
@@ -225,7 +227,7 @@ class Compiler {
   // ---- declare: parameters, blocks and their outputs, sub-charts -----------
   void declare_top_inputs() {
     for (const auto& in : doc_.inputs) {
-      const Slot s = constant(in.type, in.default_value.value_or(0.0));
+      const Slot s = constant(in.type, in.default_value.value_or(0.0), false);
       top_.inputs[in.name] = Source{s, -1, in.unit, in.name, std::nullopt};
       out_->inputs.push_back({in.name, s, in.unit, -1});
       out_->signals.push_back({in.name, s, in.unit, -1});
@@ -899,6 +901,10 @@ class Compiler {
     // Sized up front: at 100 000 blocks the regrowth of these was most of the compile time.
     out_->blocks.reserve(flat_.size());
     out_->pin_slots.reserve(out_->pin_slots.size() + pins);
+    out_->pin_fixed.reserve(out_->pin_slots.capacity());
+    std::vector<std::uint8_t> is_fixed[kDataTypeCount];
+    for (int t = 0; t < kDataTypeCount; ++t) is_fixed[t].assign(out_->slot_counts[t], 0);
+    for (const Slot& s : fixed_) is_fixed[static_cast<int>(s.type)][s.index] = 1;
     for (const auto& fb : flat_) {
       CompiledBlock cb;
       cb.name = qualified(fb);
@@ -913,6 +919,10 @@ class Compiler {
         state += fb.type->state_size;
       }
       out_->pin_slots.insert(out_->pin_slots.end(), fb.slots.begin(), fb.slots.end());
+      for (std::size_t k = 0; k < fb.slots.size(); ++k) {
+        const PinSpec& p = fb.type->pins[k];
+        out_->pin_fixed.push_back(p.dir == PinDir::In && is_fixed[static_cast<int>(p.type)][fb.slots[k]]);
+      }
       out_->blocks.push_back(std::move(cb));
     }
     out_->state_size = state;
@@ -971,6 +981,7 @@ class Compiler {
   std::shared_ptr<CompiledChart> out_;
   Scope top_;
   std::vector<FlatBlock> flat_;
+  std::vector<Slot> fixed_;  // slots of literals nothing writes
   std::set<std::string> used_overrides_;
   std::vector<std::vector<int>> readers_;
   struct PendingUse {

@@ -39,6 +39,17 @@ Context::Context(std::shared_ptr<const CompiledChart> chart)
   }
   for (const auto& p : c.params) param_values_.push_back(p.value);
   reset();
+  // With the literals in place, blocks that can pick a step for their fixed inputs do.
+  std::vector<double> values;
+  for (std::size_t g = 0, at = 0; g < c.groups.size(); ++g)
+    for (std::uint32_t id : c.groups[g].sequence) {
+      const CompiledBlock& b = c.blocks[id];
+      Exec& e = exec_[at++];
+      if (!b.type->specialize) continue;
+      values.assign(b.type->pins.size(), 0.0);
+      for (std::size_t k = 0; k < values.size(); ++k) values[k] = memory_.get(c.pin_slot(b, static_cast<int>(k)));
+      if (const BlockFn f = b.type->specialize(FixedInputs(c.pin_fixed.data() + b.pin_begin, values.data()))) e.step = f;
+    }
 }
 
 void Context::reset() {
