@@ -27,8 +27,10 @@ build: setup
 demo: build
 	./$(BUILD)/fbchart run charts/experiments/fig13.xml --out $(DEMO_OUT) --force
 
+# The suite on the optimised build, then again under AddressSanitizer and UndefinedBehaviorSanitizer.
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+	@$(MAKE) --no-print-directory test-asan
 
 # The whole suite again under AddressSanitizer and UndefinedBehaviorSanitizer: preset asan of
 # CMakePresets.json, in build-asan; any report fails the run (docs/hardening.md).

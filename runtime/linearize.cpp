@@ -158,6 +158,10 @@ std::optional<LinearModel> linearize(const std::shared_ptr<const CompiledChart>&
   }
   const std::vector<Coordinate> xs = coordinates(c);
   m.coordinates = xs.size();
+  if (xs.empty()) {
+    *why = fmt::format("chart '{}' has no REAL or LREAL block outputs or states: nothing to linearise", c.name);
+    return std::nullopt;
+  }
   if (xs.size() > kMaxCoordinates) {
     *why = fmt::format("chart '{}' has {} real-valued signals and states; linearize takes at most {} (linearise a "
                        "smaller system)",
