@@ -40,6 +40,8 @@ Context::Context(std::shared_ptr<const CompiledChart> chart)
   for (const auto& p : c.params) param_values_.push_back(p.value);
   reset();
   // With the literals in place, blocks that can pick a step for their fixed inputs do.
+  if (c.pin_fixed.size() != c.pin_slots.size())
+    throw std::logic_error("CompiledChart: pin_fixed must have one entry per pin_slots entry");
   std::vector<double> values;
   for (std::size_t g = 0, at = 0; g < c.groups.size(); ++g)
     for (std::uint32_t id : c.groups[g].sequence) {

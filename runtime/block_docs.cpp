@@ -30,6 +30,16 @@ std::string format_range(const PinSpec& p) {
   return bound(p.min) + " ... " + bound(p.max);
 }
 
+// "y (REAL)", "buf (REAL x 129)": the real-valued state linearize perturbs.
+std::string state_list(const BlockType& t) {
+  std::string s;
+  for (const StateVar& v : t.states) {
+    if (!s.empty()) s += ", ";
+    s += fmt::format("{} ({}{})", v.name, type_name(v.type), v.count > 1 ? fmt::format(" x {}", v.count) : "");
+  }
+  return s;
+}
+
 // GitHub's heading anchors: lower case.
 std::string anchor(std::string_view name) {
   std::string a(name);
@@ -57,6 +67,7 @@ std::string block_text(const BlockType& t) {
                        range.empty() ? "" : " [" + range + "]", "");
   }
   out += fmt::format("\nalgorithm:\n  {}\n", t.algorithm);
+  if (!t.states.empty()) out += fmt::format("\nreal-valued state (fbchart linearize perturbs it):\n  {}\n", state_list(t));
   return out;
 }
 
@@ -85,6 +96,7 @@ std::string block_reference_markdown() {
                            range.empty() ? "" : " (range " + range + ")");
       }
       out += fmt::format("\nAlgorithm: {}\n", t->algorithm);
+      if (!t->states.empty()) out += fmt::format("\nReal-valued state (perturbed by `fbchart linearize`): {}\n", state_list(*t));
     }
   }
   return out;

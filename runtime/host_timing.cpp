@@ -38,13 +38,17 @@ constexpr std::uint32_t kProbeSlots = 3;
 
 std::uint32_t new_slot(CompiledChart& c, DataType t) { return c.slot_counts[static_cast<int>(t)]++; }
 
-std::uint32_t add_block(CompiledChart& c, const BlockType* type, int group, const std::vector<std::uint32_t>& pins) {
+// fixed: per pin, as CompiledChart::pin_fixed (empty: none fixed).
+std::uint32_t add_block(CompiledChart& c, const BlockType* type, int group, const std::vector<std::uint32_t>& pins,
+                        const std::vector<std::uint8_t>& fixed = {}) {
   CompiledBlock b;
   b.name = std::string(type->name);
   b.type = type;
   b.group = group;
   b.pin_begin = static_cast<std::uint32_t>(c.pin_slots.size());
   c.pin_slots.insert(c.pin_slots.end(), pins.begin(), pins.end());
+  if (fixed.empty()) c.pin_fixed.resize(c.pin_slots.size(), 0);
+  else c.pin_fixed.insert(c.pin_fixed.end(), fixed.begin(), fixed.end());
   if (type->state_size) {
     const std::size_t align = std::max<std::size_t>(type->state_align, 1);
     b.state_offset = (c.state_size + align - 1) / align * align;
@@ -106,7 +110,10 @@ std::shared_ptr<const CompiledChart> with_block_copies(const CompiledChart& c, s
         for (const InitialValue& iv : c.initial)
           if (iv.slot == s) p->initial.push_back({{s.type, fresh}, iv.value});
       }
-      const std::uint32_t copy = add_block(*p, orig.type, orig.group, pins);
+      // The copy reads the original's inputs, so it is as fixed as they are and runs the same step.
+      const std::vector<std::uint8_t> fixed(c.pin_fixed.begin() + orig.pin_begin,
+                                            c.pin_fixed.begin() + orig.pin_begin + orig.type->pins.size());
+      const std::uint32_t copy = add_block(*p, orig.type, orig.group, pins, fixed);
       auto& seq = p->groups[static_cast<std::size_t>(orig.group)].sequence;
       seq.insert(std::find(seq.begin(), seq.end(), id) + 1, copy);
     }

@@ -15,7 +15,7 @@ namespace fbc {
 
 namespace {
 
-constexpr std::size_t kMaxCoordinates = 20000;    // A is dense: n² doubles and O(n³) for its eigenvalues
+constexpr std::size_t kMaxCoordinates = 5000;     // A is dense: n² doubles (200 MB) and O(n³) for its eigenvalues
 constexpr std::int64_t kMaxPeriodTicks = 10'000'000;
 constexpr int kStepTries = 10;                     // the step shrinks 8x per try while the slopes disagree
 
@@ -200,8 +200,6 @@ std::optional<LinearModel> linearize(const std::shared_ptr<const CompiledChart>&
   Eigen::VectorXd tol_noise(n);
   for (Eigen::Index i = 0; i < n; ++i) tol_noise[i] = noise(xs[static_cast<std::size_t>(i)].type, x1[i]);
 
-  // d x(k+1) / d v by central differences, v set through `put` from its value v0;
-  // the step shrinks while the slopes from above and below disagree (a kink).
   // Central differences at step h, and whether the slopes from above and below agree.
   struct Probe {
     Eigen::VectorXd slope;
