@@ -131,6 +131,170 @@ struct Column {
   bool kink = false;
 };
 
+// Central differences of the map of one period, x(k+1) = f(x(k), u), around
+// the operating point held in a snapshot.
+class Differencer {
+ public:
+  Differencer(Context& ctx, const std::vector<Coordinate>& xs, std::int64_t period_ticks, double rel_step)
+      : ctx_(ctx), xs_(xs), n_(static_cast<Eigen::Index>(xs.size())), period_(period_ticks), rel_(rel_step),
+        op_(ctx.snapshot()), judged_(xs.size(), true) {
+    x0_ = read_all();
+    ctx_.run_ticks(period_);
+    x1_ = read_all();
+    noise_.resize(n_);
+    for (Eigen::Index i = 0; i < n_; ++i) noise_[i] = noise(xs_[static_cast<std::size_t>(i)].type, x1_[i]);
+    cap_ = rel_ * std::max(x0_.cwiseAbs().maxCoeff(), 1.0);
+  }
+  ~Differencer() { ctx_.restore(op_); }
+  Differencer(const Differencer&) = delete;
+  Differencer& operator=(const Differencer&) = delete;
+
+  const Eigen::VectorXd& x0() const { return x0_; }
+  Eigen::Index size() const { return n_; }
+  // Only these rows are judged from now on: a value nothing reads may be as
+  // jagged as it likes (DIV's integer quotient YIN).
+  void judge_only(const std::vector<bool>& rows) { judged_ = rows; }
+
+  // One probe at the starting step, for the structure: which rows move at all.
+  template <class Put, class Now> Eigen::VectorXd rough(double v0, const Put& put, const Now& now) {
+    double h = 0;
+    const Probe p = start(v0, h, put, now);
+    return p.moved ? p.slope : Eigen::VectorXd::Zero(n_);
+  }
+
+  // d x(k+1) / d v for v set through `put` from its value v0. The step starts
+  // at rel_step·max(|v0|, 1) and shrinks while the slopes from above and below
+  // disagree (a limit, a switch, curvature). Then it grows toward
+  // rel_step·(the largest value in the run state) while the slope stays the
+  // same: REAL signals are float, and a small value (an error, a torque) that
+  // moves a large one (a speed) must move it well above its rounding. Growth
+  // stops where the slope changes, which also catches a limit hit on both sides.
+  template <class Put, class Now> Column column(double v0, const Put& put, const Now& now) {
+    double h = 0;
+    Probe p = start(v0, h, put, now);
+    Column col;
+    if (!p.moved) {  // no representable step: the value is out of reach of any change
+      col.slope = Eigen::VectorXd::Zero(n_);
+      return col;
+    }
+    const Probe first = p;
+    for (int k = 0; !p.agree && k < kStepTries; ++k) {
+      const Probe q = probe(v0, h / 8, put, now);
+      if (!q.moved) break;
+      h /= 8;
+      p = q;
+    }
+    if (!p.agree) {  // a kink at every scale: the mean of both sides, at the first step
+      col.slope = first.slope;
+      col.kink = true;
+      return col;
+    }
+    while (h * 8 <= cap_) {
+      const Probe q = probe(v0, h * 8, put, now);
+      if (!q.agree || !close(q.slope, p.slope, p.h)) break;
+      h *= 8;
+      p = q;
+    }
+    col.slope = p.slope;
+    return col;
+  }
+
+ private:
+  struct Probe {
+    Eigen::VectorXd slope;
+    double h = 0;        // the smaller of the two steps the values actually took
+    bool moved = false;  // false: the step is below the value's resolution
+    bool agree = false;  // the slopes from above and below agree
+  };
+
+  // The first probe, at rel_step·max(|v0|, 1), grown until the value moves at all; h is its step.
+  template <class Put, class Now> Probe start(double v0, double& h, const Put& put, const Now& now) {
+    h = rel_ * std::max(std::abs(v0), 1.0);
+    Probe p = probe(v0, h, put, now);
+    for (int k = 0; !p.moved && k < kStepTries; ++k) p = probe(v0, h *= 8, put, now);
+    return p;
+  }
+
+  Eigen::VectorXd read_all() const {
+    Eigen::VectorXd v(n_);
+    for (Eigen::Index i = 0; i < n_; ++i) v[i] = get(ctx_, xs_[static_cast<std::size_t>(i)]);
+    return v;
+  }
+
+  template <class Put, class Now> Probe probe(double v0, double h, const Put& put, const Now& now) {
+    Probe p;
+    ctx_.restore(op_);
+    put(v0 + h);
+    const double hp = now() - v0;
+    ctx_.run_ticks(period_);
+    const Eigen::VectorXd xp = read_all();
+    ctx_.restore(op_);
+    put(v0 - h);
+    const double hm = v0 - now();
+    ctx_.run_ticks(period_);
+    const Eigen::VectorXd xm = read_all();
+    p.moved = hp > 0 && hm > 0;
+    if (!p.moved) return p;
+    p.h = std::min(hp, hm);
+    p.slope = (xp - xm) / (hp + hm);
+    p.agree = close((xp - x1_) / hp, (x1_ - xm) / hm, p.h);
+    return p;
+  }
+
+  // Rows computed in float carry the rounding noise of their operands, which
+  // may be far larger than the row's own value (a difference of two speeds):
+  // a row is judged against the column's largest slope and that noise too.
+  bool close(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double h) const {
+    double largest = 0;
+    for (Eigen::Index i = 0; i < n_; ++i)
+      if (judged_[static_cast<std::size_t>(i)]) largest = std::max({largest, std::abs(a[i]), std::abs(b[i])});
+    for (Eigen::Index i = 0; i < n_; ++i)
+      if (judged_[static_cast<std::size_t>(i)] &&
+          std::abs(a[i] - b[i]) > 5e-3 * (std::abs(a[i]) + std::abs(b[i])) + 1e-3 * largest + 2 * noise_[i] / h)
+        return false;
+    return true;
+  }
+
+  Context& ctx_;
+  const std::vector<Coordinate>& xs_;
+  Eigen::Index n_;
+  std::int64_t period_;
+  double rel_;
+  Context::Snapshot op_;
+  std::vector<bool> judged_;
+  Eigen::VectorXd x0_, x1_, noise_;
+  double cap_ = 0;
+};
+
+// Which coordinates a later period reads. One is dropped when nothing else
+// reads it and it is overwritten (its column is zero: a pole at z = 0) or
+// merely held (x' = x and nothing moves it: a value a block keeps but does
+// not use, such as an ideal encoder's count); dropping one may leave others
+// unread in turn. Outputs are kept.
+std::vector<bool> read_later(const Eigen::MatrixXd& jac, const std::vector<std::size_t>& outputs) {
+  const auto n = static_cast<std::size_t>(jac.rows());
+  std::vector<bool> keep(n, true);
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (std::size_t j = 0; j < n; ++j) {
+      if (!keep[j] || std::find(outputs.begin(), outputs.end(), j) != outputs.end()) continue;
+      const auto jj = static_cast<Eigen::Index>(j);
+      bool unread = true, unmoved = true;
+      for (std::size_t i = 0; i < n; ++i) {
+        if (!keep[i] || i == j) continue;
+        const auto ii = static_cast<Eigen::Index>(i);
+        unread = unread && jac(ii, jj) == 0.0;
+        unmoved = unmoved && jac(jj, ii) == 0.0;
+      }
+      if (unread && (jac(jj, jj) == 0.0 || (unmoved && jac(jj, jj) == 1.0))) {
+        keep[j] = false;
+        changed = true;
+      }
+    }
+  }
+  return keep;
+}
+
 }  // namespace
 
 std::optional<LinearModel> linearize(const std::shared_ptr<const CompiledChart>& chart, const LinearizeOptions& o,
@@ -187,153 +351,33 @@ std::optional<LinearModel> linearize(const std::shared_ptr<const CompiledChart>&
 
   Context ctx(chart);
   ctx.run_ticks(m.at_tick);
-  const Context::Snapshot op = ctx.snapshot();
   const auto n = static_cast<Eigen::Index>(xs.size());
-  auto read_all = [&] {
-    Eigen::VectorXd v(n);
-    for (Eigen::Index i = 0; i < n; ++i) v[i] = get(ctx, xs[static_cast<std::size_t>(i)]);
-    return v;
-  };
-  Eigen::VectorXd x0 = read_all();
-  ctx.run_ticks(m.period_ticks);
-  const Eigen::VectorXd x1 = read_all();
-  Eigen::VectorXd tol_noise(n);
-  for (Eigen::Index i = 0; i < n; ++i) tol_noise[i] = noise(xs[static_cast<std::size_t>(i)].type, x1[i]);
-
-  // Central differences at step h, and whether the slopes from above and below agree.
-  struct Probe {
-    Eigen::VectorXd slope;
-    double h = 0;       // the smaller of the two steps the values actually took
-    bool moved = false; // false: the step is below the value's resolution
-    bool agree = false;
-  };
-  // Rows computed in float carry the rounding noise of their operands, which
-  // may be far larger than the row's own value (a difference of two speeds):
-  // a row is judged against the column's largest slope and that noise too.
-  // Only the rows of the state kept are judged: a value nothing reads may be
-  // as jagged as it likes (DIV's integer quotient YIN).
-  std::vector<bool> judged(xs.size(), true);
-  auto close = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b, double h) {
-    double largest = 0;
-    for (Eigen::Index i = 0; i < n; ++i)
-      if (judged[static_cast<std::size_t>(i)]) largest = std::max({largest, std::abs(a[i]), std::abs(b[i])});
-    for (Eigen::Index i = 0; i < n; ++i)
-      if (judged[static_cast<std::size_t>(i)] && std::abs(a[i] - b[i]) > 5e-3 * (std::abs(a[i]) + std::abs(b[i])) + 1e-3 * largest + 2 * tol_noise[i] / h)
-        return false;
-    return true;
-  };
-  auto probe = [&](double v0, double h, const auto& put, const auto& now) {
-    Probe p;
-    ctx.restore(op);
-    put(v0 + h);
-    const double hp = now() - v0;
-    ctx.run_ticks(m.period_ticks);
-    const Eigen::VectorXd xp = read_all();
-    ctx.restore(op);
-    put(v0 - h);
-    const double hm = v0 - now();
-    ctx.run_ticks(m.period_ticks);
-    const Eigen::VectorXd xm = read_all();
-    p.moved = hp > 0 && hm > 0;
-    if (!p.moved) return p;
-    p.h = std::min(hp, hm);
-    p.slope = (xp - xm) / (hp + hm);
-    p.agree = close((xp - x1) / hp, (x1 - xm) / hm, p.h);
-    return p;
-  };
-  // d x(k+1) / d v for v set through `put` from its value v0. The step starts
-  // at rel_step·max(|v0|, 1) and shrinks while the slopes from above and below
-  // disagree (a limit, a switch, curvature). Then it grows toward
-  // rel_step·(the largest value in the run state) while the slope stays the
-  // same: REAL signals are float, and a small value (an error, a torque) that
-  // moves a large one (a speed) must move it well above its rounding. Growth
-  // stops where the slope changes, which also catches a limit hit on both sides.
-  const double cap = o.rel_step * std::max(x0.cwiseAbs().maxCoeff(), 1.0);
-  auto column = [&](double v0, const auto& put, const auto& now) {
-    double h = o.rel_step * std::max(std::abs(v0), 1.0);
-    Probe p = probe(v0, h, put, now);
-    for (int k = 0; !p.moved && k < kStepTries; ++k) p = probe(v0, h *= 8, put, now);
-    Column col;
-    if (!p.moved) {  // no representable step: the value is out of reach of any change
-      col.slope = Eigen::VectorXd::Zero(n);
-      return col;
-    }
-    const Probe first = p;
-    for (int k = 0; !p.agree && k < kStepTries; ++k) {
-      const Probe q = probe(v0, h / 8, put, now);
-      if (!q.moved) break;
-      h /= 8;
-      p = q;
-    }
-    if (!p.agree) {  // a kink at every scale: the mean of both sides, at the first step
-      col.slope = first.slope;
-      col.kink = true;
-      return col;
-    }
-    while (h * 8 <= cap) {
-      const Probe q = probe(v0, h * 8, put, now);
-      if (!q.agree || !close(q.slope, p.slope, p.h)) break;
-      h *= 8;
-      p = q;
-    }
-    col.slope = p.slope;
-    return col;
-  };
-
-  // First which coordinates matter: one probe each. A coordinate nothing else
-  // reads in the next period is dropped when it is overwritten (its column is
-  // zero: a pole at z = 0) or merely held (x' = x and nothing moves it: a
-  // value a block keeps but does not use, such as an ideal encoder's count);
-  // dropping one may leave others unread in turn.
   Eigen::MatrixXd jac(n, n);
-  for (Eigen::Index j = 0; j < n; ++j) {
-    const Coordinate& x = xs[static_cast<std::size_t>(j)];
-    auto put = [&](double v) { set(ctx, x, v); };
-    auto now = [&] { return get(ctx, x); };
-    double h = o.rel_step * std::max(std::abs(x0[j]), 1.0);
-    Probe p = probe(x0[j], h, put, now);
-    for (int k = 0; !p.moved && k < kStepTries; ++k) p = probe(x0[j], h *= 8, put, now);
-    jac.col(j) = p.moved ? p.slope : Eigen::VectorXd::Zero(n);
-  }
-  std::vector<bool> keep(xs.size(), true);
-  for (bool changed = true; changed;) {
-    changed = false;
-    for (std::size_t j = 0; j < xs.size(); ++j) {
-      if (!keep[j] || std::find(out_index.begin(), out_index.end(), j) != out_index.end()) continue;
-      const auto jj = static_cast<Eigen::Index>(j);
-      bool unread = true, unmoved = true;
-      for (std::size_t i = 0; i < xs.size(); ++i) {
-        if (!keep[i] || i == j) continue;
-        const auto ii = static_cast<Eigen::Index>(i);
-        unread = unread && jac(ii, jj) == 0.0;
-        unmoved = unmoved && jac(jj, ii) == 0.0;
-      }
-      if (unread && (jac(jj, jj) == 0.0 || (unmoved && jac(jj, jj) == 1.0))) {
-        keep[j] = false;
-        changed = true;
-      }
-    }
-  }
-  judged = keep;
-  // Then the slopes of what is kept, each with its own step.
-  for (Eigen::Index j = 0; j < n; ++j) {
-    if (!keep[static_cast<std::size_t>(j)]) continue;
-    const Coordinate& x = xs[static_cast<std::size_t>(j)];
-    const Column col = column(
-        x0[j], [&](double v) { set(ctx, x, v); }, [&] { return get(ctx, x); });
-    jac.col(j) = col.slope;
-    if (col.kink) m.kinks.push_back(x.name);
-  }
   Eigen::MatrixXd bu(n, static_cast<Eigen::Index>(inputs.size()));
-  for (std::size_t k = 0; k < inputs.size(); ++k) {
-    const Input& u = inputs[k];
-    const double u0 = get(ctx, u);
-    const Column col = column(
-        u0, [&](double v) { set(ctx, u, v); }, [&] { return get(ctx, u); });
-    bu.col(static_cast<Eigen::Index>(k)) = col.slope;
-    if (col.kink) m.kinks.push_back(u.name);
-  }
-  ctx.restore(op);
+  std::vector<bool> keep;
+  {
+    Differencer d(ctx, xs, m.period_ticks, o.rel_step);
+    // First which coordinates matter, from one probe each; then the slopes of those, each with its own step.
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const Coordinate& x = xs[static_cast<std::size_t>(j)];
+      jac.col(j) = d.rough(d.x0()[j], [&](double v) { set(ctx, x, v); }, [&] { return get(ctx, x); });
+    }
+    keep = read_later(jac, out_index);
+    d.judge_only(keep);
+    for (Eigen::Index j = 0; j < n; ++j) {
+      if (!keep[static_cast<std::size_t>(j)]) continue;
+      const Coordinate& x = xs[static_cast<std::size_t>(j)];
+      const Column col = d.column(d.x0()[j], [&](double v) { set(ctx, x, v); }, [&] { return get(ctx, x); });
+      jac.col(j) = col.slope;
+      if (col.kink) m.kinks.push_back(x.name);
+    }
+    for (std::size_t k = 0; k < inputs.size(); ++k) {
+      const Input& u = inputs[k];
+      const Column col = d.column(get(ctx, u), [&](double v) { set(ctx, u, v); }, [&] { return get(ctx, u); });
+      bu.col(static_cast<Eigen::Index>(k)) = col.slope;
+      if (col.kink) m.kinks.push_back(u.name);
+    }
+  }  // the context is back at the operating point
   if (!jac.allFinite() || !bu.allFinite()) {
     *why = fmt::format("the chart does not stay finite around t = {} s: no linear model there",
                        static_cast<double>(m.at_tick * c.base_clock_ns) * 1e-9);
