@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "blocks/real_guard.hpp"
+
 namespace fbc::bench {
 
 inline std::string synthetic_xml(std::size_t n) {
@@ -76,11 +78,7 @@ class HandChart {
     *s = finite(*s + kPt1 * (y[k + 2] - *s));
     y[k + 3] = *s;
   }
-  static float finite(float v) {
-    if (std::isnan(v)) return 0.0f;
-    constexpr float kMax = std::numeric_limits<float>::max();
-    return v > kMax ? kMax : v < -kMax ? -kMax : v;
-  }
+  static float finite(float v) { return blocks::finite(v); }  // the blocks' own guard
   std::vector<float> y_;
   std::vector<float> pt1_;
 };

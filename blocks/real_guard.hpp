@@ -11,12 +11,13 @@ namespace fbc::blocks {
 inline constexpr double kRealMax = std::numeric_limits<float>::max();
 
 // Overflow saturates at the largest finite float; NaN becomes the substitute.
+// One test on the usual path (|v| <= max is false for NaN and beyond the
+// range), so the guard costs a compare and a predicted branch per result.
 inline float finite(float v, float substitute = 0.0f) {
-  if (std::isnan(v)) return substitute;
   constexpr float kMax = std::numeric_limits<float>::max();
-  if (v > kMax) return kMax;
-  if (v < -kMax) return -kMax;
-  return v;
+  if (std::fabs(v) <= kMax) [[likely]] return v;
+  if (std::isnan(v)) return substitute;
+  return v > 0 ? kMax : -kMax;
 }
 
 // A double result given as REAL: clamped before the narrowing, so it cannot overflow to ±INF.
