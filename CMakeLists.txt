@@ -22,6 +22,17 @@ add_library(engine STATIC ${ENGINE_SOURCES})
 target_include_directories(engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(engine PUBLIC fmt::fmt PRIVATE pugixml::pugixml)
 target_compile_definitions(engine PUBLIC FBCHART_VERSION="${PROJECT_VERSION}")
+# Native charts (engine/native.cpp) are built at run time with the compiler and
+# optimisation flags of this build, so they compute the same bits as the
+# interpreter; the block headers they include come from this source tree.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" FBCHART_BUILD_TYPE)
+set(FBCHART_NATIVE_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${FBCHART_BUILD_TYPE}}")
+string(REGEX REPLACE "(^| )-g[0-9]*( |$)" " " FBCHART_NATIVE_FLAGS "${FBCHART_NATIVE_FLAGS}")
+string(STRIP "${FBCHART_NATIVE_FLAGS}" FBCHART_NATIVE_FLAGS)
+set_property(SOURCE engine/native.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  FBCHART_NATIVE_CXX="${CMAKE_CXX_COMPILER}" FBCHART_NATIVE_FLAGS="${FBCHART_NATIVE_FLAGS}"
+  FBCHART_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(engine PUBLIC ${CMAKE_DL_LIBS})
 
 # blocks: every block type registers itself from its own file, so this is an
 # OBJECT library: a static archive would let the linker drop the registrations.

@@ -1,10 +1,12 @@
 // fbchart benchmarks (make bench): figures and ratios, never asserted.
 //
 //   engine/N        block evaluations per second on the synthetic chart of N blocks
+//   native/N        the same, its groups compiled to native code (engine/native.hpp)
 //   hand/N          the same chart written by hand in C++ (the baseline)
 //   compile/N       load + compile of the synthetic chart from its file
 //   ideal_bench     the DEML chart on the ideal bench: simulated seconds per wall second
 //   fig13           the Fig. 13 experiment (when charts/experiments/fig13.xml is there)
+//   */native        ideal_bench and fig13 with native code
 //   contexts        one compiled chart run in several threads (sweeps scale so)
 //
 // After the runs, a summary prints the ratios and the targets.
@@ -23,6 +25,7 @@
 #include "bench/synthetic.hpp"
 #include "engine/compiler.hpp"
 #include "engine/context.hpp"
+#include "engine/native.hpp"
 #include "runtime/host_timing.hpp"
 
 namespace {
@@ -60,9 +63,10 @@ std::shared_ptr<const CompiledChart> synthetic(std::size_t n) {
 }
 
 // The engine and the hand-written chart must agree to the bit before either is timed.
-void check_same(std::size_t n) {
+void check_same(std::size_t n, const std::shared_ptr<const fbc::NativeCode>& native = nullptr) {
   const auto c = synthetic(n);
   Context ctx(c);
+  if (native) ctx.use_native(native);
   fbc::bench::HandChart hand(n);
   for (int t = 0; t < 50; ++t) {
     ctx.step();
@@ -75,16 +79,51 @@ void check_same(std::size_t n) {
   }
 }
 
+void per_block(benchmark::State& st) {
+  st.SetItemsProcessed(st.iterations() * st.range(0));
+  st.counters["ns/block"] = benchmark::Counter(static_cast<double>(st.iterations() * st.range(0)),
+                                               benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
 void BM_engine(benchmark::State& st) {
   const auto n = static_cast<std::size_t>(st.range(0));
   check_same(n);
   Context ctx(synthetic(n));
   for (auto _ : st) ctx.step();
-  st.SetItemsProcessed(st.iterations() * st.range(0));
-  st.counters["ns/block"] = benchmark::Counter(static_cast<double>(st.iterations() * st.range(0)),
-                                               benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  per_block(st);
 }
 BENCHMARK(BM_engine)->Name("engine")->ArgName("N")->Arg(1'000)->Arg(10'000)->Arg(100'000);
+
+// The C++ compiler's time for the native code, per benchmark name, for the summary.
+std::map<std::string, double> g_native_build_s;
+
+// Built once per benchmark (Google Benchmark calls a benchmark several times), for its cached chart.
+std::shared_ptr<const fbc::NativeCode> native_code(const Context& ctx, const std::string& name,
+                                                   const fbc::NativeOptions& o = {}) {
+  static std::map<std::string, std::shared_ptr<const fbc::NativeCode>> cache;
+  auto& code = cache[name];
+  if (!code || code->chart() != &ctx.chart()) {
+    code = fbc::build_native(ctx, o);
+    g_native_build_s[name] = code->build_seconds();
+  }
+  return code;
+}
+
+void BM_native(benchmark::State& st) {
+  const auto n = static_cast<std::size_t>(st.range(0));
+  Context ctx(synthetic(n));
+  // What the run reads, as of the hand-written chart: every block's Y (LIM's QU, QL are left out).
+  fbc::NativeOptions o;
+  o.observed.emplace();
+  for (std::size_t k = 0; k < n; ++k) o.observed->push_back(ctx.chart().find_signal("b" + std::to_string(k) + ".Y")->slot);
+  const auto code = native_code(ctx, "native/N:" + std::to_string(n), o);
+  check_same(n, code);
+  ctx.use_native(code);
+  for (auto _ : st) ctx.step();
+  per_block(st);
+}
+// Not 100 000: the C++ compiler takes minutes over 100 000 blocks (about 3 ms per block).
+BENCHMARK(BM_native)->Name("native")->ArgName("N")->Arg(1'000)->Arg(10'000);
 
 void BM_hand(benchmark::State& st) {
   const auto n = static_cast<std::size_t>(st.range(0));
@@ -93,9 +132,7 @@ void BM_hand(benchmark::State& st) {
     hand.step();
     benchmark::ClobberMemory();
   }
-  st.SetItemsProcessed(st.iterations() * st.range(0));
-  st.counters["ns/block"] = benchmark::Counter(static_cast<double>(st.iterations() * st.range(0)),
-                                               benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  per_block(st);
 }
 BENCHMARK(BM_hand)->Name("hand")->ArgName("N")->Arg(1'000)->Arg(10'000)->Arg(100'000);
 
@@ -117,9 +154,13 @@ BENCHMARK(BM_compile)
     ->Unit(benchmark::kMillisecond);
 
 // One simulated second per iteration; the counter is simulated seconds per wall second.
-void run_seconds(benchmark::State& st, const std::string& path) {
-  const auto c = compile_or_die(path);
+// name: the benchmark's, when it runs native code (the key of the code's cache and build time).
+void run_seconds(benchmark::State& st, const std::string& path, const std::string& native = "") {
+  static std::map<std::string, std::shared_ptr<const CompiledChart>> charts;
+  auto& c = charts[path];
+  if (!c) c = compile_or_die(path);
   Context ctx(c);
+  if (!native.empty()) ctx.use_native(native_code(ctx, native));
   const std::int64_t ticks = 1'000'000'000 / c->base_clock_ns;
   for (auto _ : st) {
     ctx.reset();
@@ -130,6 +171,10 @@ void run_seconds(benchmark::State& st, const std::string& path) {
 
 void BM_ideal_bench(benchmark::State& st) { run_seconds(st, source_dir() + "/charts/experiments/ideal_bench.xml"); }
 BENCHMARK(BM_ideal_bench)->Name("ideal_bench")->Unit(benchmark::kMillisecond);
+void BM_ideal_bench_native(benchmark::State& st) {
+  run_seconds(st, source_dir() + "/charts/experiments/ideal_bench.xml", "ideal_bench/native");
+}
+BENCHMARK(BM_ideal_bench_native)->Name("ideal_bench/native")->Unit(benchmark::kMillisecond);
 
 const std::string kFig13 = source_dir() + "/charts/experiments/fig13.xml";
 
@@ -141,6 +186,14 @@ void BM_fig13(benchmark::State& st) {
   run_seconds(st, kFig13);
 }
 BENCHMARK(BM_fig13)->Name("fig13")->Unit(benchmark::kMillisecond);
+void BM_fig13_native(benchmark::State& st) {
+  if (!std::filesystem::exists(kFig13)) {
+    st.SkipWithError("charts/experiments/fig13.xml is not there yet");
+    return;
+  }
+  run_seconds(st, kFig13, "fig13/native");
+}
+BENCHMARK(BM_fig13_native)->Name("fig13/native")->Unit(benchmark::kMillisecond);
 
 // Independent contexts of one compiled chart, one per thread: how a sweep scales with cores.
 void BM_contexts(benchmark::State& st) {
@@ -213,6 +266,13 @@ void summary(const Collector& c) {
       std::printf("  N = %6lld: engine %.2f ns/block (%.0f M blocks/s), hand-written %.2f ns/block: ratio %.2f "
                   "(target <= 1.5: %s)\n",
                   static_cast<long long>(n), e, 1e3 / e, h, e / h, verdict(e / h <= 1.5));
+    const std::string nn = "native/N:" + std::to_string(n);
+    const double x = counter(c, nn, "ns/block") * 1e9;
+    if (x > 0 && h > 0)
+      std::printf("  N = %6lld: native %.2f ns/block (%.0f M blocks/s, built in %.1f s): ratio to hand-written "
+                  "%.2f (target <= 1.5: %s), %.1fx the interpreter\n",
+                  static_cast<long long>(n), x, 1e3 / x, g_native_build_s[nn], x / h, verdict(x / h <= 1.5),
+                  e > 0 ? e / x : 0.0);
   }
   const double c1k = seconds(c, "compile/N:1000"), c100k = seconds(c, "compile/N:100000");
   for (auto n : {1'000, 3'000, 10'000, 30'000, 100'000}) {
@@ -225,6 +285,10 @@ void summary(const Collector& c) {
                 c100k, verdict(c100k <= 0.5), (c100k / 1e5) / (c1k / 1e3));
   if (const double r = counter(c, "ideal_bench", "realtime"); r > 0)
     std::printf("  ideal bench: %.0fx real time\n", r);
+  if (const double r = counter(c, "ideal_bench/native", "realtime"); r > 0)
+    std::printf("  ideal bench, native: %.0fx real time\n", r);
+  if (const double r = counter(c, "fig13/native", "realtime"); r > 0)
+    std::printf("  fig13, native: %.0fx real time\n", r);
   if (const double r = counter(c, "fig13", "realtime"); r > 0) {
     std::printf("  fig13: %.0fx real time (target >= 1000x: %s)\n", r, verdict(r >= 1000));
     fig13_split();

@@ -1,47 +1,8 @@
-// DIV, DIV_I, DIV_D: quotient with remainder; division by zero never faults.
-#include <cmath>
+// DIV, DIV_I, DIV_D: quotient with remainder; division by zero never faults (the algorithm is in div.hpp).
+#include "blocks/div.hpp"
 
-#include "blocks/typed.hpp"
-
-namespace fbc::blocks {
+namespace fbc::blocks::div {
 namespace {
-
-enum : int { X1, X2, Y, YIN, YMOD, QF };  // the integer forms have no YIN: indices below shift by one
-enum : int { kIntYMOD = 3, kIntQF = 4 };
-
-void step_real(BlockIo& io) {
-  const float x1 = io.real(X1), x2 = io.real(X2);
-  if (x2 == 0.0f) {
-    io.set_bool(QF, true);
-    if (x1 == 0.0f) return;  // 0/0: the outputs keep their values
-    const float lim = x1 > 0.0f ? std::numeric_limits<float>::max() : -std::numeric_limits<float>::max();
-    io.set_real(Y, lim);
-    io.set_real(YIN, lim);
-    io.set_real(YMOD, 0.0f);
-    return;
-  }
-  const float q = x1 / x2;
-  const float y = finite(q);
-  io.set_real(Y, y);
-  io.set_real(YIN, std::trunc(y));
-  io.set_real(YMOD, std::fmod(x1, x2));  // exact, |YMOD| < |X2|, sign of X1
-  io.set_bool(QF, y != q);
-}
-
-template <DataType T> void step_int(BlockIo& io) {
-  const std::int64_t x1 = get<T>(io, X1), x2 = get<T>(io, X2);
-  io.set_bool(kIntQF, x2 == 0);
-  if (x2 == 0) {
-    if (x1 == 0) return;  // 0/0: the outputs keep their values
-    put<T>(io, Y, x1 > 0 ? std::numeric_limits<value_t<T>>::max() : std::numeric_limits<value_t<T>>::min());
-    put<T>(io, kIntYMOD, 0);
-    return;
-  }
-  const auto r = saturate<T>(x1 / x2);  // only MIN / -1 saturates
-  put<T>(io, Y, r.value);
-  put<T>(io, kIntYMOD, static_cast<value_t<T>>(x1 % x2));
-  io.set_bool(kIntQF, r.overflow);
-}
 
 std::vector<PinSpec> pins(DataType t) {
   std::vector<PinSpec> p{in("X1", t, 0, "", "dividend"), in("X2", t, 1, "", "divisor"), out("Y", t, "", "quotient")};
@@ -66,7 +27,11 @@ const TypedRegistration reg{
                       "if X1 > 0, range minimum if X1 < 0, YMOD = 0; 0/0 leaves the outputs unchanged; QF = 1 in "
                       "both cases (DCC integer rule). The one overflow, range minimum / -1, saturates at the "
                       "range maximum and sets QF."},
-    pins};
+    pins,
+    nullptr,
+    {{step_real, "blocks/div.hpp", "fbc::blocks::div::step_real"},
+     {step_int<DataType::INT>, "blocks/div.hpp", "fbc::blocks::div::step_int<fbc::DataType::INT>"},
+     {step_int<DataType::DINT>, "blocks/div.hpp", "fbc::blocks::div::step_int<fbc::DataType::DINT>"}}};
 
 }  // namespace
-}  // namespace fbc::blocks
+}  // namespace fbc::blocks::div

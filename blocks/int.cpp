@@ -1,31 +1,8 @@
-// INT: integrator with limits and setting (the SINAMICS free block's algorithm).
-#include <algorithm>
+// INT: integrator with limits and setting, the SINAMICS free block's algorithm (in int.hpp).
+#include "blocks/int.hpp"
 
-#include "blocks/limit.hpp"
-#include "blocks/real_guard.hpp"
-#include "engine/block_type.hpp"
-
-namespace fbc::blocks {
+namespace fbc::blocks::integrator {
 namespace {
-
-enum : int { X, LU, LL, TI, SV, S, Y, QU, QL };
-
-struct State {
-  float y;
-};
-
-void reset(BlockIo&, State& s) { s.y = 0.0f; }
-
-void step(BlockIo& io, State& s) {
-  const float ta = io.ta();
-  const float ti = std::max(io.real(TI), ta);  // TI >= TA internally
-  const float y = io.boolean(S) ? io.real(SV) : finite(s.y + (ta / ti) * io.real(X));
-  const auto r = limit(y, io.real(LU), io.real(LL));
-  s.y = r.y;
-  io.set_real(Y, r.y);
-  io.set_bool(QU, r.qu);
-  io.set_bool(QL, r.ql);
-}
 
 const BlockRegistration reg{with_state<State, reset, step>({
     .name = "INT",
@@ -44,7 +21,9 @@ const BlockRegistration reg{with_state<State, reset, step>({
              out("QU", DataType::BOOL, "", "Y is at the upper limit"),
              out("QL", DataType::BOOL, "", "Y is at the lower limit")},
     .states = {{"y", offsetof(State, y)}},
+    .native = {{step_with<State, step>, "blocks/int.hpp",
+                "fbc::step_with<fbc::blocks::integrator::State, fbc::blocks::integrator::step>"}},
 })};
 
 }  // namespace
-}  // namespace fbc::blocks
+}  // namespace fbc::blocks::integrator

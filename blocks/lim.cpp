@@ -1,18 +1,8 @@
-// LIM, LIM_I, LIM_D: limiter.
-#include "blocks/limit.hpp"
-#include "blocks/typed.hpp"
+// LIM, LIM_I, LIM_D: limiter (the algorithm is in lim.hpp).
+#include "blocks/lim.hpp"
 
-namespace fbc::blocks {
+namespace fbc::blocks::lim {
 namespace {
-
-enum : int { X, LU, LL, Y, QU, QL };
-
-template <DataType T> void step(BlockIo& io) {
-  const auto r = limit(get<T>(io, X), get<T>(io, LU), get<T>(io, LL));
-  put<T>(io, Y, r.y);
-  io.set_bool(QU, r.qu);
-  io.set_bool(QL, r.ql);
-}
 
 std::vector<PinSpec> pins(DataType t) {
   return {in("X", t, 0, "", "input"), in("LU", t, type_max(t), "", "upper limit"),
@@ -30,7 +20,11 @@ const TypedRegistration reg{{"LIM", "LIM_I", "LIM_D"},
                              .summary = "Limiter: Y = X limited to LL <= Y <= LU",
                              .real_algorithm = kAlgo,
                              .int_algorithm = kAlgo},
-                            pins};
+                            pins,
+                            nullptr,
+                            {{step<DataType::REAL>, "blocks/lim.hpp", "fbc::blocks::lim::step<fbc::DataType::REAL>"},
+                             {step<DataType::INT>, "blocks/lim.hpp", "fbc::blocks::lim::step<fbc::DataType::INT>"},
+                             {step<DataType::DINT>, "blocks/lim.hpp", "fbc::blocks::lim::step<fbc::DataType::DINT>"}}};
 
 }  // namespace
-}  // namespace fbc::blocks
+}  // namespace fbc::blocks::lim

@@ -1,27 +1,8 @@
-// PT1: first-order lag (smoothing) element.
-#include <algorithm>
-#include <limits>
+// PT1: first-order lag (smoothing) element (the algorithm is in pt1.hpp).
+#include "blocks/pt1.hpp"
 
-#include "blocks/real_guard.hpp"
-#include "engine/block_type.hpp"
-
-namespace fbc::blocks {
+namespace fbc::blocks::pt1 {
 namespace {
-
-enum : int { X, T, SV, S, Y };
-
-struct State {
-  float y;
-};
-
-void reset(BlockIo&, State& s) { s.y = 0.0f; }
-
-void step(BlockIo& io, State& s) {
-  const float ta = io.ta();
-  const float t = std::max(io.real(T), ta);  // T >= TA internally
-  s.y = io.boolean(S) ? io.real(SV) : finite(s.y + (ta / t) * (io.real(X) - s.y));
-  io.set_real(Y, s.y);
-}
 
 const BlockRegistration reg{with_state<State, reset, step>({
     .name = "PT1",
@@ -36,7 +17,9 @@ const BlockRegistration reg{with_state<State, reset, step>({
              in("S", DataType::BOOL, 0, "", "set: 1 sets Y = SV"),
              out("Y", DataType::REAL, "", "output")},
     .states = {{"y", offsetof(State, y)}},
+    .native = {{step_with<State, step>, "blocks/pt1.hpp",
+                "fbc::step_with<fbc::blocks::pt1::State, fbc::blocks::pt1::step>"}},
 })};
 
 }  // namespace
-}  // namespace fbc::blocks
+}  // namespace fbc::blocks::pt1

@@ -1,20 +1,8 @@
-// SUB, SUB_I, SUB_D: difference of two inputs.
-#include "blocks/typed.hpp"
+// SUB, SUB_I, SUB_D: difference of two inputs (the algorithm is in sub.hpp).
+#include "blocks/sub.hpp"
 
-namespace fbc::blocks {
+namespace fbc::blocks::sub {
 namespace {
-
-enum : int { X1, X2, Y, QF };
-
-template <DataType T> void step(BlockIo& io) {
-  if constexpr (T == DataType::REAL) {
-    put<T>(io, Y, io.real(X1) - io.real(X2));
-  } else {
-    const auto r = saturate<T>(std::int64_t{get<T>(io, X1)} - get<T>(io, X2));
-    put<T>(io, Y, r.value);
-    io.set_bool(QF, r.overflow);
-  }
-}
 
 std::vector<PinSpec> pins(DataType t) {
   return with_qf(t, {in("X1", t, 0, "", "minuend"), in("X2", t, 0, "", "subtrahend"), out("Y", t, "", "difference")});
@@ -28,7 +16,11 @@ const TypedRegistration reg{
      .real_algorithm = "Y = X1 - X2 in REAL (float32); overflow saturates at ±3.40282e38.",
      .int_algorithm = "Y = X1 - X2, computed exactly and then saturated at the range limits of the type; QF = 1 "
                       "while Y is saturated (DCC integer rule)."},
-    pins};
+    pins,
+    nullptr,
+    {{step<DataType::REAL>, "blocks/sub.hpp", "fbc::blocks::sub::step<fbc::DataType::REAL>"},
+     {step<DataType::INT>, "blocks/sub.hpp", "fbc::blocks::sub::step<fbc::DataType::INT>"},
+     {step<DataType::DINT>, "blocks/sub.hpp", "fbc::blocks::sub::step<fbc::DataType::DINT>"}}};
 
 }  // namespace
-}  // namespace fbc::blocks
+}  // namespace fbc::blocks::sub

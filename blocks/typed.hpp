@@ -70,9 +70,12 @@ struct TypedText {
 // (e.g. ADD, ADD_I, ADD_D): steps and names in that order.
 struct TypedRegistration {
   // real_specialize: BlockType::specialize of the REAL form, if it has one.
+  // native: the steps native code can inline; each form takes its own step's
+  // entry, the REAL form also those of the steps its specialize picks.
   TypedRegistration(const std::array<std::string_view, 3>& names, const std::array<BlockFn, 3>& steps,
                     const TypedText& text, std::vector<PinSpec> (*pins)(DataType),
-                    BlockFn (*real_specialize)(const FixedInputs&) = nullptr) {
+                    BlockFn (*real_specialize)(const FixedInputs&) = nullptr,
+                    const std::vector<NativeStep>& native = {}) {
     constexpr std::array<DataType, 3> kTypes = {DataType::REAL, DataType::INT, DataType::DINT};
     for (std::size_t k = 0; k < kTypes.size(); ++k) {
       BlockType t{.name = names[k],
@@ -82,6 +85,11 @@ struct TypedRegistration {
                   .pins = pins(kTypes[k])};
       t.step = steps[k];
       if (k == 0) t.specialize = real_specialize;
+      for (const NativeStep& n : native) {
+        const bool own = n.fn == steps[k];
+        const bool specialised = k == 0 && n.fn != steps[0] && n.fn != steps[1] && n.fn != steps[2];
+        if (own || specialised) t.native.push_back(n);
+      }
       BlockRegistration{std::move(t)};
     }
   }

@@ -75,6 +75,17 @@ class BlockIo {
 
 using BlockFn = void (*)(BlockIo&);
 
+// A step whose definition a natively compiled chart can include and inline
+// (engine/native.hpp): the header that defines it and its qualified C++ name.
+// A step without one still runs natively, called through its pointer. A
+// native step uses only basic IEEE operations and exact functions (the
+// compiler folds constants with them) and never reads its own outputs.
+struct NativeStep {
+  BlockFn fn = nullptr;
+  std::string_view header;    // "blocks/add.hpp", relative to the source tree
+  std::string_view function;  // "fbc::blocks::add::two": callable as function(BlockIo&)
+};
+
 // What is known of a block instance's inputs before it runs: which hold a
 // literal that nothing writes during a run (a value in the chart, a default,
 // not a parameter or an interface input), and that literal.
@@ -123,6 +134,8 @@ struct BlockType {
   // whose X3 and X4 are 0 adds two numbers). It must give the same bits as
   // step; returning null keeps step.
   BlockFn (*specialize)(const FixedInputs&) = nullptr;
+  // The steps above (step, and those specialize picks) that native code can inline.
+  std::vector<NativeStep> native{};
 
   int pin_index(std::string_view pin) const {
     for (std::size_t k = 0; k < pins.size(); ++k)
@@ -134,6 +147,10 @@ struct BlockType {
 // Binds a block's State struct and its reset/step functions into a BlockType.
 // State must be trivially copyable: the run state is plain memory, copied and
 // reset freely.
+// The step with_state binds: a named function, so native code can name it too
+// ("fbc::step_with<fbc::blocks::pt1::State, fbc::blocks::pt1::step>").
+template <class State, void (*Step)(BlockIo&, State&)> void step_with(BlockIo& io) { Step(io, io.state<State>()); }
+
 template <class State, void (*Init)(BlockIo&, State&), void (*Step)(BlockIo&, State&)>
 BlockType with_state(BlockType t) {
   static_assert(std::is_trivially_copyable_v<State> && std::is_trivially_destructible_v<State>);
@@ -143,7 +160,7 @@ BlockType with_state(BlockType t) {
     State& s = *::new (&io.state<State>()) State{};
     Init(io, s);
   };
-  t.step = [](BlockIo& io) { Step(io, io.state<State>()); };
+  t.step = step_with<State, Step>;
   return t;
 }
 

@@ -37,6 +37,7 @@ Context::Context(std::shared_ptr<const CompiledChart> chart)
     const std::size_t end = k + 1 < c.groups.size() ? begin[k + 1] : exec_.size();
     groups_.push_back({c.groups[k].period_ticks, exec_.data() + begin[k], exec_.data() + end, 0});
   }
+  frame_ = {arrays_, state_.get(), exec_.data()};
   for (const auto& p : c.params) param_values_.push_back(p.value);
   reset();
   // With the literals in place, blocks that can pick a step for their fixed inputs do.
@@ -46,7 +47,7 @@ Context::Context(std::shared_ptr<const CompiledChart> chart)
   for (std::size_t g = 0, at = 0; g < c.groups.size(); ++g)
     for (std::uint32_t id : c.groups[g].sequence) {
       const CompiledBlock& b = c.blocks[id];
-      Exec& e = exec_[at++];
+      BoundBlock& e = exec_[at++];
       if (!b.type->specialize) continue;
       values.assign(b.type->pins.size(), 0.0);
       for (std::size_t k = 0; k < values.size(); ++k) values[k] = memory_.get(c.pin_slot(b, static_cast<int>(k)));

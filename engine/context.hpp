@@ -5,12 +5,16 @@
 
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "engine/compiled_chart.hpp"
+#include "engine/native_frame.hpp"
 #include "engine/signals.hpp"
 
 namespace fbc {
+
+class NativeCode;
 
 class Context {
  public:
@@ -28,7 +32,9 @@ class Context {
     const std::int64_t k = tick_;
     for (auto& g : groups_) {
       if (k % g.period != 0) continue;
-      for (Exec* e = g.begin; e != g.end; ++e) e->step(e->io);
+      if (g.native) g.native(frame_);
+      else
+        for (BoundBlock* e = g.begin; e != g.end; ++e) e->step(e->io);
       ++g.runs;
     }
     ++tick_;
@@ -48,6 +54,7 @@ class Context {
   void set_param(const ParamInfo& p, double value);
 
   const CompiledChart& chart() const { return *chart_; }
+  const std::shared_ptr<const CompiledChart>& shared_chart() const { return chart_; }
   const SignalArrays& arrays() const { return arrays_; }
 
   // A block's state (its BlockType's State, at CompiledBlock::state_offset);
@@ -70,18 +77,24 @@ class Context {
   Snapshot snapshot() const;
   void restore(const Snapshot& s);  // taken from a Context of the same compiled chart
 
+  // Every block's step (as chosen for its fixed inputs) and connectors, in run
+  // order, groups one after the other: what native code is generated from.
+  std::span<const BoundBlock> bound_blocks() const { return exec_; }
+  // Runs the groups with code built for this chart (engine/native.hpp) from
+  // now on. Throws std::invalid_argument if it was built from another chart or
+  // for other steps.
+  void use_native(std::shared_ptr<const NativeCode> code);
+  bool native() const { return native_ != nullptr; }
+
  private:
-  // A block's step and its connectors, state and TA, bound once: the cyclic path
-  // only calls.
-  struct Exec {
-    BlockFn step;
-    BlockIo io;
-  };
+  // The blocks' steps, connectors, state and TA are bound once (BoundBlock):
+  // the cyclic path only calls.
   struct GroupRun {
     std::int64_t period;
-    Exec* begin;
-    Exec* end;
+    BoundBlock* begin;
+    BoundBlock* end;
     std::uint64_t runs;
+    NativeGroupFn native = nullptr;  // set: runs the group instead of the loop over begin..end
   };
 
   std::shared_ptr<const CompiledChart> chart_;
@@ -92,8 +105,10 @@ class Context {
   };
   std::unique_ptr<std::byte[], AlignedDelete> state_;
   std::vector<void*> pins_;  // per connector of every block (CompiledChart::pin_slots): its value's address
-  std::vector<Exec> exec_;
+  std::vector<BoundBlock> exec_;
   std::vector<GroupRun> groups_;
+  NativeFrame frame_;
+  std::shared_ptr<const NativeCode> native_;
   std::vector<double> param_values_;
   std::int64_t tick_ = 0;
   double base_s_ = 0;

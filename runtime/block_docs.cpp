@@ -68,6 +68,7 @@ std::string block_text(const BlockType& t) {
   }
   out += fmt::format("\nalgorithm:\n  {}\n", t.algorithm);
   if (!t.states.empty()) out += fmt::format("\nreal-valued state (fbchart linearize perturbs it):\n  {}\n", state_list(t));
+  if (!t.native.empty()) out += fmt::format("\nnative code (--native): inlined, from {}\n", t.native.front().header);
   return out;
 }
 
@@ -97,6 +98,8 @@ std::string block_reference_markdown() {
       }
       out += fmt::format("\nAlgorithm: {}\n", t->algorithm);
       if (!t->states.empty()) out += fmt::format("\nReal-valued state (perturbed by `fbchart linearize`): {}\n", state_list(*t));
+      if (!t->native.empty())
+        out += fmt::format("\nNative code (`--native`): inlined, from `{}`.\n", t->native.front().header);
     }
   }
   return out;

@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "engine/context.hpp"
+#include "engine/native.hpp"
 #include "engine/text.hpp"
 #include "engine/units.hpp"
 #include "runtime/chart_args.hpp"
@@ -27,13 +28,28 @@ struct RunArgs {
   std::string out = "out";
   bool force = false;
   bool plot = false;
+  bool native = false;
 };
 
 int run(const RunArgs& a, std::ostream& out, std::ostream& err) {
   const auto c = build_chart(a.chart, err);
   if (!c) return kExitInvalid;
-  const auto plan = plan_run(*c, a.duration, a.sample, a.trace, err);
+  auto plan = plan_run(*c, a.duration, a.sample, a.trace, err);
   if (!plan) return kExitInvalid;
+  if (a.native) {
+    try {
+      // Only what the run reads must be stored: the trace (the summary and plots come from it).
+      NativeOptions o;
+      o.observed.emplace();
+      for (const SignalInfo* s : plan->signals) o.observed->push_back(s->slot);
+      plan->native = build_native(Context(c), o);
+    } catch (const NativeBuildError& e) {
+      err << "error: " << e.what() << '\n';
+      return kExitFailure;
+    }
+    out << fmt::format("native code: {} block(s) compiled in, {} called through their step; built in {:.1f} s\n",
+                       plan->native->inlined(), plan->native->called(), plan->native->build_seconds());
+  }
   const RunOutputs outputs{c->experiment.has_value(), c->experiment.has_value() || a.plot};
   std::string why;
   if (!prepare_output_dir(a.out, output_names(outputs), a.force, &why)) {
@@ -73,6 +89,9 @@ const CommandRegistration reg{
        cmd.add_flag("--plot", a->plot, "also plot the trace (experiments always are): plot.svg");
        cmd.add_option("--out", a->out, "output folder")->capture_default_str();
        cmd.add_flag("--force", a->force, "overwrite existing results in the output folder");
+       cmd.add_flag("--native", a->native,
+                    "compile the chart's groups to native code with the C++ compiler first (same results, faster "
+                    "cycles; takes seconds to build)");
        return [a] { return run(*a, std::cout, std::cerr); };
      }}};
 

@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "engine/compiler.hpp"
+#include "engine/native.hpp"
 #include "engine/text.hpp"
 #include "engine/units.hpp"
 #include "runtime/chart_args.hpp"
@@ -47,6 +48,7 @@ struct SweepArgs {
   std::string shard;                // "i/N"
   std::string out = "out/sweep";
   bool force = false;
+  bool native = false;
 };
 
 constexpr const char* kColors[] = {"#1f5fb4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2",
@@ -296,6 +298,16 @@ int sweep(const SweepArgs& a, std::ostream& out, std::ostream& err) {
     return charts.emplace(key, c).first->second;
   };
 
+  // --native: one library per distinct compiled chart, built by the first variant that needs it.
+  std::mutex native_mutex;
+  std::map<const CompiledChart*, std::shared_ptr<const NativeCode>> natives;
+  auto native_for = [&](const Context& ctx) {
+    std::lock_guard lock(native_mutex);
+    auto& code = natives[&ctx.chart()];
+    if (!code) code = build_native(ctx);
+    return code;
+  };
+
   std::vector<std::vector<std::string>> rows(mine.size());
   std::vector<std::string> failures(mine.size());
   std::vector<std::pair<std::size_t, std::string>> notes;  // variants stopped by a numeric fault
@@ -321,6 +333,15 @@ int sweep(const SweepArgs& a, std::ostream& out, std::ostream& err) {
         break;
       }
       Context ctx(c);
+      if (a.native) {
+        try {
+          ctx.use_native(native_for(ctx));
+        } catch (const NativeBuildError& e) {
+          failures[j] = fmt::format("variant {}: {}", k, e.what());
+          failed = true;
+          break;
+        }
+      }
       for (std::size_t p = 0; p < varied.size(); ++p)
         if (!varied[p].structural) ctx.set_param(*c->find_param(varied[p].name), varied[p].values[idx[p]].value);
       ctx.reset();
@@ -511,6 +532,8 @@ const CommandRegistration reg{
        cmd.add_option("--shard", a->shard, "run only shard i of N: the variants k with k % N == i-1");
        cmd.add_option("--out", a->out, "output folder")->capture_default_str();
        cmd.add_flag("--force", a->force, "overwrite existing results in the output folder");
+       cmd.add_flag("--native", a->native,
+                    "run the variants on native code (fbchart run --native), one build per distinct chart");
        return [a] { return sweep(*a, std::cout, std::cerr); };
      }}};
 

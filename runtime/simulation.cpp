@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "engine/context.hpp"
+#include "engine/native.hpp"
 #include "engine/text.hpp"
 #include "engine/units.hpp"
 #include "runtime/output.hpp"
@@ -112,6 +113,7 @@ std::optional<RunPlan> plan_run(const CompiledChart& c, const std::string& durat
 
 RunResult simulate(const std::shared_ptr<const CompiledChart>& c, const RunPlan& plan) {
   Context ctx(c);
+  if (plan.native) ctx.use_native(plan.native);
   FaultMonitor monitor(*c);
   RunResult r{Trace(plan.signals, plan.sample_ticks,
                     static_cast<std::size_t>((plan.ticks + plan.sample_ticks - 1) / plan.sample_ticks)),

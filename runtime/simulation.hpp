@@ -17,11 +17,14 @@
 
 namespace fbc {
 
+class NativeCode;
+
 struct RunPlan {
   std::int64_t duration_ns = 0;
   std::int64_t ticks = 0;
   std::int64_t sample_ticks = 1;
   std::vector<const SignalInfo*> signals;
+  std::shared_ptr<const NativeCode> native;  // set: the groups run on it (built for the same chart)
 };
 
 // Empty strings/lists take the experiment's values, then the defaults (1 s; the

@@ -11,14 +11,6 @@ using namespace fbc::testing;
 
 namespace {
 
-std::shared_ptr<const CompiledChart> must_compile(std::string_view xml, const CompileOptions& o = {}) {
-  Diagnostics d;
-  auto c = compile_xml(xml, d, o);
-  INFO(diag_text(d));
-  REQUIRE(c);
-  return c;
-}
-
 double value(const Context& ctx, const char* name) {
   const SignalInfo* s = ctx.chart().find_signal(name);
   REQUIRE(s);

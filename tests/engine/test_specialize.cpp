@@ -33,14 +33,6 @@ std::string chart(bool fixed) {
 </chart>)";
 }
 
-std::shared_ptr<const CompiledChart> must_compile(const std::string& xml) {
-  Diagnostics d;
-  auto c = compile_xml(xml, d);
-  INFO(diag_text(d));
-  REQUIRE(c);
-  return c;
-}
-
 std::uint32_t bits(double v) {
   const auto f = static_cast<float>(v);
   std::uint32_t b;

@@ -19,14 +19,6 @@ namespace {
 
 using Cd = std::complex<double>;
 
-std::shared_ptr<const CompiledChart> must_compile(std::string_view xml) {
-  Diagnostics d;
-  auto c = compile_xml(xml, d);
-  INFO(diag_text(d));
-  REQUIRE(c);
-  return c;
-}
-
 std::shared_ptr<const CompiledChart> ideal_bench(const std::vector<std::string>& set) {
   CompileOptions o;
   for (const auto& s : set) {

@@ -10,11 +10,21 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <catch2/catch.hpp>
+
 #include "engine/loader.hpp"
 
 namespace fbc::testing {
 
 namespace fs = std::filesystem;
+
+std::shared_ptr<const CompiledChart> must_compile(std::string_view xml, const CompileOptions& o) {
+  Diagnostics d;
+  auto c = compile_xml(xml, d, o);
+  INFO(diag_text(d));
+  REQUIRE(c);
+  return c;
+}
 
 std::shared_ptr<const CompiledChart> compile_xml(std::string_view xml, Diagnostics& d, const CompileOptions& o,
                                                  const std::string& path) {

@@ -20,6 +20,9 @@ std::shared_ptr<const CompiledChart> compile_xml(std::string_view xml, Diagnosti
 // All diagnostics as text, one per line, for failure messages and matching.
 std::string diag_text(const Diagnostics& d);
 
+// Compiles xml, or fails the test with the diagnostics.
+std::shared_ptr<const CompiledChart> must_compile(std::string_view xml, const CompileOptions& o = {});
+
 // A fresh folder under the system temp dir, removed at the end of the test.
 class TempDir {
  public:

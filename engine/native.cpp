@@ -1,0 +1,339 @@
+#include "engine/native.hpp"
+
+#include <dlfcn.h>
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <set>
+#include <sstream>
+
+#include <fmt/format.h>
+
+extern char** environ;
+
+namespace fbc {
+
+namespace {
+
+// The names the generated code gives the typed arrays, by DataType.
+constexpr const char* kArray[kDataTypeCount] = {"b", "i", "d", "r", "lr"};
+
+const NativeStep* inline_step(const BlockType& t, BlockFn fn) {
+  for (const NativeStep& n : t.native)
+    if (n.fn == fn) return &n;
+  return nullptr;
+}
+
+struct Layout {
+  std::vector<std::uint32_t> block_of;  // exec index -> block index
+  std::vector<std::size_t> group_begin;  // exec index of each group's first block, and the end
+};
+
+// Per output slot: whether native code must store it (NativeOptions::observed).
+class Kept {
+ public:
+  Kept(const Context& ctx, const NativeOptions& o) {
+    const CompiledChart& c = ctx.chart();
+    for (int t = 0; t < kDataTypeCount; ++t) keep_[t].assign(c.slot_counts[t], !o.observed.has_value());
+    if (!o.observed) return;
+    for (const CompiledBlock& b : c.blocks)
+      for (std::size_t k = 0; k < b.type->pins.size(); ++k)
+        if (b.type->pins[k].dir == PinDir::In) mark(c.pin_slot(b, static_cast<int>(k)));
+    for (const SignalInfo& s : c.outputs) mark(s.slot);
+    for (const Slot& s : *o.observed) mark(s);
+  }
+  bool operator()(Slot s) const { return keep_[static_cast<int>(s.type)][s.index]; }
+
+ private:
+  void mark(Slot s) {
+    auto& v = keep_[static_cast<int>(s.type)];
+    if (s.index < v.size()) v[s.index] = true;
+  }
+  std::vector<bool> keep_[kDataTypeCount];
+};
+
+Layout layout(const CompiledChart& c) {
+  Layout l;
+  for (const auto& g : c.groups) {
+    l.group_begin.push_back(l.block_of.size());
+    l.block_of.insert(l.block_of.end(), g.sequence.begin(), g.sequence.end());
+  }
+  l.group_begin.push_back(l.block_of.size());
+  return l;
+}
+
+// A literal the compiler can fold, exactly the value in the context's memory.
+std::string literal(DataType t, double v) {
+  switch (t) {
+    case DataType::BOOL: return v != 0 ? "std::uint8_t{1}" : "std::uint8_t{0}";
+    case DataType::INT: return fmt::format("std::int16_t({})", static_cast<int>(v));
+    case DataType::DINT: return fmt::format("std::int32_t({}LL)", static_cast<long long>(v));
+    case DataType::REAL: return fmt::format("{:a}f", static_cast<float>(v));  // hex: exact, −0 kept
+    case DataType::LREAL: return fmt::format("{:a}", v);
+  }
+  return "0";
+}
+
+const char* cpp_name(DataType t) {
+  constexpr const char* kName[kDataTypeCount] = {"std::uint8_t", "std::int16_t", "std::int32_t", "float", "double"};
+  return kName[static_cast<int>(t)];
+}
+
+void emit_chunk(std::string& out, const Context& ctx, const Layout& l, const Kept& kept, std::size_t group,
+                std::size_t from, std::size_t to, std::size_t id) {
+  const CompiledChart& c = ctx.chart();
+  const auto bound = ctx.bound_blocks();
+  bool all_inline = true;
+  for (std::size_t e = from; e < to; ++e)
+    all_inline = all_inline && inline_step(*c.blocks[l.block_of[e]].type, bound[e].step) != nullptr;
+  // __restrict only when every access in the function is through these
+  // pointers: a block called through its pointer reaches the same memory otherwise.
+  const char* restrict = all_inline ? " __restrict" : "";
+  // flatten: every step inlined, however often the chunk calls it (else the
+  // compiler stops inlining); never inlined itself, or the parameters below are
+  // lost in its caller. The arrays come as parameters: the compiler
+  // honours __restrict best there, and keeps values in registers from block to block.
+  fmt::format_to(std::back_inserter(out),
+                 "[[gnu::flatten, gnu::noinline]] void chunk{0}([[maybe_unused]] const fbc::NativeFrame& f, "
+                 "[[maybe_unused]] std::uint8_t*{1} b, [[maybe_unused]] std::int16_t*{1} i, "
+                 "[[maybe_unused]] std::int32_t*{1} d, [[maybe_unused]] float*{1} r, [[maybe_unused]] double*{1} lr, "
+                 "[[maybe_unused]] std::byte*{1} s) {{\n"
+                 "  [[maybe_unused]] constexpr double ta = {2:a};  // s, group {3}\n",
+                 id, restrict, static_cast<double>(c.groups[group].sampling_ns) * 1e-9, c.groups[group].number);
+  for (std::size_t e = from; e < to; ++e) {
+    const CompiledBlock& b = c.blocks[l.block_of[e]];
+    const NativeStep* n = inline_step(*b.type, bound[e].step);
+    if (!n) {
+      fmt::format_to(std::back_inserter(out), "  f.blocks[{0}].step(f.blocks[{0}].io);  // {1} {2}\n", e,
+                     b.type->name, b.name);
+      continue;
+    }
+    out += "  {";
+    // Inputs that hold a literal nothing writes (FixedInputs) are compiled in, so
+    // the compiler folds them as a programmer's constants: TA/T of a PT1, a
+    // limiter's bounds. Only basic IEEE operations and exact functions (trunc,
+    // fmod) are inlined, so folding gives the bits the running code would.
+    // Outputs left out write a local the compiler then drops (native steps never read their outputs).
+    const std::size_t np = b.type->pins.size();
+    for (std::size_t k = 0; k < np; ++k) {
+      const Slot sl = c.pin_slot(b, static_cast<int>(k));
+      if (c.pin_fixed[b.pin_begin + k])
+        fmt::format_to(std::back_inserter(out), " const {} k{} = {};", cpp_name(sl.type), k,
+                       literal(sl.type, ctx.read(sl)));
+      else if (b.type->pins[k].dir == PinDir::Out && !kept(sl))
+        fmt::format_to(std::back_inserter(out), " {} o{};", cpp_name(sl.type), k);
+    }
+    if (np == 0) {
+      out += " void* const* p = nullptr;";
+    } else {
+      out += " void* const p[] = {";
+      for (std::size_t k = 0; k < np; ++k) {
+        const Slot sl = c.pin_slot(b, static_cast<int>(k));
+        if (c.pin_fixed[b.pin_begin + k])
+          fmt::format_to(std::back_inserter(out), "{}const_cast<{}*>(&k{})", k ? ", " : "", cpp_name(sl.type), k);
+        else if (b.type->pins[k].dir == PinDir::Out && !kept(sl))
+          fmt::format_to(std::back_inserter(out), "{}&o{}", k ? ", " : "", k);
+        else
+          fmt::format_to(std::back_inserter(out), "{}{} + {}", k ? ", " : "", kArray[static_cast<int>(sl.type)],
+                         sl.index);
+      }
+      out += "};";
+    }
+    fmt::format_to(std::back_inserter(out), " fbc::BlockIo io(p, s + {}, ta); {}(io); }}  // {}\n", b.state_offset,
+                   n->function, b.name);
+  }
+  out += "}\n\n";
+}
+
+std::string default_from(const char* env, const char* built_in) {
+  const char* v = std::getenv(env);
+  return v && *v ? std::string(v) : std::string(built_in);
+}
+
+std::vector<std::string> split_words(const std::string& s) {
+  std::istringstream in(s);
+  return {std::istream_iterator<std::string>(in), std::istream_iterator<std::string>()};
+}
+
+// Runs argv with stdout and stderr to log; returns the exit status, or -1 if it could not start.
+int run_to_log(const std::vector<std::string>& argv, const std::string& log) {
+  std::vector<char*> args;
+  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&fa, 1, 2);
+  pid_t pid = 0;
+  const int rc = posix_spawnp(&pid, args[0], &fa, nullptr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  if (rc != 0) return -1;
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+}
+
+std::string first_lines(const std::string& path, int n) {
+  std::ifstream in(path);
+  std::string line, out;
+  for (int k = 0; k < n && std::getline(in, line); ++k) out += "\n  " + line;
+  return out;
+}
+
+void write_file(const std::filesystem::path& p, const std::string& text) {
+  std::ofstream f(p, std::ios::binary);
+  f << text;
+  if (!f.flush()) throw NativeBuildError(fmt::format("native code: cannot write {}", p.string()));
+}
+
+}  // namespace
+
+std::vector<Slot> unobserved_outputs(const Context& ctx, const NativeOptions& options) {
+  const CompiledChart& c = ctx.chart();
+  const Layout l = layout(c);
+  const Kept kept(ctx, options);
+  std::vector<Slot> out;
+  for (std::size_t e = 0; e < l.block_of.size(); ++e) {
+    const CompiledBlock& b = c.blocks[l.block_of[e]];
+    if (!inline_step(*b.type, ctx.bound_blocks()[e].step)) continue;
+    for (std::size_t k = 0; k < b.type->pins.size(); ++k) {
+      const Slot sl = c.pin_slot(b, static_cast<int>(k));
+      if (b.type->pins[k].dir == PinDir::Out && !c.pin_fixed[b.pin_begin + k] && !kept(sl)) out.push_back(sl);
+    }
+  }
+  return out;
+}
+
+std::string native_source(const Context& ctx, const NativeOptions& options) {
+  const CompiledChart& c = ctx.chart();
+  const Layout l = layout(c);
+  const Kept kept(ctx, options);
+  const auto bound = ctx.bound_blocks();
+  const std::size_t chunk = std::max<std::size_t>(options.blocks_per_function, 1);
+  std::set<std::string_view> headers;
+  for (std::size_t e = 0; e < l.block_of.size(); ++e)
+    if (const NativeStep* n = inline_step(*c.blocks[l.block_of[e]].type, bound[e].step)) headers.insert(n->header);
+
+  std::string out = fmt::format(
+      "// Native code of chart '{}' ({}), generated by fbchart {}: do not edit.\n"
+      "// One function per runtime group runs its blocks in their run sequence.\n"
+      "#include <cstddef>\n#include <cstdint>\n\n#include \"engine/native_frame.hpp\"\n",
+      c.name, c.path, FBCHART_VERSION);
+  for (std::string_view h : headers) fmt::format_to(std::back_inserter(out), "#include \"{}\"\n", h);
+  fmt::format_to(std::back_inserter(out),
+                 "\nstatic_assert(fbc::kNativeAbi == {}, \"generated for another fbchart\");\n\nnamespace {{\n\n",
+                 kNativeAbi);
+  std::vector<std::vector<std::size_t>> chunks(c.groups.size());
+  std::size_t id = 0;
+  for (std::size_t g = 0; g < c.groups.size(); ++g)
+    for (std::size_t from = l.group_begin[g]; from < l.group_begin[g + 1]; from += chunk) {
+      emit_chunk(out, ctx, l, kept, g, from, std::min(from + chunk, l.group_begin[g + 1]), id);
+      chunks[g].push_back(id++);
+    }
+  out += "}  // namespace\n\n";
+  out += "extern \"C\" __attribute__((visibility(\"default\"))) int fbchart_native_abi() { return fbc::kNativeAbi; }\n";
+  for (std::size_t g = 0; g < c.groups.size(); ++g) {
+    fmt::format_to(std::back_inserter(out),
+                   "\n// group {} ({} ns)\nextern \"C\" __attribute__((visibility(\"default\"))) void "
+                   "fbchart_group_{}(const fbc::NativeFrame& f) {{\n",
+                   c.groups[g].number, c.groups[g].sampling_ns, g);
+    for (std::size_t k : chunks[g])
+      fmt::format_to(std::back_inserter(out),
+                     "  chunk{}(f, f.signals.b, f.signals.i, f.signals.d, f.signals.r, f.signals.lr, f.state);\n", k);
+    out += "}\n";
+  }
+  return out;
+}
+
+NativeCode::~NativeCode() {
+  if (library_) dlclose(library_);
+}
+
+std::shared_ptr<const NativeCode> build_native(const Context& ctx, const NativeOptions& options) {
+  namespace fs = std::filesystem;
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string source = native_source(ctx, options);
+  if (!options.keep_source.empty()) write_file(options.keep_source, source);
+
+  std::error_code ec;
+  std::string tmpl = (fs::temp_directory_path(ec) / "fbchart-native-XXXXXX").string();
+  if (ec || !mkdtemp(tmpl.data()))
+    throw NativeBuildError(fmt::format("native code: cannot make a temporary folder ({})", std::strerror(errno)));
+  const fs::path dir = tmpl;
+  struct Cleanup {
+    fs::path dir;
+    ~Cleanup() {
+      std::error_code e;
+      fs::remove_all(dir, e);
+    }
+  } cleanup{dir};
+  const fs::path src = dir / "chart.cpp", lib = dir / "chart.so", log = dir / "compiler.log";
+  write_file(src, source);
+
+  std::vector<std::string> argv{options.compiler.empty() ? default_from("FBCHART_CXX", FBCHART_NATIVE_CXX)
+                                                         : options.compiler};
+  for (auto& w : split_words(options.flags.empty() ? default_from("FBCHART_NATIVE_FLAGS", FBCHART_NATIVE_FLAGS)
+                                                   : options.flags))
+    argv.push_back(std::move(w));
+  for (const char* a : {"-std=c++20", "-fPIC", "-shared", "-fvisibility=hidden", "-fvisibility-inlines-hidden"})
+    argv.emplace_back(a);
+  argv.push_back("-I" FBCHART_SOURCE_DIR);
+  argv.insert(argv.end(), {src.string(), "-o", lib.string()});
+  const int rc = run_to_log(argv, log.string());
+  if (rc != 0) {
+    std::string cmd;
+    for (const auto& a : argv) cmd += (cmd.empty() ? "" : " ") + a;
+    throw NativeBuildError(rc < 0 ? fmt::format("native code: cannot run the C++ compiler '{}' (set FBCHART_CXX)",
+                                                argv[0])
+                                  : fmt::format("native code: the C++ compiler failed (exit {}): {}{}", rc, cmd,
+                                                first_lines(log.string(), 12)));
+  }
+
+  std::shared_ptr<NativeCode> code(new NativeCode());
+  code->library_ = dlopen(lib.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!code->library_) throw NativeBuildError(fmt::format("native code: cannot load the library: {}", dlerror()));
+  using AbiFn = int (*)();
+  const auto abi = reinterpret_cast<AbiFn>(dlsym(code->library_, "fbchart_native_abi"));
+  if (!abi || abi() != kNativeAbi) throw NativeBuildError("native code: the library was built for another fbchart");
+  const CompiledChart& c = ctx.chart();
+  for (std::size_t g = 0; g < c.groups.size(); ++g) {
+    const auto fn = reinterpret_cast<NativeGroupFn>(dlsym(code->library_, fmt::format("fbchart_group_{}", g).c_str()));
+    if (!fn) throw NativeBuildError(fmt::format("native code: the library has no runtime group {}", g));
+    code->groups_.push_back(fn);
+  }
+  code->keep_ = ctx.shared_chart();
+  code->chart_ = &c;
+  const Layout l = layout(c);
+  for (std::size_t e = 0; e < ctx.bound_blocks().size(); ++e) {
+    const BlockFn fn = ctx.bound_blocks()[e].step;
+    code->steps_.push_back(fn);
+    ++(inline_step(*c.blocks[l.block_of[e]].type, fn) ? code->inlined_ : code->called_);
+  }
+  code->left_out_ = unobserved_outputs(ctx, options);
+  code->build_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return code;
+}
+
+void Context::use_native(std::shared_ptr<const NativeCode> code) {
+  if (!code || code->chart() != chart_.get() || code->groups().size() != groups_.size())
+    throw std::invalid_argument("native code built for another compiled chart");
+  if (code->steps().size() != exec_.size() ||
+      !std::equal(exec_.begin(), exec_.end(), code->steps().begin(),
+                  [](const BoundBlock& b, BlockFn f) { return b.step == f; }))
+    throw std::invalid_argument("native code built for other block steps than this context's");
+  for (std::size_t g = 0; g < groups_.size(); ++g) groups_[g].native = code->groups()[g];
+  native_ = std::move(code);
+}
+
+}  // namespace fbc

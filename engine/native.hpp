@@ -1,0 +1,78 @@
+// Native charts: a chart's runtime groups written out as C++, built into a
+// shared library by the C++ compiler and flags fbchart itself was built with,
+// and run by a Context in place of its loop over the blocks. Blocks whose type
+// has a NativeStep are inlined: values pass in registers from block to block,
+// as in a chart written by hand. Any other block is called through its step
+// pointer, as the interpreter does. Same code, same compiler, same flags: the
+// results are bit-identical to the interpreter's (tests/engine/test_native.cpp).
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "engine/context.hpp"
+
+namespace fbc {
+
+struct NativeOptions {
+  std::string compiler;         // empty: $FBCHART_CXX, else the compiler fbchart was built with
+  std::string flags;            // empty: $FBCHART_NATIVE_FLAGS, else fbchart's own optimisation flags
+  std::size_t blocks_per_function = 256;  // keeps the compiler's time linear in the chart's size
+  std::string keep_source;      // non-empty: also write the generated C++ to this file
+  // Unset: every signal is computed and stored, as the interpreter does. Set:
+  // the signals the run reads (its traces, metrics). An output of an inlined
+  // block that no block reads, that is no output of the chart and is not
+  // listed is left out, as a compiler drops a result nobody uses: its slot
+  // keeps its initial value (a limiter's QU and QL next to a used Y, say).
+  std::optional<std::vector<Slot>> observed;
+};
+
+// The compiler could not be run, or failed; what() holds its command and first lines of output.
+struct NativeBuildError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// The generated C++ of ctx's chart, with the steps ctx bound.
+std::string native_source(const Context& ctx, const NativeOptions& options = {});
+
+// The outputs native code built with options leaves out (see NativeOptions::observed).
+std::vector<Slot> unobserved_outputs(const Context& ctx, const NativeOptions& options);
+
+// A loaded library of one compiled chart's groups. Immutable: any number of
+// contexts of that chart can run on it, from any number of threads.
+class NativeCode {
+ public:
+  NativeCode(const NativeCode&) = delete;
+  NativeCode& operator=(const NativeCode&) = delete;
+  ~NativeCode();
+
+  const CompiledChart* chart() const { return chart_; }
+  const std::vector<BlockFn>& steps() const { return steps_; }  // as bound when generated
+  const std::vector<NativeGroupFn>& groups() const { return groups_; }
+  std::size_t inlined() const { return inlined_; }  // blocks compiled in
+  std::size_t called() const { return called_; }    // blocks called through their step pointer
+  const std::vector<Slot>& left_out() const { return left_out_; }  // unobserved_outputs() when built
+  double build_seconds() const { return build_s_; }
+
+ private:
+  friend std::shared_ptr<const NativeCode> build_native(const Context&, const NativeOptions&);
+  NativeCode() = default;
+  void* library_ = nullptr;
+  std::shared_ptr<const CompiledChart> keep_;
+  const CompiledChart* chart_ = nullptr;
+  std::vector<BlockFn> steps_;
+  std::vector<NativeGroupFn> groups_;
+  std::vector<Slot> left_out_;
+  std::size_t inlined_ = 0, called_ = 0;
+  double build_s_ = 0;
+};
+
+// Generates, compiles and loads the native code of ctx's chart. Throws
+// NativeBuildError. Takes seconds (the C++ compiler runs): build once, run many.
+std::shared_ptr<const NativeCode> build_native(const Context& ctx, const NativeOptions& options = {});
+
+}  // namespace fbc

@@ -1,0 +1,284 @@
+// Native charts (engine/native.hpp): the generated, compiled groups must give
+// the interpreter's bits on every signal and state, tick after tick, with
+// inlined and called blocks mixed, across function boundaries, and on the
+// shipped experiments with their plant models.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <random>
+#include <stdlib.h>
+
+#include "bench/synthetic.hpp"
+#include "engine/native.hpp"
+#include "engine/registry.hpp"
+#include "tests/support/chart_fixture.hpp"
+
+using namespace fbc;
+using namespace fbc::testing;
+
+namespace {
+
+// Every typed array and the block states, byte for byte, but for the slots in skip.
+bool same_memory(const Context& a, const Context& b, const std::vector<Slot>& skip = {}) {
+  const CompiledChart& c = a.chart();
+  for (int t = 0; t < kDataTypeCount; ++t)
+    for (std::uint32_t k = 0; k < c.slot_counts[t]; ++k) {
+      const Slot s{static_cast<DataType>(t), k};
+      if (std::find(skip.begin(), skip.end(), s) != skip.end()) continue;
+      const double x = a.read(s), y = b.read(s);
+      if (std::memcmp(&x, &y, sizeof x) != 0) return false;
+    }
+  return c.state_size == 0 || std::memcmp(a.block_state(0) - c.blocks[0].state_offset,
+                                          b.block_state(0) - c.blocks[0].state_offset, c.state_size) == 0;
+}
+
+// Runs both for ticks, with inputs (if any) set from f(tick, input index) before each tick.
+template <class F>
+void expect_same_run(Context& interp, Context& native, int ticks, F inputs, const std::vector<Slot>& skip = {}) {
+  const auto& in = interp.chart().inputs;
+  for (int k = 0; k < ticks; ++k) {
+    for (std::size_t j = 0; j < in.size(); ++j) {
+      const double v = inputs(k, j);
+      interp.write(in[j].slot, v);
+      native.write(in[j].slot, v);
+    }
+    interp.step();
+    native.step();
+    if (!same_memory(interp, native, skip)) FAIL("memory differs after tick " << k);
+  }
+  SUCCEED();
+}
+
+// Every type with a native step, fed from inputs that sweep zero, −0, subnormal,
+// huge and ordinary values, next to blocks that are called (SIN, OR) so that
+// the functions holding them are built without __restrict.
+const char* kMixed = R"(<chart name="mixed" baseClock="1ms">
+  <runtimeGroups><group number="1" sampling="1ms"/><group number="2" sampling="4ms"/></runtimeGroups>
+  <interface>
+    <input name="u"/><input name="v"/>
+    <input name="m" type="INT"/><input name="n" type="INT"/>
+    <input name="p" type="DINT"/><input name="q" type="DINT"/>
+  </interface>
+  <blocks>
+    <block type="ADD" name="a4" group="1"><pin name="X1" input="u"/><pin name="X2" input="v"/><pin name="X3" value="-0.5"/><pin name="X4" from="pt.Y"/></block>
+    <block type="ADD" name="a2" group="1"><pin name="X1" input="u"/><pin name="X2" from="a4.Y"/></block>
+    <block type="SUB" name="s" group="1"><pin name="X1" from="a2.Y"/><pin name="X2" input="v"/></block>
+    <block type="MUL" name="m4" group="1"><pin name="X1" from="s.Y"/><pin name="X2" input="v"/><pin name="X3" value="3"/></block>
+    <block type="MUL" name="m2" group="1"><pin name="X1" from="m4.Y"/><pin name="X2" value="1e30"/></block>
+    <block type="DIV" name="dv" group="1"><pin name="X1" from="m2.Y"/><pin name="X2" input="v"/></block>
+    <block type="SIN" name="sn" group="1"><pin name="X" from="dv.YMOD"/></block>
+    <block type="LIM" name="l" group="1"><pin name="X" from="sn.Y"/><pin name="LU" input="u"/><pin name="LL" value="-0.25"/></block>
+    <block type="INT" name="it" group="1"><pin name="X" from="l.Y"/><pin name="TI" value="20ms"/><pin name="LU" value="2"/><pin name="LL" value="-2"/><pin name="S" from="o.Q"/><pin name="SV" input="v"/></block>
+    <block type="OR" name="o" group="1"><pin name="I1" from="l.QU"/><pin name="I2" from="dv.QF"/></block>
+    <block type="PT1" name="pt" group="1"><pin name="X" from="it.Y"/><pin name="T" value="5ms"/></block>
+    <block type="ADD_I" name="ai" group="1"><pin name="X1" input="m"/><pin name="X2" input="n"/><pin name="X3" value="1000"/></block>
+    <block type="SUB_I" name="si" group="1"><pin name="X1" from="ai.Y"/><pin name="X2" input="n"/></block>
+    <block type="MUL_I" name="mi" group="1"><pin name="X1" from="si.Y"/><pin name="X2" input="n"/></block>
+    <block type="DIV_I" name="di" group="1"><pin name="X1" from="mi.Y"/><pin name="X2" input="n"/></block>
+    <block type="LIM_I" name="li" group="1"><pin name="X" from="di.Y"/><pin name="LU" value="5000"/><pin name="LL" input="n"/></block>
+    <block type="ADD_D" name="ad" group="2"><pin name="X1" input="p"/><pin name="X2" input="q"/></block>
+    <block type="SUB_D" name="sd" group="2"><pin name="X1" from="ad.Y"/><pin name="X2" input="q"/></block>
+    <block type="MUL_D" name="md" group="2"><pin name="X1" from="sd.Y"/><pin name="X2" input="q"/></block>
+    <block type="DIV_D" name="dd" group="2"><pin name="X1" from="md.Y"/><pin name="X2" input="q"/></block>
+    <block type="LIM_D" name="ld" group="2"><pin name="X" from="dd.Y"/><pin name="LU" input="p"/><pin name="LL" value="-100000"/></block>
+  </blocks>
+</chart>)";
+
+double mixed_input(int tick, std::size_t j) {
+  static const double kReal[] = {0.0, -0.0, 1e-40, -3.5, 2.25, 3e38, -3e38, 1.0, 0.1, -1e-3};
+  static const double kInt[] = {0, -1, 1, 32767, -32768, 181, -182, 7};
+  static const double kDint[] = {0, -1, 1, 2147483647.0, -2147483648.0, 46341, -46341, 99};
+  const std::size_t k = static_cast<std::size_t>(tick) * (j + 3) + j;
+  if (j < 2) return kReal[k % std::size(kReal)];
+  if (j < 4) return kInt[k % std::size(kInt)];
+  return kDint[k % std::size(kDint)];
+}
+
+}  // namespace
+
+TEST_CASE("native: every native step type, mixed with called blocks, gives the interpreter's bits", "[native]") {
+  const auto chart = must_compile(kMixed);
+  Context interp(chart), native(chart);
+  // Three blocks per function: chunk boundaries fall inside both groups.
+  NativeOptions o;
+  o.blocks_per_function = 3;
+  const auto code = build_native(native, o);
+  native.use_native(code);
+  CHECK(native.native());
+  CHECK(code->called() == 2);   // SIN and OR
+  CHECK(code->inlined() == 19);
+  expect_same_run(interp, native, 400, mixed_input);
+}
+
+TEST_CASE("native: the synthetic benchmark chart is inlined whole and matches over 300 cycles", "[native]") {
+  const auto chart = must_compile(bench::synthetic_xml(1000));
+  Context interp(chart), native(chart);
+  const auto code = build_native(native);
+  native.use_native(code);
+  CHECK(code->inlined() == 1000);
+  CHECK(code->called() == 0);
+  expect_same_run(interp, native, 300, [](int, std::size_t) { return 0.0; });
+  // and it computed something: the chain settles at the limiter's bound
+  CHECK(std::isfinite(native.arrays().r[0]));
+}
+
+TEST_CASE("native: outputs nobody reads or observes are left out, the rest is the interpreter's", "[native]") {
+  SECTION("the benchmark chart observed at its Y outputs: LIM's QU and QL go") {
+    const auto chart = must_compile(bench::synthetic_xml(400));
+    Context interp(chart), native(chart);
+    NativeOptions o;
+    o.observed.emplace();
+    for (int k = 0; k < 400; ++k) o.observed->push_back(chart->find_signal("b" + std::to_string(k) + ".Y")->slot);
+    const auto code = build_native(native, o);
+    native.use_native(code);
+    std::vector<Slot> flags;
+    for (int k = 2; k < 400; k += 4)
+      for (const char* q : {".QU", ".QL"}) flags.push_back(chart->find_signal("b" + std::to_string(k) + q)->slot);
+    auto left = code->left_out();
+    std::sort(left.begin(), left.end(), [](Slot x, Slot y) { return x.index < y.index; });
+    std::sort(flags.begin(), flags.end(), [](Slot x, Slot y) { return x.index < y.index; });
+    CHECK(left == flags);
+    expect_same_run(interp, native, 200, [](int, std::size_t) { return 0.0; }, flags);
+    for (const Slot& f : flags) CHECK(native.read(f) == 0.0);  // never written: the initial value
+    // while the interpreter's limiters far down the chain sit at LU
+    CHECK(std::any_of(flags.begin(), flags.end(), [&](Slot f) { return interp.read(f) == 1.0; }));
+  }
+  SECTION("the mixed chart observed nowhere: only outputs no block reads go") {
+    const auto chart = must_compile(kMixed);
+    Context interp(chart), native(chart);
+    NativeOptions o;
+    o.observed.emplace();
+    const auto code = build_native(native, o);
+    native.use_native(code);
+    // independently: outputs of the inlined blocks that no input reads
+    std::vector<Slot> expect;
+    for (const auto& b : chart->blocks) {
+      if (b.type->native.empty() || b.type->name == "SIN" || b.type->name == "OR") continue;
+      for (std::size_t k = 0; k < b.type->pins.size(); ++k) {
+        if (b.type->pins[k].dir != PinDir::Out) continue;
+        const Slot s = chart->pin_slot(b, static_cast<int>(k));
+        bool read = false;
+        for (const auto& r : chart->blocks)
+          for (std::size_t j = 0; j < r.type->pins.size(); ++j)
+            read = read || (r.type->pins[j].dir == PinDir::In && chart->pin_slot(r, static_cast<int>(j)) == s);
+        if (!read) expect.push_back(s);
+      }
+    }
+    auto left = code->left_out();
+    const auto order = [](Slot x, Slot y) { return std::pair(x.type, x.index) < std::pair(y.type, y.index); };
+    std::sort(left.begin(), left.end(), order);
+    std::sort(expect.begin(), expect.end(), order);
+    CHECK(left == expect);
+    CHECK(std::find(left.begin(), left.end(), chart->find_signal("l.QU")->slot) == left.end());  // OR reads it
+    CHECK(std::find(left.begin(), left.end(), chart->find_signal("ld.Y")->slot) != left.end());
+    expect_same_run(interp, native, 300, mixed_input, left);
+  }
+}
+
+TEST_CASE("native: shipped experiments with plant models run bit-identical", "[native]") {
+  for (const char* file : {"charts/experiments/ideal_bench.xml", "charts/experiments/fig13.xml"}) {
+    INFO(file);
+    Diagnostics d;
+    const auto chart = compile_file(source_dir() + "/" + file, {}, d);
+    INFO(diag_text(d));
+    REQUIRE(chart);
+    Context interp(chart), native(chart);
+    native.use_native(build_native(native));
+    // the experiment's stimulus blocks drive it; 3 s of simulated time at the base clock
+    const int ticks = static_cast<int>(3.0 / (static_cast<double>(chart->base_clock_ns) * 1e-9));
+    expect_same_run(interp, native, ticks, [](int, std::size_t) { return 0.0; });
+  }
+}
+
+TEST_CASE("native: a context refuses code built for another chart", "[native]") {
+  const auto a = must_compile(bench::synthetic_xml(8));
+  const auto b = must_compile(bench::synthetic_xml(8));
+  Context ca(a), cb(b);
+  const auto code = build_native(ca);
+  CHECK_THROWS_AS(cb.use_native(code), std::invalid_argument);
+  CHECK_FALSE(cb.native());
+  Context ca2(a);  // same chart, same steps: fine
+  ca2.use_native(code);
+  CHECK(ca2.native());
+}
+
+TEST_CASE("native: the generated source is kept on request and compiler failures are reported", "[native]") {
+  const auto chart = must_compile(bench::synthetic_xml(8));
+  Context ctx(chart);
+  TempDir dir;
+  NativeOptions o;
+  o.keep_source = dir.file("synthetic.cpp");
+  build_native(ctx, o);
+  const std::string src = read_file(o.keep_source);
+  CHECK(src.find("#include \"blocks/add.hpp\"") != std::string::npos);
+  CHECK(src.find("fbc::blocks::add::two(io); }  // b4") != std::string::npos);
+  CHECK(src.find("fbchart_group_0") != std::string::npos);
+
+  NativeOptions bad;
+  bad.compiler = "false";
+  try {
+    build_native(ctx, bad);
+    FAIL("no error");
+  } catch (const NativeBuildError& e) {
+    CHECK_THAT(e.what(), Catch::Contains("the C++ compiler failed (exit 1): false "));
+  }
+  bad.compiler = "/nonexistent/c++";
+  try {
+    build_native(ctx, bad);
+    FAIL("no error");
+  } catch (const NativeBuildError& e) {
+    CHECK_THAT(e.what(), Catch::Contains("cannot run the C++ compiler '/nonexistent/c++' (set FBCHART_CXX)"));
+  }
+}
+
+TEST_CASE("native: fbchart run --native and sweep --native write the interpreter's bytes", "[native][cli]") {
+  TempDir dir;
+  const std::string exp = "charts/experiments/fig13.xml --duration 1s";
+  const auto a = run_fbchart("run " + exp + " --out '" + dir.file("interp") + "'");
+  const auto b = run_fbchart("run " + exp + " --native --out '" + dir.file("native") + "'");
+  INFO(a.err << b.err);
+  REQUIRE(a.exit_code == 0);
+  REQUIRE(b.exit_code == 0);
+  CHECK_THAT(b.out, Catch::StartsWith("native code: 26 block(s) compiled in, 7 called through their step; built in "));
+  for (const char* f : {"trace.csv", "summary.csv", "plot.svg"}) {
+    INFO(f);
+    CHECK(read_file(dir.file(std::string("interp/") + f)) == read_file(dir.file(std::string("native/") + f)));
+  }
+  const std::string sweep = "sweep charts/experiments/fig13.xml --duration 0.5s --vary bench.dyn.k=20,60 --vary Ts=1ms,2ms";
+  const auto c = run_fbchart(sweep + " --out '" + dir.file("sweep_interp") + "'");
+  const auto d = run_fbchart(sweep + " --native --out '" + dir.file("sweep_native") + "'");
+  INFO(c.err << d.err);
+  REQUIRE(c.exit_code == 0);
+  REQUIRE(d.exit_code == 0);
+  CHECK(read_file(dir.file("sweep_interp/sweep.csv")) == read_file(dir.file("sweep_native/sweep.csv")));
+}
+
+TEST_CASE("native: a compiler that fails stops fbchart run before any output, exit 1", "[native][cli]") {
+  TempDir dir;
+  ::setenv("FBCHART_CXX", "false", 1);  // the child inherits it; ctest runs each case in its own process
+  const auto r = run_fbchart("run charts/experiments/fig13.xml --native --out '" + dir.file("out") + "'");
+  ::unsetenv("FBCHART_CXX");
+  CHECK(r.exit_code == 1);
+  CHECK_THAT(r.err, Catch::StartsWith("error: native code: the C++ compiler failed (exit 1): false "));
+  CHECK_FALSE(std::filesystem::exists(dir.file("out")));
+}
+
+TEST_CASE("native: every registered native step names a header of the source tree and a step of its type",
+          "[native]") {
+  std::size_t n = 0;
+  for (const BlockType* t : BlockRegistry::global().all())
+    for (const NativeStep& s : t->native) {
+      INFO(t->name << " " << s.function);
+      CHECK(s.fn != nullptr);
+      CHECK(std::filesystem::exists(source_dir() + "/" + std::string(s.header)));
+      CHECK(s.function.substr(0, 5) == "fbc::");
+      // its own step, or one its specialize can pick (those are not the step of any type)
+      const bool own = s.fn == t->step;
+      CHECK((own || t->specialize != nullptr));
+      ++n;
+    }
+  CHECK(n >= 19);
+}
