@@ -8,4 +8,13 @@ target_compile_definitions(fbchart_tests PRIVATE
   FBCHART_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FBCHART_BINARY="$<TARGET_FILE:fbchart>")
 add_dependencies(fbchart_tests fbchart)
+# Catch2's single header is most of a test file's compile time: parse it once.
+# main.cpp includes it with CATCH_CONFIG_MAIN and so does without.
+target_precompile_headers(fbchart_tests PRIVATE <catch2/catch.hpp>)
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+# With it, GCC 12 reports its known false positive in libstdc++'s string copy
+# (GCC bug 105651, "-Warray-bounds" on operator+ of strings) in two test files.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(fbchart_tests PRIVATE -Wno-array-bounds)
+endif()
 catch_discover_tests(fbchart_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

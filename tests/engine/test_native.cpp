@@ -113,12 +113,13 @@ TEST_CASE("native: every native step type, mixed with called blocks, gives the i
   expect_same_run(interp, native, 400, mixed_input);
 }
 
+// 300 blocks: two functions (256 per function), every block inlined; small enough to build quickly under ASan.
 TEST_CASE("native: the synthetic benchmark chart is inlined whole and matches over 300 cycles", "[native]") {
-  const auto chart = must_compile(bench::synthetic_xml(1000));
+  const auto chart = must_compile(bench::synthetic_xml(300));
   Context interp(chart), native(chart);
   const auto code = build_native(native);
   native.use_native(code);
-  CHECK(code->inlined() == 1000);
+  CHECK(code->inlined() == 300);
   CHECK(code->called() == 0);
   expect_same_run(interp, native, 300, [](int, std::size_t) { return 0.0; });
   // and it computed something: the chain settles at the limiter's bound
@@ -127,15 +128,15 @@ TEST_CASE("native: the synthetic benchmark chart is inlined whole and matches ov
 
 TEST_CASE("native: outputs nobody reads or observes are left out, the rest is the interpreter's", "[native]") {
   SECTION("the benchmark chart observed at its Y outputs: LIM's QU and QL go") {
-    const auto chart = must_compile(bench::synthetic_xml(400));
+    const auto chart = must_compile(bench::synthetic_xml(120));
     Context interp(chart), native(chart);
     NativeOptions o;
     o.observed.emplace();
-    for (int k = 0; k < 400; ++k) o.observed->push_back(chart->find_signal("b" + std::to_string(k) + ".Y")->slot);
+    for (int k = 0; k < 120; ++k) o.observed->push_back(chart->find_signal("b" + std::to_string(k) + ".Y")->slot);
     const auto code = build_native(native, o);
     native.use_native(code);
     std::vector<Slot> flags;
-    for (int k = 2; k < 400; k += 4)
+    for (int k = 2; k < 120; k += 4)
       for (const char* q : {".QU", ".QL"}) flags.push_back(chart->find_signal("b" + std::to_string(k) + q)->slot);
     auto left = code->left_out();
     std::sort(left.begin(), left.end(), [](Slot x, Slot y) { return x.index < y.index; });
