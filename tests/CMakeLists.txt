@@ -12,9 +12,10 @@ add_dependencies(fbchart_tests fbchart)
 # main.cpp includes it with CATCH_CONFIG_MAIN and so does without.
 target_precompile_headers(fbchart_tests PRIVATE <catch2/catch.hpp>)
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
-# With it, GCC 12 reports its known false positive in libstdc++'s string copy
-# (GCC bug 105651, "-Warray-bounds" on operator+ of strings) in two test files.
+# With it, GCC 12 reports its known false positives in libstdc++'s string copy
+# (GCC bug 105651: -Warray-bounds, -Wstringop-overflow/-overread on operator+ of
+# strings) in two test files.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-  target_compile_options(fbchart_tests PRIVATE -Wno-array-bounds)
+  target_compile_options(fbchart_tests PRIVATE -Wno-array-bounds -Wno-stringop-overflow -Wno-stringop-overread)
 endif()
 catch_discover_tests(fbchart_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

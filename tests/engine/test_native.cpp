@@ -218,6 +218,16 @@ TEST_CASE("native: the generated source is kept on request and compiler failures
   CHECK(src.find("fbc::blocks::add::two(io); }  // b4") != std::string::npos);
   CHECK(src.find("fbchart_group_0") != std::string::npos);
 
+  // A file name with a line break cannot end a comment of the generated code and inject code.
+  Diagnostics d;
+  const auto odd = compile_xml(bench::synthetic_xml(4), d, {}, "odd\nint broken = ;.xml");
+  REQUIRE(odd);
+  Context octx(odd);
+  NativeOptions ko;
+  ko.keep_source = dir.file("odd.cpp");
+  CHECK(build_native(octx, ko)->inlined() == 4);
+  CHECK(read_file(ko.keep_source).find("(odd?int broken = ;.xml)") != std::string::npos);
+
   NativeOptions bad;
   bad.compiler = "false";
   try {
