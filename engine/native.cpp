@@ -34,11 +34,6 @@ const NativeStep* inline_step(const BlockType& t, BlockFn fn) {
   return nullptr;
 }
 
-struct Layout {
-  std::vector<std::uint32_t> block_of;  // exec index -> block index
-  std::vector<std::size_t> group_begin;  // exec index of each group's first block, and the end
-};
-
 // Per output slot: whether native code must store it (NativeOptions::observed).
 class Kept {
  public:
@@ -62,15 +57,31 @@ class Kept {
   std::vector<bool> keep_[kDataTypeCount];
 };
 
-Layout layout(const CompiledChart& c) {
-  Layout l;
-  for (const auto& g : c.groups) {
-    l.group_begin.push_back(l.block_of.size());
-    l.block_of.insert(l.block_of.end(), g.sequence.begin(), g.sequence.end());
+// What the generator decides once per chart, in the context's run order
+// (exec index e: the e-th of bound_blocks()).
+struct Plan {
+  Plan(const Context& ctx, const NativeOptions& o) : chart(ctx.chart()), kept(ctx, o) {
+    const auto bound = ctx.bound_blocks();
+    for (const auto& g : chart.groups) {
+      group_begin.push_back(block_of.size());
+      block_of.insert(block_of.end(), g.sequence.begin(), g.sequence.end());
+    }
+    group_begin.push_back(block_of.size());
+    for (std::size_t e = 0; e < block_of.size(); ++e) inlined.push_back(inline_step(*block(e).type, bound[e].step));
   }
-  l.group_begin.push_back(l.block_of.size());
-  return l;
-}
+  const CompiledBlock& block(std::size_t e) const { return chart.blocks[block_of[e]]; }
+  // Connector k of the block at e is an output native code leaves out.
+  bool left_out(std::size_t e, std::size_t k) const {
+    const CompiledBlock& b = block(e);
+    return inlined[e] && b.type->pins[k].dir == PinDir::Out && !kept(chart.pin_slot(b, static_cast<int>(k)));
+  }
+
+  const CompiledChart& chart;
+  Kept kept;
+  std::vector<std::uint32_t> block_of;      // exec index -> block index
+  std::vector<std::size_t> group_begin;     // exec index of each group's first block, and the end
+  std::vector<const NativeStep*> inlined;   // per exec index: its inlined step, or null (called)
+};
 
 // A literal the compiler can fold, exactly the value in the context's memory.
 std::string literal(DataType t, double v) {
@@ -98,13 +109,12 @@ const char* cpp_name(DataType t) {
   return kName[static_cast<int>(t)];
 }
 
-void emit_chunk(std::string& out, const Context& ctx, const Layout& l, const Kept& kept, std::size_t group,
-                std::size_t from, std::size_t to, std::size_t id) {
-  const CompiledChart& c = ctx.chart();
-  const auto bound = ctx.bound_blocks();
-  bool all_inline = true;
-  for (std::size_t e = from; e < to; ++e)
-    all_inline = all_inline && inline_step(*c.blocks[l.block_of[e]].type, bound[e].step) != nullptr;
+void emit_chunk(std::string& out, const Context& ctx, const Plan& plan, std::size_t group, std::size_t from,
+                std::size_t to, std::size_t id) {
+  const CompiledChart& c = plan.chart;
+  const bool all_inline =
+      std::all_of(plan.inlined.begin() + static_cast<std::ptrdiff_t>(from),
+                  plan.inlined.begin() + static_cast<std::ptrdiff_t>(to), [](const NativeStep* n) { return n; });
   // __restrict only when every access in the function is through these
   // pointers: a block called through its pointer reaches the same memory otherwise.
   const char* restrict = all_inline ? " __restrict" : "";
@@ -120,8 +130,8 @@ void emit_chunk(std::string& out, const Context& ctx, const Layout& l, const Kep
                  "  [[maybe_unused]] constexpr double ta = {2:a};  // s, group {3}\n",
                  id, restrict, static_cast<double>(c.groups[group].sampling_ns) * 1e-9, c.groups[group].number);
   for (std::size_t e = from; e < to; ++e) {
-    const CompiledBlock& b = c.blocks[l.block_of[e]];
-    const NativeStep* n = inline_step(*b.type, bound[e].step);
+    const CompiledBlock& b = plan.block(e);
+    const NativeStep* n = plan.inlined[e];
     if (!n) {
       fmt::format_to(std::back_inserter(out), "  f.blocks[{0}].step(f.blocks[{0}].io);  // {1} {2}\n", e,
                      b.type->name, comment_text(b.name));
@@ -139,7 +149,7 @@ void emit_chunk(std::string& out, const Context& ctx, const Layout& l, const Kep
       if (c.pin_fixed[b.pin_begin + k])
         fmt::format_to(std::back_inserter(out), " const {} k{} = {};", cpp_name(sl.type), k,
                        literal(sl.type, ctx.read(sl)));
-      else if (b.type->pins[k].dir == PinDir::Out && !kept(sl))
+      else if (plan.left_out(e, k))
         fmt::format_to(std::back_inserter(out), " {} o{};", cpp_name(sl.type), k);
     }
     if (np == 0) {
@@ -150,7 +160,7 @@ void emit_chunk(std::string& out, const Context& ctx, const Layout& l, const Kep
         const Slot sl = c.pin_slot(b, static_cast<int>(k));
         if (c.pin_fixed[b.pin_begin + k])
           fmt::format_to(std::back_inserter(out), "{}const_cast<{}*>(&k{})", k ? ", " : "", cpp_name(sl.type), k);
-        else if (b.type->pins[k].dir == PinDir::Out && !kept(sl))
+        else if (plan.left_out(e, k))
           fmt::format_to(std::back_inserter(out), "{}&o{}", k ? ", " : "", k);
         else
           fmt::format_to(std::back_inserter(out), "{}{} + {}", k ? ", " : "", kArray[static_cast<int>(sl.type)],
@@ -208,32 +218,22 @@ void write_file(const std::filesystem::path& p, const std::string& text) {
 
 }  // namespace
 
-std::vector<Slot> unobserved_outputs(const Context& ctx, const NativeOptions& options) {
-  const CompiledChart& c = ctx.chart();
-  const Layout l = layout(c);
-  const Kept kept(ctx, options);
+namespace {
+
+std::vector<Slot> left_out_slots(const Plan& plan) {
   std::vector<Slot> out;
-  for (std::size_t e = 0; e < l.block_of.size(); ++e) {
-    const CompiledBlock& b = c.blocks[l.block_of[e]];
-    if (!inline_step(*b.type, ctx.bound_blocks()[e].step)) continue;
-    for (std::size_t k = 0; k < b.type->pins.size(); ++k) {
-      const Slot sl = c.pin_slot(b, static_cast<int>(k));
-      if (b.type->pins[k].dir == PinDir::Out && !c.pin_fixed[b.pin_begin + k] && !kept(sl)) out.push_back(sl);
-    }
-  }
+  for (std::size_t e = 0; e < plan.block_of.size(); ++e)
+    for (std::size_t k = 0; k < plan.block(e).type->pins.size(); ++k)
+      if (plan.left_out(e, k)) out.push_back(plan.chart.pin_slot(plan.block(e), static_cast<int>(k)));
   return out;
 }
 
-std::string native_source(const Context& ctx, const NativeOptions& options) {
-  const CompiledChart& c = ctx.chart();
-  const Layout l = layout(c);
-  const Kept kept(ctx, options);
-  const auto bound = ctx.bound_blocks();
-  const std::size_t chunk = std::max<std::size_t>(options.blocks_per_function, 1);
+std::string source_of(const Context& ctx, const Plan& plan, std::size_t blocks_per_function) {
+  const CompiledChart& c = plan.chart;
+  const std::size_t chunk = std::max<std::size_t>(blocks_per_function, 1);
   std::set<std::string_view> headers;
-  for (std::size_t e = 0; e < l.block_of.size(); ++e)
-    if (const NativeStep* n = inline_step(*c.blocks[l.block_of[e]].type, bound[e].step)) headers.insert(n->header);
-
+  for (const NativeStep* n : plan.inlined)
+    if (n) headers.insert(n->header);
   std::string out = fmt::format(
       "// Native code of chart '{}' ({}), generated by fbchart {}: do not edit.\n"
       "// One function per runtime group runs its blocks in their run sequence.\n"
@@ -246,8 +246,8 @@ std::string native_source(const Context& ctx, const NativeOptions& options) {
   std::vector<std::vector<std::size_t>> chunks(c.groups.size());
   std::size_t id = 0;
   for (std::size_t g = 0; g < c.groups.size(); ++g)
-    for (std::size_t from = l.group_begin[g]; from < l.group_begin[g + 1]; from += chunk) {
-      emit_chunk(out, ctx, l, kept, g, from, std::min(from + chunk, l.group_begin[g + 1]), id);
+    for (std::size_t from = plan.group_begin[g]; from < plan.group_begin[g + 1]; from += chunk) {
+      emit_chunk(out, ctx, plan, g, from, std::min(from + chunk, plan.group_begin[g + 1]), id);
       chunks[g].push_back(id++);
     }
   out += "}  // namespace\n\n";
@@ -265,6 +265,16 @@ std::string native_source(const Context& ctx, const NativeOptions& options) {
   return out;
 }
 
+}  // namespace
+
+std::vector<Slot> unobserved_outputs(const Context& ctx, const NativeOptions& options) {
+  return left_out_slots(Plan(ctx, options));
+}
+
+std::string native_source(const Context& ctx, const NativeOptions& options) {
+  return source_of(ctx, Plan(ctx, options), options.blocks_per_function);
+}
+
 NativeCode::~NativeCode() {
   if (library_) dlclose(library_);
 }
@@ -272,7 +282,8 @@ NativeCode::~NativeCode() {
 std::shared_ptr<const NativeCode> build_native(const Context& ctx, const NativeOptions& options) {
   namespace fs = std::filesystem;
   const auto t0 = std::chrono::steady_clock::now();
-  const std::string source = native_source(ctx, options);
+  const Plan plan(ctx, options);
+  const std::string source = source_of(ctx, plan, options.blocks_per_function);
   if (!options.keep_source.empty()) write_file(options.keep_source, source);
 
   std::error_code ec;
@@ -323,13 +334,11 @@ std::shared_ptr<const NativeCode> build_native(const Context& ctx, const NativeO
   }
   code->keep_ = ctx.shared_chart();
   code->chart_ = &c;
-  const Layout l = layout(c);
-  for (std::size_t e = 0; e < ctx.bound_blocks().size(); ++e) {
-    const BlockFn fn = ctx.bound_blocks()[e].step;
-    code->steps_.push_back(fn);
-    ++(inline_step(*c.blocks[l.block_of[e]].type, fn) ? code->inlined_ : code->called_);
-  }
-  code->left_out_ = unobserved_outputs(ctx, options);
+  for (const BoundBlock& b : ctx.bound_blocks()) code->steps_.push_back(b.step);
+  code->inlined_ = static_cast<std::size_t>(std::count_if(plan.inlined.begin(), plan.inlined.end(),
+                                                          [](const NativeStep* n) { return n; }));
+  code->called_ = plan.inlined.size() - code->inlined_;
+  code->left_out_ = left_out_slots(plan);
   code->build_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return code;
 }
