@@ -230,19 +230,12 @@ TEST_CASE("native: the generated source is kept on request and compiler failures
 
   NativeOptions bad;
   bad.compiler = "false";
-  try {
-    build_native(ctx, bad);
-    FAIL("no error");
-  } catch (const NativeBuildError& e) {
-    CHECK_THAT(e.what(), Catch::Contains("the C++ compiler failed (exit 1): false "));
-  }
+  CHECK_THROWS_AS(build_native(ctx, bad), NativeBuildError);
+  CHECK_THROWS_WITH(build_native(ctx, bad), Catch::Contains("the C++ compiler failed (exit 1): false "));
   bad.compiler = "/nonexistent/c++";
-  try {
-    build_native(ctx, bad);
-    FAIL("no error");
-  } catch (const NativeBuildError& e) {
-    CHECK_THAT(e.what(), Catch::Contains("cannot run the C++ compiler '/nonexistent/c++' (set FBCHART_CXX)"));
-  }
+  CHECK_THROWS_AS(build_native(ctx, bad), NativeBuildError);
+  CHECK_THROWS_WITH(build_native(ctx, bad),
+                    Catch::Contains("cannot run the C++ compiler '/nonexistent/c++' (set FBCHART_CXX)"));
 }
 
 TEST_CASE("native: fbchart run --native and sweep --native write the interpreter's bytes", "[native][cli]") {
