@@ -73,7 +73,7 @@ void check_same(std::size_t n, const std::shared_ptr<const fbc::NativeCode>& nat
     hand.step();
   }
   for (std::size_t k = 0; k < n; ++k) {
-    const auto* s = c->find_signal("b" + std::to_string(k) + ".Y");
+    const auto s = c->find_signal("b" + std::to_string(k) + ".Y");
     if (!s || static_cast<float>(ctx.read(s->slot)) != hand.y(k))
       throw std::runtime_error("engine and hand-written chart differ at block " + std::to_string(k));
   }

@@ -3,8 +3,10 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "engine/block_type.hpp"
@@ -46,7 +48,6 @@ struct SignalInfo {
   std::string name;
   Slot slot;
   std::string unit;
-  int block = -1;  // writing block, or -1
 };
 
 struct InitialValue {
@@ -65,14 +66,24 @@ struct CompiledChart {
   std::uint32_t slot_counts[kDataTypeCount] = {};
   std::vector<InitialValue> initial;  // constants, input defaults, output initial values
   std::vector<ParamInfo> params;
-  std::vector<SignalInfo> signals;    // sorted by name
+  // The named signals that are no block connector: parameters, interface inputs and outputs,
+  // sub-chart outputs; sorted by name. A block's connectors are not stored one by one (half a
+  // million of them in a 100 000-block chart): find_signal and signal_names derive them.
+  std::vector<SignalInfo> signals;
+  std::vector<std::uint32_t> blocks_by_name;  // block indices, sorted by qualified name
   std::vector<SignalInfo> inputs;     // the top chart's interface inputs
   std::vector<SignalInfo> outputs;    // the top chart's interface outputs
   std::size_t state_size = 0;
   std::optional<ExperimentSpec> experiment;  // the top chart's <experiment>, its signal names checked
   std::vector<std::string> files;            // every chart file it was built from, top first
 
-  const SignalInfo* find_signal(std::string_view name) const;
+  // "block.PIN" (qualified: "load.int1.Y"), an interface or parameter name; on equal names the
+  // non-connector signal wins. Not for the cyclic path: it builds the name.
+  std::optional<SignalInfo> find_signal(std::string_view name) const;
+  // Every signal's name, sorted: for listings and did-you-mean hints.
+  std::vector<std::string> signal_names() const;
+  // The block output that writes slot s (block index, pin index), if one does. A scan: for messages.
+  std::optional<std::pair<std::uint32_t, int>> writer_of(Slot s) const;
   const ParamInfo* find_param(std::string_view name) const;
   Slot pin_slot(const CompiledBlock& b, int pin) const { return {b.type->pins[pin].type, pin_slots[b.pin_begin + pin]}; }
 };

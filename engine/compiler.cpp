@@ -229,8 +229,8 @@ class Compiler {
     for (const auto& in : doc_.inputs) {
       const Slot s = constant(in.type, in.default_value.value_or(0.0), false);
       top_.inputs[in.name] = Source{s, -1, in.unit, in.name, std::nullopt};
-      out_->inputs.push_back({in.name, s, in.unit, -1});
-      out_->signals.push_back({in.name, s, in.unit, -1});
+      out_->inputs.push_back({in.name, s, in.unit});
+      out_->signals.push_back({in.name, s, in.unit});
     }
   }
 
@@ -272,7 +272,7 @@ class Compiler {
         return g.sampling_param == p.name;
       });
       out_->params.push_back({qname, p.type, p.unit, s, value, p.doc, structural});
-      out_->signals.push_back({qname, s, p.unit, -1});
+      out_->signals.push_back({qname, s, p.unit});
     }
     std::vector<const ParamOverride*> given = sc.use_params;
     if (sc.inst)
@@ -430,7 +430,7 @@ class Compiler {
                                            sc.inst->name, pb.pin, hint_or_list(pb.pin, names, "inputs")));
       for (const auto& in : sc.doc->inputs) resolve_input(sc, in.name);
       for (const auto& o : sc.doc->outputs)
-        if (auto src = resolve_output(sc, o.name)) out_->signals.push_back({sc.prefix + o.name, src->slot, o.unit, src->owner});
+        if (auto src = resolve_output(sc, o.name)) out_->signals.push_back({sc.prefix + o.name, src->slot, o.unit});
     }
   }
 
@@ -640,8 +640,8 @@ class Compiler {
   void bind_top_outputs() {
     for (const auto& o : doc_.outputs)
       if (auto src = resolve_output(top_, o.name)) {
-        out_->outputs.push_back({o.name, src->slot, o.unit, src->owner});
-        out_->signals.push_back({o.name, src->slot, o.unit, src->owner});
+        out_->outputs.push_back({o.name, src->slot, o.unit});
+        out_->signals.push_back({o.name, src->slot, o.unit});
       }
   }
 
@@ -853,10 +853,14 @@ class Compiler {
   void check_experiment() {
     if (!doc_.experiment) return;
     const ExperimentSpec& x = *doc_.experiment;
+    std::vector<std::string> all;  // only when a name is wrong
     std::vector<std::string_view> names;
-    for (const auto& sg : out_->signals) names.push_back(sg.name);
     auto check = [&](const std::string& name, std::string_view role) {
       if (name.empty() || out_->find_signal(name)) return;
+      if (all.empty()) {
+        all = out_->signal_names();
+        names.assign(all.begin(), all.end());
+      }
       const std::string hint = did_you_mean(name, names);
       diags_.error(x.loc, fmt::format("<experiment>: {}=\"{}\" is no signal of chart '{}'{}", role, name, doc_.name,
                                       hint.empty() ? "; signals are block.PIN, interface and parameter names"
@@ -926,53 +930,21 @@ class Compiler {
       out_->blocks.push_back(std::move(cb));
     }
     out_->state_size = state;
-    sort_signals(pins);
+    sort_signals();
   }
 
-  // Every signal by name (equal names: the one declared first). Sorting half a
-  // million "block.PIN" strings was a third of a 100 000-block compile; instead
-  // the blocks are sorted by name and each block's pins come in the pin order
-  // of its type sorted once. That is the same order, because names are made of
-  // letters, digits and '_' (all after '.') and a block and a sub-chart never
-  // share a qualified name. The few other signals (parameters, interface,
-  // sub-chart outputs) are sorted on their own and merged in, first on ties.
-  void sort_signals(std::size_t pins) {
-    std::vector<SignalInfo> others = std::move(out_->signals);
-    out_->signals = {};
-    std::stable_sort(others.begin(), others.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
+  // The non-connector signals by name (equal names: the one declared first), and the blocks by
+  // name, through which find_signal reaches every connector.
+  void sort_signals() {
+    std::stable_sort(out_->signals.begin(), out_->signals.end(),
+                     [](const auto& a, const auto& b) { return a.name < b.name; });
     std::vector<NameKey> keys;
     keys.reserve(out_->blocks.size());
     for (std::size_t k = 0; k < out_->blocks.size(); ++k)
       keys.push_back({name_prefix(out_->blocks[k].name), out_->blocks[k].name, static_cast<std::uint32_t>(k)});
     std::sort(keys.begin(), keys.end());
-    std::map<const BlockType*, std::vector<std::uint32_t>> pin_order;
-    // Written once into place: on a 100 000-block chart every extra pass over
-    // half a million signals (a copy, a merge) cost as much as the sort did.
-    std::vector<SignalInfo>& out = out_->signals;
-    out.clear();
-    out.reserve(others.size() + pins);
-    auto other = std::make_move_iterator(others.begin());
-    const auto others_end = std::make_move_iterator(others.end());
-    for (const NameKey& key : keys) {
-      const CompiledBlock& cb = out_->blocks[key.index];
-      auto [it, fresh] = pin_order.try_emplace(cb.type);
-      if (fresh) {
-        it->second.resize(cb.type->pins.size());
-        std::iota(it->second.begin(), it->second.end(), 0u);
-        std::sort(it->second.begin(), it->second.end(),
-                  [&](std::uint32_t a, std::uint32_t b) { return cb.type->pins[a].name < cb.type->pins[b].name; });
-      }
-      const FlatBlock& fb = flat_[key.index];
-      for (const std::uint32_t k : it->second) {
-        const PinSpec& p = cb.type->pins[k];
-        std::string name;
-        name.reserve(cb.name.size() + 1 + p.name.size());
-        name.append(cb.name).append(1, '.').append(p.name);
-        for (; other != others_end && !(name < other->name); ++other) out.push_back(*other);
-        out.push_back({std::move(name), {p.type, fb.slots[k]}, std::string(p.unit), fb.owners[k]});
-      }
-    }
-    for (; other != others_end; ++other) out.push_back(*other);
+    out_->blocks_by_name.reserve(keys.size());
+    for (const NameKey& key : keys) out_->blocks_by_name.push_back(key.index);
   }
 
   const ChartDoc& doc_;
@@ -994,10 +966,42 @@ class Compiler {
 
 }  // namespace
 
-const SignalInfo* CompiledChart::find_signal(std::string_view wanted) const {
-  auto it = std::lower_bound(signals.begin(), signals.end(), wanted,
-                             [](const SignalInfo& s, std::string_view n) { return s.name < n; });
-  return it != signals.end() && it->name == wanted ? &*it : nullptr;
+std::optional<SignalInfo> CompiledChart::find_signal(std::string_view wanted) const {
+  const auto it = std::lower_bound(signals.begin(), signals.end(), wanted,
+                                   [](const SignalInfo& s, std::string_view n) { return s.name < n; });
+  if (it != signals.end() && it->name == wanted) return *it;
+  // A connector: the block is everything before the last '.', which a pin name never holds.
+  const std::size_t dot = wanted.rfind('.');
+  if (dot == std::string_view::npos) return std::nullopt;
+  const std::string_view block = wanted.substr(0, dot), pin = wanted.substr(dot + 1);
+  const auto b = std::lower_bound(blocks_by_name.begin(), blocks_by_name.end(), block,
+                                  [&](std::uint32_t k, std::string_view n) { return blocks[k].name < n; });
+  if (b == blocks_by_name.end() || blocks[*b].name != block) return std::nullopt;
+  const CompiledBlock& cb = blocks[*b];
+  const int k = cb.type->pin_index(pin);
+  if (k < 0) return std::nullopt;
+  return SignalInfo{std::string(wanted), pin_slot(cb, k), std::string(cb.type->pins[static_cast<std::size_t>(k)].unit)};
+}
+
+std::vector<std::string> CompiledChart::signal_names() const {
+  std::vector<std::string> names;
+  names.reserve(signals.size() + pin_slots.size());
+  for (const auto& s : signals) names.push_back(s.name);
+  for (const auto& b : blocks)
+    for (const auto& p : b.type->pins) names.push_back(b.name + "." + std::string(p.name));
+  std::sort(names.begin(), names.end());
+  names.erase(std::unique(names.begin(), names.end()), names.end());
+  return names;
+}
+
+std::optional<std::pair<std::uint32_t, int>> CompiledChart::writer_of(Slot s) const {
+  for (std::uint32_t b = 0; b < blocks.size(); ++b) {
+    const auto& pins = blocks[b].type->pins;
+    for (std::size_t k = 0; k < pins.size(); ++k)
+      if (pins[k].dir == PinDir::Out && pin_slot(blocks[b], static_cast<int>(k)) == s)
+        return std::pair{b, static_cast<int>(k)};
+  }
+  return std::nullopt;
 }
 
 const ParamInfo* CompiledChart::find_param(std::string_view wanted) const {

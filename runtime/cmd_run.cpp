@@ -41,7 +41,7 @@ int run(const RunArgs& a, std::ostream& out, std::ostream& err) {
       // Only what the run reads must be stored: the trace (the summary and plots come from it).
       NativeOptions o;
       o.observed.emplace();
-      for (const SignalInfo* s : plan->signals) o.observed->push_back(s->slot);
+      for (const SignalInfo& s : plan->signals) o.observed->push_back(s.slot);
       plan->native = build_native(Context(c), o);
     } catch (const NativeBuildError& e) {
       err << "error: " << e.what() << '\n';

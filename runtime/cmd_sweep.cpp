@@ -98,9 +98,9 @@ std::vector<SummaryFigure> experiment_columns(const ExperimentSpec& x, const Run
   TraceTable probe;
   constexpr int kRows = 64;
   for (int k = 0; k < kRows; ++k) probe.time.push_back(0.001 * k);
-  for (const SignalInfo* s : plan.signals) {
-    probe.names.push_back(s->name);
-    probe.units.push_back(s->unit);
+  for (const SignalInfo& s : plan.signals) {
+    probe.names.push_back(s.name);
+    probe.units.push_back(s.unit);
     std::vector<double> v;
     for (int k = 0; k < kRows; ++k) v.push_back(1.5 + std::sin(0.3 * k + static_cast<double>(probe.names.size())));
     probe.columns.push_back(std::move(v));
@@ -347,7 +347,7 @@ int sweep(const SweepArgs& a, std::ostream& out, std::ostream& err) {
       ctx.reset();
       // As fbchart run: a trace (for the experiment summary) and the fault watch at each trace sample.
       const std::int64_t sample = plan->sample_ticks;
-      Trace trace(experiment ? plan->signals : std::vector<const SignalInfo*>{}, sample,
+      Trace trace(experiment ? plan->signals : std::vector<SignalInfo>{}, sample,
                   experiment ? static_cast<std::size_t>((ticks + sample - 1) / sample) : 0);
       const FaultMonitor monitor(*c);
       std::optional<std::string> fault;

@@ -334,7 +334,7 @@ std::optional<LinearModel> linearize(const std::shared_ptr<const CompiledChart>&
   }
   std::vector<std::size_t> out_index;
   for (const auto& name : o.outputs) {
-    const SignalInfo* s = c.find_signal(name);
+    const auto s = c.find_signal(name);
     const auto it = s ? std::find_if(xs.begin(), xs.end(), [&](const Coordinate& x) { return x.is_signal && x.slot == s->slot; })
                       : xs.end();
     if (it == xs.end()) {

@@ -22,15 +22,13 @@ FaultMonitor::FaultMonitor(const CompiledChart& c) : chart_(c) {
 }
 
 std::string FaultMonitor::describe(Slot s) const {
-  const SignalInfo* any = nullptr;
-  for (const auto& sg : chart_.signals) {
-    if (!(sg.slot == s)) continue;
-    if (sg.block >= 0 && chart_.blocks[static_cast<std::size_t>(sg.block)].name + "." ==
-                             sg.name.substr(0, chart_.blocks[static_cast<std::size_t>(sg.block)].name.size() + 1))
-      return fmt::format("{} ({})", sg.name, chart_.blocks[static_cast<std::size_t>(sg.block)].type->name);
-    if (!any) any = &sg;
+  if (const auto w = chart_.writer_of(s)) {
+    const CompiledBlock& b = chart_.blocks[w->first];
+    return fmt::format("{}.{} ({})", b.name, b.type->pins[static_cast<std::size_t>(w->second)].name, b.type->name);
   }
-  return any ? any->name : fmt::format("signal {}#{}", type_name(s.type), s.index);
+  for (const auto& sg : chart_.signals)
+    if (sg.slot == s) return sg.name;
+  return fmt::format("signal {}#{}", type_name(s.type), s.index);
 }
 
 std::optional<std::string> FaultMonitor::check(const Context& ctx) const {

@@ -84,14 +84,18 @@ std::optional<RunPlan> plan_run(const CompiledChart& c, const std::string& durat
     err << "error: nothing to trace: the chart has no outputs; name signals with --trace block.PIN,...\n";
     return std::nullopt;
   }
+  std::vector<std::string> all_names;  // only when a name is wrong
   std::vector<std::string_view> all;
-  for (const auto& sg : c.signals) all.push_back(sg.name);
   bool bad = false;
   for (const auto& n : names) {
-    const SignalInfo* sg = c.find_signal(n);
-    if (sg) {
-      if (std::find(p.signals.begin(), p.signals.end(), sg) == p.signals.end()) p.signals.push_back(sg);
+    if (auto sg = c.find_signal(n)) {
+      if (std::none_of(p.signals.begin(), p.signals.end(), [&](const SignalInfo& s) { return s.name == sg->name; }))
+        p.signals.push_back(std::move(*sg));
       continue;
+    }
+    if (all.empty()) {
+      all_names = c.signal_names();
+      all.assign(all_names.begin(), all_names.end());
     }
     const std::string hint = did_you_mean(n, all);
     err << fmt::format("error: --trace {}: no such signal in chart '{}'; {}\n", n, c.name,

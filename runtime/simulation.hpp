@@ -23,7 +23,7 @@ struct RunPlan {
   std::int64_t duration_ns = 0;
   std::int64_t ticks = 0;
   std::int64_t sample_ticks = 1;
-  std::vector<const SignalInfo*> signals;
+  std::vector<SignalInfo> signals;
   std::shared_ptr<const NativeCode> native;  // set: the groups run on it (built for the same chart)
 };
 

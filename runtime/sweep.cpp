@@ -143,15 +143,18 @@ std::vector<MetricSpec> generic_metrics(const std::string& signal) {
 std::optional<MetricSet> MetricSet::bind(const CompiledChart& c, const std::vector<MetricSpec>& specs,
                                          std::string* why) {
   MetricSet s;
+  std::vector<std::string> all;
   std::vector<std::string_view> names;
-  auto find = [&](const std::string& n) -> const SignalInfo* {
-    if (const SignalInfo* sig = c.find_signal(n)) return sig;
-    if (names.empty())
-      for (const auto& x : c.signals) names.push_back(x.name);
+  auto find = [&](const std::string& n) -> std::optional<SignalInfo> {
+    if (auto sig = c.find_signal(n)) return sig;
+    if (names.empty()) {
+      all = c.signal_names();
+      names.assign(all.begin(), all.end());
+    }
     const std::string hint = did_you_mean(n, names);
     *why = fmt::format("no signal '{}' in chart '{}'; {}", n, c.name,
                        hint.empty() ? "signals are named block.PIN, an interface input/output, or a parameter" : hint);
-    return nullptr;
+    return std::nullopt;
   };
   for (const auto& m : specs) {
     Acc a;

@@ -73,8 +73,7 @@ class MetricSet {
  private:
   struct Acc {
     MetricSpec spec;
-    const SignalInfo* a = nullptr;
-    const SignalInfo* b = nullptr;
+    std::optional<SignalInfo> a, b;
     double max = 0, min = 0, sum = 0, sum2 = 0, last = 0;
     std::uint64_t nonzero = 0;
   };

@@ -14,19 +14,19 @@ namespace fbc {
 class Trace {
  public:
   // Samples `signals` after every tick whose index is a multiple of sample_ticks, for up to max_rows rows.
-  Trace(std::vector<const SignalInfo*> signals, std::int64_t sample_ticks, std::size_t max_rows);
+  Trace(std::vector<SignalInfo> signals, std::int64_t sample_ticks, std::size_t max_rows);
 
   // Call after Context::step(); records a row when the executed tick is due.
   void after_step(const Context& ctx) {
     const std::int64_t k = ctx.tick() - 1;
     if (k % sample_ticks_ != 0 || rows_ == max_rows_) return;
     ticks_.push_back(k);
-    for (const SignalInfo* s : signals_) values_.push_back(ctx.read(s->slot));
+    for (const Slot s : slots_) values_.push_back(ctx.read(s));
     ++rows_;
   }
 
   std::size_t rows() const { return rows_; }
-  const std::vector<const SignalInfo*>& signals() const { return signals_; }
+  const std::vector<SignalInfo>& signals() const { return signals_; }
   double value(std::size_t row, std::size_t col) const { return values_[row * signals_.size() + col]; }
   std::int64_t tick(std::size_t row) const { return ticks_[row]; }
 
@@ -34,7 +34,8 @@ class Trace {
   std::string csv(std::int64_t base_clock_ns) const;
 
  private:
-  std::vector<const SignalInfo*> signals_;
+  std::vector<SignalInfo> signals_;
+  std::vector<Slot> slots_;  // of signals_, what the cyclic path reads
   std::int64_t sample_ticks_;
   std::size_t max_rows_;
   std::size_t rows_ = 0;

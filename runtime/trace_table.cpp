@@ -31,9 +31,9 @@ std::vector<double> TraceTable::column_in(const std::string& name, std::string_v
 
 TraceTable to_table(const Trace& t, std::int64_t base_clock_ns) {
   TraceTable tt;
-  for (const SignalInfo* s : t.signals()) {
-    tt.names.push_back(s->name);
-    tt.units.push_back(s->unit);
+  for (const SignalInfo& s : t.signals()) {
+    tt.names.push_back(s.name);
+    tt.units.push_back(s.unit);
   }
   tt.columns.assign(t.signals().size(), {});
   for (auto& c : tt.columns) c.reserve(t.rows());

@@ -44,7 +44,7 @@ TEST_CASE("a bench chart: DUT ramps against a dynamometer load, no feedback warn
   CHECK(d.warning_count() == 0);  // drive -> shaft -> drive is sampling of plant blocks, not a feedback delay
   Context ctx(c);
   auto value = [&](const char* name) {
-    const SignalInfo* s = ctx.chart().find_signal(name);
+    const auto s = ctx.chart().find_signal(name);
     REQUIRE(s);
     return ctx.read(s->slot);
   };

@@ -17,7 +17,7 @@ TEST_CASE("Context::step and Trace::after_step allocate nothing", "[engine][hotp
   INFO(diag_text(d));
   REQUIRE(c);
   Context ctx(c);
-  Trace trace({c->find_signal("omega_r"), c->find_signal("Tl")}, 8, 1000);
+  Trace trace({*c->find_signal("omega_r"), *c->find_signal("Tl")}, 8, 1000);
   const std::size_t before = allocations();
   for (int k = 0; k < 8000; ++k) {
     ctx.step();

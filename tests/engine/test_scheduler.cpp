@@ -12,7 +12,7 @@ using namespace fbc::testing;
 namespace {
 
 double value(const Context& ctx, const char* name) {
-  const SignalInfo* s = ctx.chart().find_signal(name);
+  const auto s = ctx.chart().find_signal(name);
   REQUIRE(s);
   return ctx.read(s->slot);
 }

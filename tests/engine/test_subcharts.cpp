@@ -235,8 +235,7 @@ TEST_CASE("the signal table is sorted by name and holds every connector, paramet
   const auto c = compile_file(main, {}, d);
   INFO(diag_text(d));
   REQUIRE(c);
-  std::vector<std::string> names;
-  for (const auto& s : c->signals) names.push_back(s.name);
+  const std::vector<std::string> names = c->signal_names();
   CHECK(std::is_sorted(names.begin(), names.end()));
   // independently: every block's connectors, the parameters, the interface and the sub-chart's outputs
   std::vector<std::string> expected;
@@ -250,7 +249,7 @@ TEST_CASE("the signal table is sorted by name and holds every connector, paramet
   INFO(fmt::format("have: {}\nexpected: {}", fmt::join(have, " "), fmt::join(expected, " ")));
   CHECK(have == expected);
   for (const auto& n : names) {
-    const SignalInfo* s = c->find_signal(n);
+    const auto s = c->find_signal(n);
     REQUIRE(s);
     CHECK(s->name == n);
   }

@@ -215,9 +215,9 @@ TEST_CASE("timing --host: the probed and copied charts compute what the chart co
   for (const auto& k : copies) {
     Context ctx(k);
     ctx.run_ticks(16000);
-    for (const auto& s : c->signals) {
-      INFO(s.name);
-      CHECK(ctx.read(s.slot) == ref.read(s.slot));
+    for (const auto& n : c->signal_names()) {
+      INFO(n);
+      CHECK(ctx.read(c->find_signal(n)->slot) == ref.read(c->find_signal(n)->slot));
     }
   }
   const auto h = measure_host(c, {.ticks = 200, .repeats = 1, .copies = 1});

@@ -185,14 +185,14 @@ TEST_CASE("plcopen: export -> import -> export is identical and simulates bit fo
     for (const auto& blk : a.chart->blocks)
       for (const auto& pin : blk.type->pins) {
         const std::string n = std::string(".") + std::string(pin.name);
-        const auto* s = a.chart->find_signal(blk.name + n);
-        const auto* t = b.chart->find_signal(port::dcc_name(blk.name) + n);
+        const auto s = a.chart->find_signal(blk.name + n);
+        const auto t = b.chart->find_signal(port::dcc_name(blk.name) + n);
         REQUIRE(s);
         REQUIRE(t);
         pairs.push_back({s->slot, t->slot});
       }
     for (const auto& o : a.chart->outputs) {
-      const auto* t = b.chart->find_signal(o.name);
+      const auto t = b.chart->find_signal(o.name);
       REQUIRE(t);
       pairs.push_back({o.slot, t->slot});
     }

@@ -206,7 +206,7 @@ TEST_CASE("Context snapshot and restore: a run from a snapshot is bit-identical"
   ctx.run_ticks(4000);
   const Context::Snapshot s = ctx.snapshot();
   ctx.run_ticks(1000);
-  const SignalInfo* w = c->find_signal("omega_r");
+  const auto w = c->find_signal("omega_r");
   REQUIRE(w);
   const double first = ctx.read(w->slot);
   ctx.restore(s);
