@@ -7,10 +7,12 @@
 #include <numeric>
 #include <optional>
 #include <set>
+#include <span>
 
 #include <fmt/format.h>
 
 #include "engine/loader.hpp"
+#include "engine/name_index.hpp"
 #include "engine/registry.hpp"
 #include "engine/text.hpp"
 #include "engine/units.hpp"
@@ -35,9 +37,11 @@ struct FlatBlock {
   const BlockType* type = nullptr;
   Scope* scope = nullptr;
   int group_number = 0;
-  std::vector<std::uint32_t> slots;           // per pin
-  std::vector<int> owners;                    // per pin: the block writing the slot read, or -1
-  std::vector<const PinBinding*> bindings;    // per pin: where it was set, or null
+  std::uint32_t pin_begin = 0;  // its pins' entries start here in the compiler's per-pin arrays
+  // Views of those arrays, set once every block is declared (the arrays no longer grow then).
+  std::span<std::uint32_t> slots;           // per pin
+  std::span<int> owners;                    // per pin: the block writing the slot read, or -1
+  std::span<const PinBinding*> bindings;    // per pin: where it was set, or null
 };
 
 struct Scope {
@@ -47,7 +51,7 @@ struct Scope {
   const SubchartDecl* inst = nullptr;
   std::optional<int> group_override;
   std::map<std::string, int> params;  // name -> index in CompiledChart::params
-  std::map<std::string, int> blocks;  // name -> flat block index
+  NameIndex blocks;                   // name -> flat block index
   std::map<std::string, std::unique_ptr<Scope>> subs;
   std::vector<std::variant<int, Scope*>> order;  // items in document order
   std::map<std::string, std::optional<Source>> inputs, outputs;  // resolved on demand
@@ -72,6 +76,12 @@ class Compiler {
     top_.doc = &doc_;
     declare_top_inputs();
     declare(top_);
+    for (auto& fb : flat_) {
+      const std::size_t n = fb.type->pins.size();
+      fb.slots = {pin_slot_.data() + fb.pin_begin, n};
+      fb.owners = {pin_owner_.data() + fb.pin_begin, n};
+      fb.bindings = {pin_binding_.data() + fb.pin_begin, n};
+    }
     report_unused_uses();
     for (const auto& [name, text] : opt_.overrides)
       if (!used_overrides_.count(name)) {
@@ -385,19 +395,20 @@ class Compiler {
     fb.type = type;
     fb.scope = &sc;
     fb.group_number = g.value_or(0);
-    fb.slots.assign(type->pins.size(), 0);
-    fb.owners.assign(type->pins.size(), -1);
-    fb.bindings.assign(type->pins.size(), nullptr);
+    fb.pin_begin = static_cast<std::uint32_t>(pin_slot_.size());
     const int index = static_cast<int>(flat_.size());
     for (std::size_t k = 0; k < type->pins.size(); ++k) {
       const PinSpec& p = type->pins[k];
+      pin_slot_.push_back(0);
+      pin_owner_.push_back(-1);
+      pin_binding_.push_back(nullptr);
       if (p.dir != PinDir::Out) continue;
       const Slot s = alloc(p.type);
-      fb.slots[k] = s.index;
-      fb.owners[k] = index;
+      pin_slot_.back() = s.index;
+      pin_owner_.back() = index;
       out_->initial.push_back({s, p.init});
     }
-    sc.blocks[b.name] = index;
+    sc.blocks.insert(b.name, index);
     sc.order.emplace_back(index);
     flat_.push_back(std::move(fb));
   }
@@ -437,11 +448,11 @@ class Compiler {
   void bind_block(FlatBlock& fb) {
     const BlockDecl& b = *fb.decl;
     const BlockType& t = *fb.type;
-    std::vector<std::string_view> pin_names;
-    for (const auto& p : t.pins) pin_names.push_back(p.name);
     for (const auto& pb : b.pins) {
       const int k = t.pin_index(pb.pin);
       if (k < 0) {
+        std::vector<std::string_view> pin_names;
+        for (const auto& p : t.pins) pin_names.push_back(p.name);
         diags_.error(pb.loc, fmt::format("<pin> {}.{}: {} has no connector '{}'; {}", b.name, pb.pin, t.name, pb.pin,
                                          hint_or_list(pb.pin, pin_names, "connectors")));
         continue;
@@ -457,7 +468,7 @@ class Compiler {
     for (std::size_t k = 0; k < t.pins.size(); ++k) {
       const PinSpec& p = t.pins[k];
       if (p.dir != PinDir::In) continue;
-      const std::string what = fmt::format("{}.{} ({} {})", b.name, p.name, t.name, type_name(p.type));
+      const auto what = [&] { return fmt::format("{}.{} ({} {})", b.name, p.name, t.name, type_name(p.type)); };
       std::optional<Source> src;
       if (const PinBinding* pb = fb.bindings[k]) {
         src = resolve(*fb.scope, pb->source, p.type, p.unit, what);
@@ -465,7 +476,7 @@ class Compiler {
       } else if (p.required) {
         diags_.error(b.loc, fmt::format("<block> '{}': required input {} is not connected; add <pin name=\"{}\" "
                                         "from=\"...\"/> or value=\"...\"",
-                                        b.name, what, p.name));
+                                        b.name, what(), p.name));
       } else {
         src = Source{constant(p.type, p.init), -1, std::string(p.unit), "default", p.init};
       }
@@ -476,14 +487,14 @@ class Compiler {
   }
 
   // A constant or parameter on an input must lie in the range the block declares.
-  void check_range(const PinSpec& p, double v, const PinSource& ps, const std::string& what) {
+  void check_range(const PinSpec& p, double v, const PinSource& ps, const Subject& what) {
     if (v >= p.min && v <= p.max) return;
     diags_.error(ps.loc, fmt::format("{}: value {} is outside the accepted range {} ... {}{}", what, v, p.min, p.max,
                                      p.unit.empty() ? "" : fmt::format(" {}", p.unit)));
   }
 
   bool check_type(const Source& src, DataType want, std::string_view want_unit, const PinSource& ps,
-                  const std::string& what) {
+                  const Subject& what) {
     if (src.slot.type != want) {
       diags_.error(ps.loc, fmt::format("{}: type mismatch: '{}' is {}, the input is {}; no implicit conversion, "
                                        "insert a conversion block",
@@ -499,7 +510,7 @@ class Compiler {
   }
 
   std::optional<Source> resolve_param(Scope& sc, const PinSource& ps, DataType want, std::string_view unit,
-                                      const std::string& what) {
+                                      const Subject& what) {
     auto it = sc.params.find(ps.text);
     if (it == sc.params.end()) {
       std::vector<std::string_view> names;
@@ -516,7 +527,7 @@ class Compiler {
   }
 
   std::optional<Source> resolve(Scope& sc, const PinSource& ps, DataType want, std::string_view unit,
-                                const std::string& what) {
+                                const Subject& what) {
     switch (ps.kind) {
       case PinSource::Kind::Value: {
         std::string why;
@@ -551,7 +562,7 @@ class Compiler {
     return std::nullopt;
   }
 
-  std::optional<Source> resolve_from(Scope& sc, const PinSource& ps, const std::string& what) {
+  std::optional<Source> resolve_from(Scope& sc, const PinSource& ps, const Subject& what) {
     const auto dot = ps.text.find('.');
     if (dot == std::string::npos || dot == 0 || dot + 1 == ps.text.size()) {
       diags_.error(ps.loc, fmt::format("{}: from=\"{}\" names no output; write from=\"block.PIN\", e.g. "
@@ -560,8 +571,8 @@ class Compiler {
       return std::nullopt;
     }
     const std::string head = ps.text.substr(0, dot), rest = ps.text.substr(dot + 1);
-    if (auto b = sc.blocks.find(head); b != sc.blocks.end()) {
-      const FlatBlock& fb = flat_[static_cast<std::size_t>(b->second)];
+    if (const int* b = sc.blocks.find(head)) {
+      const FlatBlock& fb = flat_[static_cast<std::size_t>(*b)];
       const int k = fb.type->pin_index(rest);
       std::vector<std::string_view> outs;
       for (const auto& p : fb.type->pins)
@@ -572,7 +583,7 @@ class Compiler {
         return std::nullopt;
       }
       const PinSpec& p = fb.type->pins[static_cast<std::size_t>(k)];
-      return Source{{p.type, fb.slots[static_cast<std::size_t>(k)]}, b->second, std::string(p.unit), ps.text, std::nullopt};
+      return Source{{p.type, fb.slots[static_cast<std::size_t>(k)]}, *b, std::string(p.unit), ps.text, std::nullopt};
     }
     if (auto s = sc.subs.find(head); s != sc.subs.end()) {
       Scope& sub = *s->second;
@@ -589,7 +600,8 @@ class Compiler {
     }
     std::vector<std::string_view> names;
     if (!diags_.full()) {  // else the hint is not shown: spare the list of every block
-      for (const auto& [n, i] : sc.blocks) names.push_back(n);
+      names = sc.blocks.names();
+      std::sort(names.begin(), names.end());
       for (const auto& [n, i] : sc.subs) names.push_back(n);
     }
     diags_.error(ps.loc, fmt::format("{}: from=\"{}\": no block or sub-chart '{}' in chart '{}'; {}", what, ps.text,
@@ -953,6 +965,9 @@ class Compiler {
   std::shared_ptr<CompiledChart> out_;
   Scope top_;
   std::vector<FlatBlock> flat_;
+  std::vector<std::uint32_t> pin_slot_;           // per pin of every flat block, from FlatBlock::pin_begin
+  std::vector<int> pin_owner_;
+  std::vector<const PinBinding*> pin_binding_;
   std::vector<Slot> fixed_;  // slots of literals nothing writes
   std::set<std::string> used_overrides_;
   std::vector<std::vector<int>> readers_;

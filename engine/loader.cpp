@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
+#include <span>
 #include <unordered_map>
 
 #include <fmt/format.h>
@@ -57,47 +59,59 @@ const std::vector<ElementRule>& rules() {
 }
 
 const ElementRule* rule_for(const pugi::xml_node& n) {
-  std::string key = n.name();
-  if (key == "param") key = std::string(n.parent().name()) + "/param";
-  for (const auto& r : rules())
-    if (r.element == key) return &r;
+  const std::string_view name = n.name();
+  const std::string_view parent = name == "param" ? std::string_view(n.parent().name()) : std::string_view();
+  for (const auto& r : rules()) {
+    std::string_view e = r.element;
+    if (!parent.empty()) {  // "parameters/param": the parent's name, '/', then "param"
+      if (e.size() != parent.size() + 1 + name.size() || e.substr(0, parent.size()) != parent || e[parent.size()] != '/')
+        continue;
+      e.remove_prefix(parent.size() + 1);
+    }
+    if (e == name) return &r;
+  }
   return nullptr;
 }
 
-// Byte offsets to line:column, for one source buffer.
+// Byte offsets to line:column, for one source buffer. pugixml parses that buffer
+// in place, so every element and attribute name points at where it was written:
+// its offset is exact, without searching the text.
 class SourceMap {
  public:
+  // Reads the line starts; call before the buffer is parsed (parsing rewrites it).
   SourceMap(std::string_view text, std::shared_ptr<const std::string> file) : text_(text), file_(std::move(file)) {
     starts_.push_back(0);
-    for (std::size_t k = 0; k < text.size(); ++k)
-      if (text[k] == '\n') starts_.push_back(k + 1);
+    for (const char* p = text.data(); (p = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(
+                                           text.data() + text.size() - p)))) != nullptr;)
+      starts_.push_back(static_cast<std::size_t>(++p - text.data()));
   }
 
   SourceLoc at_offset(std::ptrdiff_t off) const {
     if (off < 0) return {file_, 0, 0};
-    const auto it = std::upper_bound(starts_.begin(), starts_.end(), static_cast<std::size_t>(off));
-    const std::size_t line = static_cast<std::size_t>(it - starts_.begin());
-    return {file_, static_cast<int>(line), static_cast<int>(static_cast<std::size_t>(off) - starts_[line - 1] + 1)};
+    const auto o = static_cast<std::size_t>(off);
+    // The loader asks in document order: the line of the last answer, or one of the next few, is usually it.
+    std::size_t line = last_line_;  // 1-based; starts_[line - 1] <= o < starts_[line]
+    if (o < starts_[line - 1]) line = 1;
+    for (int k = 0; k < 4 && line < starts_.size() && starts_[line] <= o; ++k) ++line;
+    if (line < starts_.size() && starts_[line] <= o)
+      line = static_cast<std::size_t>(std::upper_bound(starts_.begin(), starts_.end(), o) - starts_.begin());
+    last_line_ = line;
+    return {file_, static_cast<int>(line), static_cast<int>(o - starts_[line - 1] + 1)};
   }
-  // The element's '<'.
-  SourceLoc at(const pugi::xml_node& n) const { return at_offset(n.offset_debug() - 1); }
-  // The attribute's name inside the element's start tag (pugixml keeps no attribute offsets);
-  // `skip` > 0: its (skip + 1)-th occurrence there.
+  // Where a name or value pugixml holds was written (its own empty strings are no place in the text).
+  SourceLoc at_text(const char* p) const {
+    if (p < text_.data() || p > text_.data() + text_.size()) return {file_, 0, 0};
+    return at_offset(p - text_.data());
+  }
+  // The element's '<' (the text itself for a text node).
+  SourceLoc at(const pugi::xml_node& n) const {
+    if (n.type() == pugi::node_pcdata || n.type() == pugi::node_cdata) return at_text(n.value());
+    return at_text(n.name() - 1);
+  }
+  // The attribute's name; `skip` > 0: its (skip + 1)-th occurrence. The element's place when it has none.
   SourceLoc at(const pugi::xml_node& n, std::string_view attr, int skip = 0) const {
-    const std::ptrdiff_t start = n.offset_debug();
-    if (start < 0) return at(n);
-    // Search the start tag only: an attribute the element lacks must not cost a scan to the end of the file.
-    const std::string_view tag = text_.substr(0, text_.find('>', static_cast<std::size_t>(start)));
-    std::size_t pos = static_cast<std::size_t>(start);
-    while ((pos = tag.find(attr, pos)) != std::string_view::npos) {
-      const char before = text_[pos - 1];
-      std::size_t after = pos + attr.size();
-      while (after < text_.size() && (text_[after] == ' ' || text_[after] == '\t' || text_[after] == '\n')) ++after;
-      if ((before == ' ' || before == '\t' || before == '\n' || before == '\r') && after < text_.size() &&
-          text_[after] == '=' && skip-- == 0)
-        return at_offset(static_cast<std::ptrdiff_t>(pos));
-      pos += attr.size();
-    }
+    for (const auto& a : n.attributes())
+      if (attr == a.name() && skip-- == 0) return at_text(a.name());
     return at(n);
   }
   const std::shared_ptr<const std::string>& file() const { return file_; }
@@ -106,6 +120,7 @@ class SourceMap {
   std::string_view text_;
   std::shared_ptr<const std::string> file_;
   std::vector<std::size_t> starts_;
+  mutable std::size_t last_line_ = 1;
 };
 
 class Loader {
@@ -156,7 +171,8 @@ class Loader {
   }
 
   // The chart text of `path`; `path` is on the recursion stack while it is read.
-  std::shared_ptr<ChartDoc> load_text(const std::string& text, const std::string& path, int depth) {
+  // Parses `text` in place: it is rewritten.
+  std::shared_ptr<ChartDoc> load_text(std::string& text, const std::string& path, int depth) {
     const int errors_before = diags_.error_count();
     auto file = std::make_shared<const std::string>(path);
     SourceMap map(text, file);
@@ -171,9 +187,9 @@ class Loader {
     }
     pugi::xml_document doc;
     // parse_fragment keeps text outside the root element, which pugixml otherwise drops unseen.
-    const auto res = doc.load_buffer(text.data(), text.size(),
-                                     pugi::parse_default | pugi::parse_declaration | pugi::parse_fragment,
-                                     pugi::encoding_utf8);
+    const auto res = doc.load_buffer_inplace(text.data(), text.size(),
+                                             pugi::parse_default | pugi::parse_declaration | pugi::parse_fragment,
+                                             pugi::encoding_utf8);
     if (!res) {
       diags_.error(map.at_offset(res.offset), fmt::format("malformed XML: {}", res.description()));
       return nullptr;
@@ -186,7 +202,7 @@ class Loader {
     for (const auto& n : doc.children()) {
       if ((n.type() == pugi::node_pcdata || n.type() == pugi::node_cdata) &&
           std::string_view(n.value()).find_first_not_of(" \t\r\n") != std::string_view::npos) {
-        diags_.error(map.at_offset(n.offset_debug()), "malformed XML: text outside the <chart> element");
+        diags_.error(map.at(n), "malformed XML: text outside the <chart> element");
         return nullptr;
       }
       if (n.type() == pugi::node_element && n != root) {
@@ -209,7 +225,7 @@ class Loader {
     return chart;
   }
 
-  std::shared_ptr<ChartDoc> load_root_text(const std::string& text, const std::string& path) {
+  std::shared_ptr<ChartDoc> load_root_text(std::string& text, const std::string& path) {
     std::error_code ec;
     const fs::path canonical = fs::weakly_canonical(fs::path(path), ec);
     stack_.push_back(ec ? path : canonical.string());
@@ -221,10 +237,19 @@ class Loader {
   void check_shape(const pugi::xml_node& n) {
     const ElementRule* r = rule_for(n);
     if (!r) return;
-    std::map<std::string_view, int> seen;  // attribute name -> times given so far
+    // An element has a few attributes: the earlier ones of a name are counted by a scan, and a map
+    // takes over for an element with very many (no quadratic time).
+    constexpr std::size_t kAttributeScan = 16;
+    std::size_t count = 0;
+    for (auto a = n.first_attribute(); a && count <= kAttributeScan; a = a.next_attribute()) ++count;
+    std::map<std::string_view, int> seen;
     for (const auto& a : n.attributes()) {
       const std::string_view name = a.name();
-      if (const int before = seen[name]++; before > 0) {
+      int before = 0;
+      if (count > kAttributeScan) before = seen[name]++;
+      else
+        for (auto b = n.first_attribute(); b != a; b = b.next_attribute()) before += name == b.name();
+      if (before > 0) {
         diags_.error(diags_.full() ? at(n) : map_->at(n, name, before),
                      fmt::format("<{}>: attribute '{}' is given twice; keep one", n.name(), name));
         continue;
@@ -308,21 +333,23 @@ class Loader {
   }
 
   // Exactly one of value / param / input / from (those the element allows).
-  std::optional<PinSource> source_attr(const pugi::xml_node& n, bool allow_input_from, const std::string& what) {
-    std::vector<std::pair<PinSource::Kind, const char*>> kinds = {{PinSource::Kind::Value, "value"},
-                                                                  {PinSource::Kind::Param, "param"}};
-    if (allow_input_from) {
-      kinds.emplace_back(PinSource::Kind::Input, "input");
-      kinds.emplace_back(PinSource::Kind::From, "from");
-    }
+  // `owner` and `name` say whose value it is ("<pin> int1.X"), only in messages.
+  std::optional<PinSource> source_attr(const pugi::xml_node& n, bool allow_input_from, std::string_view element,
+                                       std::string_view owner, std::string_view name) {
+    static constexpr std::pair<PinSource::Kind, const char*> kinds[] = {{PinSource::Kind::Value, "value"},
+                                                                       {PinSource::Kind::Param, "param"},
+                                                                       {PinSource::Kind::Input, "input"},
+                                                                       {PinSource::Kind::From, "from"}};
     std::optional<PinSource> found;
     int count = 0;
-    for (const auto& [kind, attr] : kinds) {
+    for (const auto& [kind, attr] : std::span(kinds).first(allow_input_from ? 4 : 2)) {
       const pugi::xml_attribute a = n.attribute(attr);
       if (!a) continue;
       ++count;
       if (!found) found = PinSource{kind, a.value(), at(n, attr)};
     }
+    if (count == 1 && !found->text.empty()) return found;
+    const std::string what = fmt::format("<{}> {}.{}", element, owner, name);
     const char* choices = allow_input_from ? "value, param, input or from" : "value or param";
     if (count == 0) {
       diags_.error(at(n), fmt::format("{}: says no value; give one of {}", what, choices));
@@ -562,9 +589,9 @@ class Loader {
       b.loc = at(p);
       b.pin = required(p, "name", "the connector's name, e.g. X1");
       if (b.pin.empty()) continue;
-      const auto src = source_attr(p, true, fmt::format("<pin> {}.{}", owner, b.pin));
+      const auto src = source_attr(p, true, "pin", owner, b.pin);
       if (!src) continue;
-      b.source = *src;
+      b.source = std::move(*src);
       if (const auto fa = p.attribute("feedback")) {
         const std::string_view v = fa.value();
         if (v == "true" || v == "1") b.feedback = true;
@@ -604,8 +631,9 @@ class Loader {
     b.name = required(e, "name", "the instance name");
     check_identifier(e, "name", b.name);
     b.comment = e.attribute("comment").value();
-    b.group_loc = at(e, "group");
-    b.seq_loc = at(e, "seq");
+    // Absent, they point at the element, as at() would after a search.
+    b.group_loc = e.attribute("group") ? at(e, "group") : b.loc;
+    b.seq_loc = e.attribute("seq") ? at(e, "seq") : b.loc;
     b.group = int_attr(e, "group", 1);
     b.seq = int_attr(e, "seq", 1);
     b.pins = read_pins(e, b.name.empty() ? "?" : b.name);
@@ -627,7 +655,7 @@ class Loader {
       ParamOverride o;
       o.loc = at(p);
       o.name = required(p, "name", "the sub-chart's parameter to set");
-      const auto src = source_attr(p, false, fmt::format("<param> {}.{}", s.name, o.name));
+      const auto src = source_attr(p, false, "param", s.name, o.name);
       if (o.name.empty() || !src) continue;
       o.source = *src;
       s.params.push_back(std::move(o));
@@ -677,13 +705,15 @@ class Loader {
   }
 
   void check_unique_names(const ChartDoc& c) {
-    std::map<std::string, SourceLoc> seen;
+    // Hashed, over views of the declarations' names: an ordered map of copies was 5 % of a large load.
+    std::unordered_map<std::string_view, const SourceLoc*> seen;
+    seen.reserve(c.items.size());
     auto check = [&](const std::string& name, const SourceLoc& loc, std::string_view what) {
       if (name.empty()) return;
-      auto [it, fresh] = seen.emplace(name, loc);
+      auto [it, fresh] = seen.emplace(name, &loc);
       if (!fresh)
         diags_.error(loc, fmt::format("{} '{}': the name is already used at line {}; names in a chart are unique",
-                                      what, name, it->second.line));
+                                      what, name, it->second->line));
     };
     for (const auto& item : c.items) {
       if (const auto* b = std::get_if<BlockDecl>(&item)) check(b->name, b->loc, "<block>");
@@ -725,7 +755,8 @@ std::shared_ptr<const ChartDoc> load_chart_file(const std::string& path, Diagnos
 
 std::shared_ptr<const ChartDoc> load_chart_text(std::string_view xml, const std::string& path, Diagnostics& diags) {
   Loader l(diags);
-  return l.load_root_text(std::string(xml), path);
+  std::string text(xml);
+  return l.load_root_text(text, path);
 }
 
 }  // namespace fbc

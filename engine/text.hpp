@@ -3,9 +3,29 @@
 
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
+#include <fmt/format.h>
+
 namespace fbc {
+
+// What a message is about ("int1.X (ADD REAL)"), put into words only when a
+// message is written: a compile resolves half a million connections and writes
+// a handful of messages. Refers to a string or a callable that outlives it.
+class Subject {
+ public:
+  Subject(const std::string& s) : obj_(&s), make_(&copy) {}  // NOLINT: implicit by design
+  template <class F, class = std::enable_if_t<std::is_invocable_r_v<std::string, const F&>>>
+  Subject(const F& f)  // NOLINT: implicit by design
+      : obj_(&f), make_([](const void* o) { return std::string((*static_cast<const F*>(o))()); }) {}
+  std::string str() const { return make_(obj_); }
+
+ private:
+  static std::string copy(const void* o) { return *static_cast<const std::string*>(o); }
+  const void* obj_;
+  std::string (*make_)(const void*);
+};
 
 std::size_t edit_distance(std::string_view a, std::string_view b);  // case-insensitive Levenshtein
 
@@ -27,3 +47,10 @@ std::string join_quoted(const std::vector<std::string_view>& names, std::string_
 std::size_t invalid_utf8_at(std::string_view text);
 
 }  // namespace fbc
+
+template <>
+struct fmt::formatter<fbc::Subject> : fmt::formatter<std::string_view> {
+  auto format(const fbc::Subject& s, fmt::format_context& ctx) const {
+    return fmt::formatter<std::string_view>::format(s.str(), ctx);
+  }
+};

@@ -89,7 +89,7 @@ std::optional<RunPlan> plan_run(const CompiledChart& c, const std::string& durat
   bool bad = false;
   for (const auto& n : names) {
     if (auto sg = c.find_signal(n)) {
-      if (std::none_of(p.signals.begin(), p.signals.end(), [&](const SignalInfo& s) { return s.name == sg->name; }))
+      if (std::none_of(p.signals.begin(), p.signals.end(), [&](const SignalInfo& q) { return q.name == sg->name; }))
         p.signals.push_back(std::move(*sg));
       continue;
     }
