@@ -74,6 +74,17 @@ class Compiler {
     const int errors_before = diags_.error_count();
     if (!check_clock_and_groups()) return nullptr;
     top_.doc = &doc_;
+    // Sized up front from a count of the declarations: regrowing these arrays would touch
+    // twice their memory on a large chart. A guess of pins per block that is too high costs
+    // only address space.
+    std::size_t budget = std::size_t{1} << 22;
+    const std::size_t blocks = count_blocks(doc_, budget), pins = blocks * 6;
+    flat_.reserve(blocks);
+    pin_slot_.reserve(pins);
+    pin_owner_.reserve(pins);
+    pin_binding_.reserve(pins);
+    out_->initial.reserve(pins);
+    fixed_.reserve(pins);
     declare_top_inputs();
     declare(top_);
     for (auto& fb : flat_) {
@@ -103,6 +114,20 @@ class Compiler {
   }
 
  private:
+  // Blocks in the chart and its sub-charts, once per instance: a guess for sizing, so it
+  // looks at no more than `budget` declarations (sub-charts used many times over many
+  // levels multiply).
+  static std::size_t count_blocks(const ChartDoc& d, std::size_t& budget) {
+    std::size_t n = 0;
+    for (const auto& item : d.items) {
+      if (budget == 0) break;
+      --budget;
+      if (std::holds_alternative<BlockDecl>(item)) ++n;
+      else if (const auto& s = std::get<SubchartDecl>(item); s.chart) n += count_blocks(*s.chart, budget);
+    }
+    return n;
+  }
+
   // ---- clock and groups ----------------------------------------------------
   bool check_clock_and_groups() {
     if (!doc_.base_clock_ns) {
@@ -221,7 +246,7 @@ class Compiler {
   }
 
   SourceLoc cli_loc(const std::string& name) const {
-    return {std::make_shared<const std::string>(location_of_set(name)), 0, 0};
+    return {intern_file_name(location_of_set(name)), 0, 0};
   }
 
   std::string hint_or_list(std::string_view name, const std::vector<std::string_view>& names,
@@ -574,10 +599,10 @@ class Compiler {
     if (const int* b = sc.blocks.find(head)) {
       const FlatBlock& fb = flat_[static_cast<std::size_t>(*b)];
       const int k = fb.type->pin_index(rest);
-      std::vector<std::string_view> outs;
-      for (const auto& p : fb.type->pins)
-        if (p.dir == PinDir::Out) outs.push_back(p.name);
       if (k < 0 || fb.type->pins[static_cast<std::size_t>(k)].dir != PinDir::Out) {
+        std::vector<std::string_view> outs;
+        for (const auto& p : fb.type->pins)
+          if (p.dir == PinDir::Out) outs.push_back(p.name);
         diags_.error(ps.loc, fmt::format("{}: {} '{}' has no output '{}'; {}", what, fb.type->name, head, rest,
                                          hint_or_list(rest, outs, "outputs")));
         return std::nullopt;
@@ -659,19 +684,23 @@ class Compiler {
 
   // ---- run sequence --------------------------------------------------------
   std::vector<int> local_sequence(Scope& sc, int group) {
-    std::vector<std::vector<int>> units;
+    // A unit is a block, or a sub-chart's whole sequence: its blocks are members[first, second).
+    std::vector<int> members;
+    std::vector<std::pair<std::size_t, std::size_t>> units;
     std::vector<const BlockDecl*> explicit_at;
     for (const auto& item : sc.order) {
       if (std::holds_alternative<int>(item)) {
         const int id = std::get<int>(item);
         const FlatBlock& fb = flat_[static_cast<std::size_t>(id)];
         if (fb.group_number != group) continue;
-        units.push_back({id});
+        units.emplace_back(members.size(), members.size() + 1);
+        members.push_back(id);
         explicit_at.push_back(fb.decl->seq ? fb.decl : nullptr);
       } else {
-        auto seg = local_sequence(*std::get<Scope*>(item), group);
+        const auto seg = local_sequence(*std::get<Scope*>(item), group);
         if (seg.empty()) continue;
-        units.push_back(std::move(seg));
+        units.emplace_back(members.size(), members.size() + seg.size());
+        members.insert(members.end(), seg.begin(), seg.end());
         explicit_at.push_back(nullptr);
       }
     }
@@ -703,8 +732,13 @@ class Compiler {
       if (next < n) placed[next] = static_cast<int>(k);
     }
     std::vector<int> seq;
+    seq.reserve(members.size());
     for (int u : placed)
-      if (u >= 0) seq.insert(seq.end(), units[static_cast<std::size_t>(u)].begin(), units[static_cast<std::size_t>(u)].end());
+      if (u >= 0) {
+        const auto [first, last] = units[static_cast<std::size_t>(u)];
+        seq.insert(seq.end(), members.begin() + static_cast<std::ptrdiff_t>(first),
+                   members.begin() + static_cast<std::ptrdiff_t>(last));
+      }
     return seq;
   }
 
@@ -724,14 +758,25 @@ class Compiler {
     }
   }
 
+  // Who reads each block within its group, in one array (a vector per block was an allocation
+  // per block): readers_of(u) is reader_[reader_begin_[u], reader_end_[u]), each reader once.
   void build_readers() {
-    readers_.assign(flat_.size(), {});
+    reader_begin_.assign(flat_.size() + 1, 0);
+    for_each_group_edge([&](int, std::size_t, int u) { ++reader_begin_[static_cast<std::size_t>(u) + 1]; });
+    for (std::size_t u = 0; u < flat_.size(); ++u) reader_begin_[u + 1] += reader_begin_[u];
+    reader_end_.assign(reader_begin_.begin(), reader_begin_.end() - 1);
+    reader_.assign(reader_begin_.back(), 0);
+    // Edges come by reader: a reader with several pins on one block repeats only back to back.
     for_each_group_edge([&](int v, std::size_t, int u) {
-      auto& r = readers_[static_cast<std::size_t>(u)];
-      if (r.empty() || r.back() != v) r.push_back(v);
+      const auto b = reader_begin_[static_cast<std::size_t>(u)];
+      auto& e = reader_end_[static_cast<std::size_t>(u)];
+      if (e == b || reader_[e - 1] != v) reader_[e++] = v;
     });
   }
-  const std::vector<int>& readers_of(int u) const { return readers_[static_cast<std::size_t>(u)]; }
+  std::span<const int> readers_of(int u) const {
+    const auto k = static_cast<std::size_t>(u);
+    return {reader_.data() + reader_begin_[k], reader_end_[k] - reader_begin_[k]};
+  }
 
   void build_sequences() {
     build_readers();
@@ -970,7 +1015,8 @@ class Compiler {
   std::vector<const PinBinding*> pin_binding_;
   std::vector<Slot> fixed_;  // slots of literals nothing writes
   std::set<std::string> used_overrides_;
-  std::vector<std::vector<int>> readers_;
+  std::vector<int> reader_;
+  std::vector<std::size_t> reader_begin_, reader_end_;
   struct PendingUse {
     const SubchartUse* use;
     std::string path;  // relative to scope

@@ -1,8 +1,20 @@
 #include "engine/diagnostics.hpp"
 
+#include <mutex>
+#include <set>
+
 #include <fmt/format.h>
 
 namespace fbc {
+
+const std::string* intern_file_name(std::string_view name) {
+  static std::mutex m;
+  static std::set<std::string, std::less<>> names;  // nodes stay put: the pointers handed out stay valid
+  const std::lock_guard<std::mutex> lock(m);
+  auto it = names.find(name);
+  if (it == names.end()) it = names.emplace(name).first;
+  return &*it;
+}
 
 std::string SourceLoc::str() const {
   if (!file) return {};

@@ -1,15 +1,20 @@
 // Errors and warnings with the place in the source they point at.
 #pragma once
 
-#include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace fbc {
 
+// The one copy of a file name (or of a pseudo-place such as "--set Jm") that
+// every SourceLoc into it points at. Kept for the life of the process: a run
+// names a handful of files, and a location stays two words and a pointer.
+const std::string* intern_file_name(std::string_view name);
+
 struct SourceLoc {
-  std::shared_ptr<const std::string> file;  // shared: every element of a file points at it
-  int line = 0;                             // 1-based; 0 when there is no place in a file
+  const std::string* file = nullptr;  // from intern_file_name; null: no file
+  int line = 0;                       // 1-based; 0 when there is no place in a file
   int column = 0;
 
   std::string str() const;  // "file:line:column" (or "file", or "")

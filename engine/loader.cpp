@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 #include <pugixml.hpp>
 
+#include "engine/name_index.hpp"
 #include "engine/text.hpp"
 #include "engine/units.hpp"
 
@@ -79,7 +80,7 @@ const ElementRule* rule_for(const pugi::xml_node& n) {
 class SourceMap {
  public:
   // Reads the line starts; call before the buffer is parsed (parsing rewrites it).
-  SourceMap(std::string_view text, std::shared_ptr<const std::string> file) : text_(text), file_(std::move(file)) {
+  SourceMap(std::string_view text, const std::string* file) : text_(text), file_(file) {
     starts_.push_back(0);
     for (const char* p = text.data(); (p = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(
                                            text.data() + text.size() - p)))) != nullptr;)
@@ -114,11 +115,11 @@ class SourceMap {
       if (attr == a.name() && skip-- == 0) return at_text(a.name());
     return at(n);
   }
-  const std::shared_ptr<const std::string>& file() const { return file_; }
+  const std::string* file() const { return file_; }
 
  private:
   std::string_view text_;
-  std::shared_ptr<const std::string> file_;
+  const std::string* file_;
   std::vector<std::size_t> starts_;
   mutable std::size_t last_line_ = 1;
 };
@@ -148,7 +149,7 @@ class Loader {
     std::ifstream in;
     if (fs::is_regular_file(path, ec)) in.open(path, std::ios::binary);
     if (!in.is_open() || !in) {
-      SourceLoc here = from.file ? from : SourceLoc{std::make_shared<const std::string>(path), 0, 0};
+      SourceLoc here = from.file ? from : SourceLoc{intern_file_name(path), 0, 0};
       diags_.error(here, fmt::format("cannot read chart file '{}': {}", path,
                                      !fs::exists(path, ec) ? "no such file" : "not a readable file"));
       return nullptr;
@@ -174,7 +175,7 @@ class Loader {
   // Parses `text` in place: it is rewritten.
   std::shared_ptr<ChartDoc> load_text(std::string& text, const std::string& path, int depth) {
     const int errors_before = diags_.error_count();
-    auto file = std::make_shared<const std::string>(path);
+    const std::string* file = intern_file_name(path);
     SourceMap map(text, file);
     if (const std::size_t bad = invalid_utf8_at(text); bad != std::string::npos) {
       const auto byte = static_cast<unsigned char>(text[bad]);
@@ -235,26 +236,33 @@ class Loader {
  private:
   // ---- schema checks -------------------------------------------------------
   void check_shape(const pugi::xml_node& n) {
-    const ElementRule* r = rule_for(n);
+    // Elements come in runs of one name (pin after pin): try the last rule first.
+    const ElementRule* r = last_rule_ && last_rule_->element == n.name() ? last_rule_ : rule_for(n);
+    last_rule_ = r;
     if (!r) return;
-    // An element has a few attributes: the earlier ones of a name are counted by a scan, and a map
-    // takes over for an element with very many (no quadratic time).
+    // A known attribute is marked in a bit set as it comes; an earlier one of the same name (a
+    // mistake) is counted by a scan, or by a map for an element with very many (no quadratic time).
     constexpr std::size_t kAttributeScan = 16;
     std::size_t count = 0;
     for (auto a = n.first_attribute(); a && count <= kAttributeScan; a = a.next_attribute()) ++count;
+    const bool many = count > kAttributeScan;
     std::map<std::string_view, int> seen;
-    for (const auto& a : n.attributes()) {
+    std::uint64_t given = 0;  // bit k: r->attributes[k] has come (a rule names at most 14)
+    for (auto a = n.first_attribute(); a; a = a.next_attribute()) {
       const std::string_view name = a.name();
+      const auto known = std::find(r->attributes.begin(), r->attributes.end(), name);
+      const auto bit = std::uint64_t{1} << (known - r->attributes.begin());
       int before = 0;
-      if (count > kAttributeScan) before = seen[name]++;
-      else
+      if (many) before = seen[name]++;
+      else if (known == r->attributes.end() || (given & bit))
         for (auto b = n.first_attribute(); b != a; b = b.next_attribute()) before += name == b.name();
+      if (known != r->attributes.end()) given |= bit;
       if (before > 0) {
         diags_.error(diags_.full() ? at(n) : map_->at(n, name, before),
                      fmt::format("<{}>: attribute '{}' is given twice; keep one", n.name(), name));
         continue;
       }
-      if (std::find(r->attributes.begin(), r->attributes.end(), name) != r->attributes.end()) continue;
+      if (known != r->attributes.end()) continue;
       if (diags_.full()) {  // only counted now: spare the search for its place
         diags_.error(at(n), {});
         continue;
@@ -263,7 +271,7 @@ class Loader {
       if (hint.empty()) hint = r->attributes.empty() ? "it takes none" : "valid: " + join_quoted(r->attributes);
       diags_.error(map_->at(n, name), fmt::format("<{}>: unknown attribute '{}'; {}", n.name(), name, hint));
     }
-    for (const auto& c : n.children()) {
+    for (auto c = n.first_child(); c; c = c.next_sibling()) {
       if (c.type() == pugi::node_pcdata || c.type() == pugi::node_cdata) {
         const std::string_view t = c.value();
         if (t.find_first_not_of(" \t\r\n") != std::string_view::npos)
@@ -342,12 +350,13 @@ class Loader {
                                                                        {PinSource::Kind::From, "from"}};
     std::optional<PinSource> found;
     int count = 0;
-    for (const auto& [kind, attr] : std::span(kinds).first(allow_input_from ? 4 : 2)) {
-      const pugi::xml_attribute a = n.attribute(attr);
-      if (!a) continue;
-      ++count;
-      if (!found) found = PinSource{kind, a.value(), at(n, attr)};
-    }
+    // One pass over the element's attributes (a look-up per kind was four scans of them).
+    for (auto a = n.first_attribute(); a; a = a.next_attribute())
+      for (const auto& [kind, attr] : std::span(kinds).first(allow_input_from ? 4 : 2))
+        if (std::strcmp(a.name(), attr) == 0) {
+          if (count++ == 0) found = PinSource{kind, a.value(), map_->at_text(a.name())};
+          break;
+        }
     if (count == 1 && !found->text.empty()) return found;
     const std::string what = fmt::format("<{}> {}.{}", element, owner, name);
     const char* choices = allow_input_from ? "value, param, input or from" : "value or param";
@@ -706,14 +715,14 @@ class Loader {
 
   void check_unique_names(const ChartDoc& c) {
     // Hashed, over views of the declarations' names: an ordered map of copies was 5 % of a large load.
-    std::unordered_map<std::string_view, const SourceLoc*> seen;
+    NameIndex seen;  // name -> line of its first use
     seen.reserve(c.items.size());
     auto check = [&](const std::string& name, const SourceLoc& loc, std::string_view what) {
       if (name.empty()) return;
-      auto [it, fresh] = seen.emplace(name, &loc);
+      const auto [first_line, fresh] = seen.insert(name, loc.line);
       if (!fresh)
         diags_.error(loc, fmt::format("{} '{}': the name is already used at line {}; names in a chart are unique",
-                                      what, name, it->second->line));
+                                      what, name, first_line));
     };
     for (const auto& item : c.items) {
       if (const auto* b = std::get_if<BlockDecl>(&item)) check(b->name, b->loc, "<block>");
@@ -739,6 +748,7 @@ class Loader {
   }
 
   Diagnostics& diags_;
+  const ElementRule* last_rule_ = nullptr;
   SourceMap* map_ = nullptr;
   fs::path dir_;
   int depth_ = 0;

@@ -20,13 +20,13 @@ void BlockRegistry::add(BlockType t) {
     std::fprintf(stderr, "fbchart: block type %.*s registered twice\n", static_cast<int>(t.name.size()), t.name.data());
     std::abort();
   }
+  by_name_.insert(t.name, static_cast<int>(types_.size()));
   types_.push_back(std::move(t));
 }
 
 const BlockType* BlockRegistry::find(std::string_view name) const {
-  for (const auto& t : types_)
-    if (t.name == name) return &t;
-  return nullptr;
+  const int* k = by_name_.find(name);
+  return k ? &types_[static_cast<std::size_t>(*k)] : nullptr;
 }
 
 std::vector<const BlockType*> BlockRegistry::all() const {

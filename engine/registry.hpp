@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "engine/block_type.hpp"
+#include "engine/name_index.hpp"
 
 namespace fbc {
 
@@ -22,6 +23,7 @@ class BlockRegistry {
 
  private:
   std::vector<BlockType> types_;
+  NameIndex by_name_;  // over the types' names (string literals): one look-up per block of a chart
 };
 
 }  // namespace fbc

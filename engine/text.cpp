@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdint>
+#include <cstring>
 #include <numeric>
 
 namespace fbc {
@@ -75,6 +76,16 @@ std::string did_you_mean(std::string_view name, const std::vector<std::string_vi
 
 std::size_t invalid_utf8_at(std::string_view s) {
   for (std::size_t k = 0; k < s.size();) {
+    // Chart text is nearly all ASCII: eight bytes at a time while none has its top bit set or is NUL.
+    if (k + 8 <= s.size()) {
+      std::uint64_t w;
+      std::memcpy(&w, s.data() + k, 8);
+      constexpr std::uint64_t kOnes = 0x0101010101010101u, kTops = 0x8080808080808080u;
+      if (((w | ((w - kOnes) & ~w)) & kTops) == 0) {
+        k += 8;
+        continue;
+      }
+    }
     const auto c = static_cast<unsigned char>(s[k]);
     if (c == 0) return k;
     if (c < 0x80) {

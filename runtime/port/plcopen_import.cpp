@@ -24,7 +24,7 @@ struct Importer {
 
   SourceLoc at(const pugi::xml_node& n) const {
     const std::ptrdiff_t off = n.offset_debug();
-    SourceLoc l{std::make_shared<const std::string>(path), 0, 0};
+    SourceLoc l{intern_file_name(path), 0, 0};
     if (off < 0) return l;
     const auto it = std::upper_bound(line_starts.begin(), line_starts.end(), static_cast<std::size_t>(off));
     l.line = static_cast<int>(it - line_starts.begin());
@@ -66,7 +66,7 @@ struct Importer {
     pugi::xml_document doc;
     const auto r = doc.load_buffer(text.data(), text.size());
     if (!r) {
-      SourceLoc l{std::make_shared<const std::string>(path), 0, 0};
+      SourceLoc l{intern_file_name(path), 0, 0};
       const auto it = std::upper_bound(line_starts.begin(), line_starts.end(), static_cast<std::size_t>(r.offset));
       l.line = static_cast<int>(it - line_starts.begin());
       l.column = static_cast<int>(static_cast<std::size_t>(r.offset) - line_starts[static_cast<std::size_t>(l.line - 1)]) + 1;
@@ -75,7 +75,7 @@ struct Importer {
     }
     const auto project = doc.child("project");
     if (!project) {
-      diags.error({std::make_shared<const std::string>(path), 1, 1}, "not a PLCopen file: no <project> element");
+      diags.error({intern_file_name(path), 1, 1}, "not a PLCopen file: no <project> element");
       return {};
     }
     const std::string name = project.child("contentHeader").attribute("name").value();
