@@ -3,7 +3,9 @@
 //   engine/N        block evaluations per second on the synthetic chart of N blocks
 //   native/N        the same, its groups compiled to native code (engine/native.hpp)
 //   hand/N          the same chart written by hand in C++ (the baseline)
-//   compile/N       load + compile of the synthetic chart from its file
+//   compile/N       load + compile of the synthetic chart from its file, in this process
+//                   (its memory comes back from earlier runs); the summary adds a fresh
+//                   `fbchart check` process at 100 000 blocks and what fresh memory costs here
 //   ideal_bench     the DEML chart on the ideal bench: simulated seconds per wall second
 //   fig13           the Fig. 13 experiment (when charts/experiments/fig13.xml is there)
 //   */native        ideal_bench and fig13 with native code
@@ -12,7 +14,9 @@
 // After the runs, a summary prints the ratios and the targets.
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -22,11 +26,19 @@
 #include <string>
 #include <vector>
 
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/mman.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include "bench/synthetic.hpp"
 #include "engine/compiler.hpp"
 #include "engine/context.hpp"
 #include "engine/native.hpp"
 #include "runtime/host_timing.hpp"
+#include "runtime/memory_policy.hpp"
 
 namespace {
 
@@ -143,6 +155,9 @@ void BM_compile(benchmark::State& st) {
   st.counters["us/block"] = benchmark::Counter(static_cast<double>(st.iterations() * st.range(0)) * 1e-6,
                                                benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
+// Long enough at every size for several runs, so each is timed in the same state (Google
+// Benchmark reports the run that reaches the time): the first run of a size pays for memory the
+// process has never touched, which fresh_process below shows.
 BENCHMARK(BM_compile)
     ->Name("compile")
     ->ArgName("N")
@@ -151,7 +166,58 @@ BENCHMARK(BM_compile)
     ->Arg(10'000)
     ->Arg(30'000)
     ->Arg(100'000)
+    ->MinTime(1.5)
     ->Unit(benchmark::kMillisecond);
+
+// What a user sees: `fbchart check` of the chart in a new process, with its peak memory and page
+// faults (getrusage of the child). The best of `runs`.
+struct ProcessFigures {
+  double wall_s = 0, user_s = 0, sys_s = 0;
+  long max_rss_kb = 0, minor_faults = 0;
+};
+ProcessFigures fresh_process(const std::string& chart, int runs) {
+  ProcessFigures best;
+  for (int r = 0; r < runs; ++r) {
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
+    std::string exe = FBCHART_CLI, cmd = "check";
+    char* argv[] = {exe.data(), cmd.data(), const_cast<char*>(chart.c_str()), nullptr};
+    const auto t0 = std::chrono::steady_clock::now();
+    pid_t pid = 0;
+    if (posix_spawn(&pid, exe.c_str(), &fa, nullptr, argv, environ) != 0) return {};
+    posix_spawn_file_actions_destroy(&fa);
+    int status = 0;
+    rusage ru{};
+    if (wait4(pid, &status, 0, &ru) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return {};
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (best.wall_s == 0 || wall < best.wall_s)
+      best = {wall, static_cast<double>(ru.ru_utime.tv_sec) + static_cast<double>(ru.ru_utime.tv_usec) * 1e-6,
+              static_cast<double>(ru.ru_stime.tv_sec) + static_cast<double>(ru.ru_stime.tv_usec) * 1e-6,
+              ru.ru_maxrss, ru.ru_minflt};
+  }
+  return best;
+}
+
+// Milliseconds to touch one MiB of memory the process never had (the kernel's page faults and
+// zeroing): a machine's figure, large on some virtual machines.
+double fresh_memory_ms_per_mib() {
+  constexpr std::size_t kMiB = 64;
+  const std::size_t n = kMiB << 20;
+  double best = 0;
+  for (int r = 0; r < 3; ++r) {
+    void* m = mmap(nullptr, n, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (m == MAP_FAILED) return 0;
+    auto* p = static_cast<volatile char*>(m);
+    const auto t0 = std::chrono::steady_clock::now();
+    for (std::size_t k = 0; k < n; k += 4096) p[k] = 1;
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    munmap(m, n);
+    if (best == 0 || ms < best) best = ms;
+  }
+  return best / kMiB;
+}
 
 // One simulated second per iteration; the counter is simulated seconds per wall second.
 // name: the benchmark's, when it runs native code (the key of the code's cache and build time).
@@ -274,15 +340,24 @@ void summary(const Collector& c) {
                   static_cast<long long>(n), x, 1e3 / x, g_native_build_s[nn], x / h, verdict(x / h <= 1.5),
                   e > 0 ? e / x : 0.0);
   }
-  const double c1k = seconds(c, "compile/N:1000"), c100k = seconds(c, "compile/N:100000");
+  const auto compile_name = [](int n) { return "compile/N:" + std::to_string(n) + "/min_time:1.500"; };
+  const double c1k = seconds(c, compile_name(1'000)), c100k = seconds(c, compile_name(100'000));
   for (auto n : {1'000, 3'000, 10'000, 30'000, 100'000}) {
-    const double s = seconds(c, "compile/N:" + std::to_string(n));
+    const double s = seconds(c, compile_name(n));
     if (s > 0) std::printf("  load + compile %6d blocks: %8.2f ms, %.2f us/block\n", n, s * 1e3, s * 1e6 / n);
   }
-  if (c1k > 0 && c100k > 0)
+  if (c1k > 0 && c100k > 0) {
     std::printf("  100 000 blocks in %.3f s (target <= 0.5 s: %s); per block x%.2f from 1 000 to 100 000 "
                 "(linear: ~1)\n",
                 c100k, verdict(c100k <= 0.5), (c100k / 1e5) / (c1k / 1e3));
+    const auto f = fresh_process(synthetic_file(100'000), 3);
+    const double mib = fresh_memory_ms_per_mib();
+    if (f.wall_s > 0)
+      std::printf("  fbchart check, 100 000 blocks, new process: %.3f s (user %.3f s, system %.3f s), peak %.0f MiB, "
+                  "%ld page faults; fresh memory costs %.2f ms/MiB here, %.0f ms for that peak\n",
+                  f.wall_s, f.user_s, f.sys_s, static_cast<double>(f.max_rss_kb) / 1024.0, f.minor_faults, mib,
+                  mib * static_cast<double>(f.max_rss_kb) / 1024.0);
+  }
   if (const double r = counter(c, "ideal_bench", "realtime"); r > 0)
     std::printf("  ideal bench: %.0fx real time\n", r);
   if (const double r = counter(c, "ideal_bench/native", "realtime"); r > 0)
@@ -307,6 +382,7 @@ void summary(const Collector& c) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  fbc::keep_freed_memory();  // as fbchart does: compile/N times the same work at every size
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   Collector c;

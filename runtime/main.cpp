@@ -9,9 +9,11 @@
 
 #include "engine/text.hpp"
 #include "runtime/command.hpp"
+#include "runtime/memory_policy.hpp"
 #include "runtime/version.hpp"
 
 int main(int argc, char** argv) {
+  fbc::keep_freed_memory();
   CLI::App app{"fbchart: DCC-style function-block charts, checked, compiled and simulated"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string(fbc::version()));
