@@ -109,6 +109,133 @@ const char* cpp_name(DataType t) {
   return kName[static_cast<int>(t)];
 }
 
+// A block as generated code sees it. `key`: what two blocks must share to run as the same code
+// (the step; per connector whether it is a compiled-in literal, with its bits, a local or a
+// slot, and the type). `numbers`: what may differ by a fixed step from one to the next (the
+// slot of each connector in memory, then the state offset).
+struct Shape {
+  std::vector<std::uint64_t> key;
+  std::vector<std::int64_t> numbers;
+};
+
+Shape shape_of(const Context& ctx, const Plan& plan, std::size_t e) {
+  const CompiledChart& c = plan.chart;
+  const CompiledBlock& b = plan.block(e);
+  Shape sh;
+  sh.key.push_back(reinterpret_cast<std::uintptr_t>(plan.inlined[e]));
+  for (std::size_t k = 0; k < b.type->pins.size(); ++k) {
+    const Slot sl = c.pin_slot(b, static_cast<int>(k));
+    const std::uint64_t type = static_cast<std::uint64_t>(sl.type) << 2;
+    if (c.pin_fixed[b.pin_begin + k]) {
+      const double v = ctx.read(sl);
+      std::uint64_t bits = 0;
+      std::memcpy(&bits, &v, sizeof bits);
+      sh.key.insert(sh.key.end(), {type | 1, bits});
+    } else if (plan.left_out(e, k)) {
+      sh.key.push_back(type | 2);
+    } else {
+      sh.key.push_back(type);
+      sh.numbers.push_back(sl.index);
+    }
+  }
+  sh.numbers.push_back(static_cast<std::int64_t>(b.state_offset));
+  return sh;
+}
+
+constexpr std::size_t kMaxPeriod = 8, kMinRepeats = 3;
+
+// `period` blocks from e repeated `times` times, block j's numbers growing by step[j] each time.
+struct Run {
+  std::size_t period = 1, times = 1;
+  std::vector<std::vector<std::int64_t>> step;
+};
+
+// The run from e (before `to`) that covers the most blocks; times < kMinRepeats if there is none.
+// shapes[x - from]: the shape of exec index x.
+Run find_run(const Plan& plan, const std::vector<Shape>& shapes, std::size_t from, std::size_t e, std::size_t to) {
+  Run best;
+  if (!plan.inlined[e]) return best;
+  const auto shape = [&](std::size_t x) -> const Shape& { return shapes[x - from]; };
+  for (std::size_t period = 1; period <= kMaxPeriod && e + 2 * period <= to; ++period) {
+    Run r;
+    r.period = period;
+    bool ok = true;
+    for (std::size_t j = 0; j < period && ok; ++j) {
+      const Shape &a = shape(e + j), &b = shape(e + j + period);
+      ok = plan.inlined[e + j] && a.key == b.key;
+      if (!ok) break;
+      std::vector<std::int64_t> d(a.numbers.size());
+      for (std::size_t k = 0; k < d.size(); ++k) d[k] = b.numbers[k] - a.numbers[k];
+      r.step.push_back(std::move(d));
+    }
+    if (!ok) continue;
+    r.times = 2;
+    for (; e + (r.times + 1) * period <= to; ++r.times) {
+      bool same = true;
+      for (std::size_t j = 0; j < period && same; ++j) {
+        const Shape &a = shape(e + j + (r.times - 1) * period), &b = shape(e + j + r.times * period);
+        same = a.key == b.key;
+        for (std::size_t k = 0; same && k < a.numbers.size(); ++k) same = b.numbers[k] - a.numbers[k] == r.step[j][k];
+      }
+      if (!same) break;
+    }
+    if (r.period * r.times > best.period * best.times) best = std::move(r);
+  }
+  return best;
+}
+
+// One block's step with its connectors; in a loop (step given) its slots and state move by q * step.
+void emit_block(std::string& out, const Context& ctx, const Plan& plan, std::size_t e,
+                const std::vector<std::int64_t>* step, const char* indent) {
+  const CompiledChart& c = plan.chart;
+  const CompiledBlock& b = plan.block(e);
+  const NativeStep* n = plan.inlined[e];
+  if (!n) {
+    fmt::format_to(std::back_inserter(out), "{0}f.blocks[{1}].step(f.blocks[{1}].io);  // {2} {3}\n", indent, e,
+                   b.type->name, comment_text(b.name));
+    return;
+  }
+  std::size_t number = 0;  // index into the shape's numbers
+  const auto at = [&](std::int64_t base) {
+    const std::int64_t d = step ? (*step)[number++] : 0;
+    return d == 0 ? fmt::format("{}", base) : fmt::format("({} + q * {})", base, d);
+  };
+  out += indent;
+  out += "{";
+  // Inputs that hold a literal nothing writes (FixedInputs) are compiled in, so
+  // the compiler folds them as a programmer's constants: TA/T of a PT1, a
+  // limiter's bounds. Only basic IEEE operations and exact functions (trunc,
+  // fmod) are inlined, so folding gives the bits the running code would.
+  // Outputs left out write a local the compiler then drops (native steps never read their outputs).
+  const std::size_t np = b.type->pins.size();
+  for (std::size_t k = 0; k < np; ++k) {
+    const Slot sl = c.pin_slot(b, static_cast<int>(k));
+    if (c.pin_fixed[b.pin_begin + k])
+      fmt::format_to(std::back_inserter(out), " const {} k{} = {};", cpp_name(sl.type), k,
+                     literal(sl.type, ctx.read(sl)));
+    else if (plan.left_out(e, k))
+      fmt::format_to(std::back_inserter(out), " {} o{};", cpp_name(sl.type), k);
+  }
+  if (np == 0) {
+    out += " void* const* p = nullptr;";
+  } else {
+    out += " void* const p[] = {";
+    for (std::size_t k = 0; k < np; ++k) {
+      const Slot sl = c.pin_slot(b, static_cast<int>(k));
+      if (c.pin_fixed[b.pin_begin + k])
+        fmt::format_to(std::back_inserter(out), "{}const_cast<{}*>(&k{})", k ? ", " : "", cpp_name(sl.type), k);
+      else if (plan.left_out(e, k))
+        fmt::format_to(std::back_inserter(out), "{}&o{}", k ? ", " : "", k);
+      else
+        fmt::format_to(std::back_inserter(out), "{}{} + {}", k ? ", " : "", kArray[static_cast<int>(sl.type)],
+                       at(sl.index));
+    }
+    out += "};";
+  }
+  fmt::format_to(std::back_inserter(out), " fbc::BlockIo io(p, s + {}, ta); {}(io); }}  // {}\n",
+                 at(static_cast<std::int64_t>(b.state_offset)), n->function, comment_text(b.name));
+}
+
 void emit_chunk(std::string& out, const Context& ctx, const Plan& plan, std::size_t group, std::size_t from,
                 std::size_t to, std::size_t id) {
   const CompiledChart& c = plan.chart;
@@ -129,47 +256,24 @@ void emit_chunk(std::string& out, const Context& ctx, const Plan& plan, std::siz
                  "[[maybe_unused]] std::byte*{1} s) {{\n"
                  "  [[maybe_unused]] constexpr double ta = {2:a};  // s, group {3}\n",
                  id, restrict, static_cast<double>(c.groups[group].sampling_ns) * 1e-9, c.groups[group].number);
-  for (std::size_t e = from; e < to; ++e) {
-    const CompiledBlock& b = plan.block(e);
-    const NativeStep* n = plan.inlined[e];
-    if (!n) {
-      fmt::format_to(std::back_inserter(out), "  f.blocks[{0}].step(f.blocks[{0}].io);  // {1} {2}\n", e,
-                     b.type->name, comment_text(b.name));
+  std::vector<Shape> shapes;
+  shapes.reserve(to - from);
+  for (std::size_t e = from; e < to; ++e) shapes.push_back(shape_of(ctx, plan, e));
+  for (std::size_t e = from; e < to;) {
+    const Run run = find_run(plan, shapes, from, e, to);
+    if (run.times < kMinRepeats) {
+      emit_block(out, ctx, plan, e, nullptr, "  ");
+      ++e;
       continue;
     }
-    out += "  {";
-    // Inputs that hold a literal nothing writes (FixedInputs) are compiled in, so
-    // the compiler folds them as a programmer's constants: TA/T of a PT1, a
-    // limiter's bounds. Only basic IEEE operations and exact functions (trunc,
-    // fmod) are inlined, so folding gives the bits the running code would.
-    // Outputs left out write a local the compiler then drops (native steps never read their outputs).
-    const std::size_t np = b.type->pins.size();
-    for (std::size_t k = 0; k < np; ++k) {
-      const Slot sl = c.pin_slot(b, static_cast<int>(k));
-      if (c.pin_fixed[b.pin_begin + k])
-        fmt::format_to(std::back_inserter(out), " const {} k{} = {};", cpp_name(sl.type), k,
-                       literal(sl.type, ctx.read(sl)));
-      else if (plan.left_out(e, k))
-        fmt::format_to(std::back_inserter(out), " {} o{};", cpp_name(sl.type), k);
-    }
-    if (np == 0) {
-      out += " void* const* p = nullptr;";
-    } else {
-      out += " void* const p[] = {";
-      for (std::size_t k = 0; k < np; ++k) {
-        const Slot sl = c.pin_slot(b, static_cast<int>(k));
-        if (c.pin_fixed[b.pin_begin + k])
-          fmt::format_to(std::back_inserter(out), "{}const_cast<{}*>(&k{})", k ? ", " : "", cpp_name(sl.type), k);
-        else if (plan.left_out(e, k))
-          fmt::format_to(std::back_inserter(out), "{}&o{}", k ? ", " : "", k);
-        else
-          fmt::format_to(std::back_inserter(out), "{}{} + {}", k ? ", " : "", kArray[static_cast<int>(sl.type)],
-                         sl.index);
-      }
-      out += "};";
-    }
-    fmt::format_to(std::back_inserter(out), " fbc::BlockIo io(p, s + {}, ta); {}(io); }}  // {}\n", b.state_offset,
-                   n->function, comment_text(b.name));
+    // The same blocks over and over, each time on slots and state a fixed step further: a loop
+    // (straight-line code for ten thousand blocks runs out of instruction cache).
+    fmt::format_to(std::back_inserter(out),
+                   "  for (std::ptrdiff_t q = 0; q < {}; ++q) {{  // {} times these {} blocks, on from '{}'\n",
+                   run.times, run.times, run.period, comment_text(plan.block(e).name));
+    for (std::size_t j = 0; j < run.period; ++j) emit_block(out, ctx, plan, e + j, &run.step[j], "    ");
+    out += "  }\n";
+    e += run.period * run.times;
   }
   out += "}\n\n";
 }

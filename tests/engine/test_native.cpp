@@ -126,6 +126,44 @@ TEST_CASE("native: the synthetic benchmark chart is inlined whole and matches ov
   CHECK(std::isfinite(native.arrays().r[0]));
 }
 
+// Runs of like blocks: 30 stages of INT then ADD, where stage 17 adds another literal and stage 23's
+// ADD reads the stage before (both break the run), and a chain of MUL declared reader first, which
+// data-flow order runs last first: its slots step downwards.
+std::string periodic_chart() {
+  std::string s = R"(<chart name="runs" baseClock="1ms" order="dataflow">
+  <runtimeGroups><group number="1" sampling="1ms"/></runtimeGroups>
+  <interface><input name="u"/></interface>
+  <blocks>
+)";
+  for (int k = 0; k < 30; ++k) {
+    const std::string x = k == 0 ? R"(input="u")" : "from=\"a" + std::to_string(k - 1) + ".Y\"";
+    s += "<block type=\"INT\" name=\"i" + std::to_string(k) + "\"><pin name=\"X\" " + x +
+         "/><pin name=\"TI\" value=\"10ms\"/><pin name=\"LU\" value=\"5\"/><pin name=\"LL\" value=\"-5\"/></block>\n";
+    s += "<block type=\"ADD\" name=\"a" + std::to_string(k) + "\"><pin name=\"X1\" from=\"i" +
+         std::to_string(k == 23 ? 22 : k) + ".Y\"/><pin name=\"X2\" value=\"" + (k == 17 ? "0.75" : "0.25") +
+         "\"/></block>\n";
+  }
+  for (int k = 0; k < 20; ++k)
+    s += "<block type=\"MUL\" name=\"m" + std::to_string(k) + "\"><pin name=\"X1\" from=\"" +
+         (k == 19 ? std::string("a29") : "m" + std::to_string(k + 1)) + ".Y\"/><pin name=\"X2\" value=\"0.5\"/></block>\n";
+  return s + "</blocks>\n</chart>\n";
+}
+
+TEST_CASE("native: runs of like blocks become loops, broken where a literal or a wire differs", "[native]") {
+  const auto chart = must_compile(periodic_chart());
+  Context interp(chart), native(chart);
+  const std::string src = native_source(native, {});
+  std::size_t loops = 0;
+  for (std::size_t at = 0; (at = src.find("for (std::ptrdiff_t q = 0;", at)) != std::string::npos; ++at) ++loops;
+  INFO(src);
+  CHECK(loops >= 3);                                    // the stages in pieces, and the MUL chain
+  CHECK(src.find(" q * -") != std::string::npos);       // the MUL chain runs down its slots
+  CHECK(src.find("0x1.8p-1f") != std::string::npos);    // stage 17's 0.75, compiled in outside a loop
+  native.use_native(build_native(native));
+  expect_same_run(interp, native, 300, [](int tick, std::size_t) { return std::sin(0.05 * tick) * 3.0; });
+  CHECK(interp.read(chart->find_signal("m0.Y")->slot) != 0.0);  // the signal went through the whole chain
+}
+
 TEST_CASE("native: outputs nobody reads or observes are left out, the rest is the interpreter's", "[native]") {
   SECTION("the benchmark chart observed at its Y outputs: LIM's QU and QL go") {
     const auto chart = must_compile(bench::synthetic_xml(120));
