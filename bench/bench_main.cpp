@@ -134,8 +134,7 @@ void BM_native(benchmark::State& st) {
   for (auto _ : st) ctx.step();
   per_block(st);
 }
-// Not 100 000: the C++ compiler takes minutes over 100 000 blocks (about 3 ms per block).
-BENCHMARK(BM_native)->Name("native")->ArgName("N")->Arg(1'000)->Arg(10'000);
+BENCHMARK(BM_native)->Name("native")->ArgName("N")->Arg(1'000)->Arg(10'000)->Arg(100'000);
 
 void BM_hand(benchmark::State& st) {
   const auto n = static_cast<std::size_t>(st.range(0));

@@ -320,6 +320,57 @@ void write_file(const std::filesystem::path& p, const std::string& text) {
   if (!f.flush()) throw NativeBuildError(fmt::format("native code: cannot write {}", p.string()));
 }
 
+std::optional<std::string> read_file(const std::filesystem::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  if (!f) return std::nullopt;
+  std::ostringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+// ---- the cache of built libraries ---------------------------------------------
+
+std::filesystem::path cache_folder(const NativeOptions& o) {
+  std::string dir = o.cache_dir.empty() ? default_from("FBCHART_NATIVE_CACHE", "") : o.cache_dir;
+  if (dir == "off") return {};
+  if (!dir.empty()) return dir;
+  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return std::filesystem::path(x) / "fbchart" / "native";
+  if (const char* h = std::getenv("HOME"); h && *h) return std::filesystem::path(h) / ".cache" / "fbchart" / "native";
+  return {};
+}
+
+// Every header the generated code can include, by name and contents: a block's step edited
+// in the source tree must not find the library built from the old one.
+std::string headers_digest() {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> files;
+  std::error_code ec;
+  for (const char* sub : {"engine", "blocks"})
+    for (fs::recursive_directory_iterator it(fs::path(FBCHART_SOURCE_DIR) / sub, ec), end; !ec && it != end;
+         it.increment(ec))
+      if (it->path().extension() == ".hpp") files.push_back(it->path());
+  std::sort(files.begin(), files.end());
+  std::string d;
+  for (const auto& f : files) d += f.string() + '\n' + read_file(f).value_or("") + '\n';
+  return d;
+}
+
+std::uint64_t fnv1a(std::string_view s) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (const char ch : s) h = (h ^ static_cast<unsigned char>(ch)) * 1099511628211ull;
+  return h;
+}
+
+// Writes text to p by way of a file of its own and a rename: a reader sees all of it or none.
+bool publish(const std::filesystem::path& p, const std::filesystem::path& from) {
+  std::error_code ec;
+  const auto tmp = p.string() + fmt::format(".{}.tmp", getpid());
+  std::filesystem::copy_file(from, tmp, std::filesystem::copy_options::overwrite_existing, ec);
+  if (!ec) std::filesystem::rename(tmp, p, ec);
+  if (ec) std::filesystem::remove(tmp, ec);
+  return !ec;
+}
+
 }  // namespace
 
 namespace {
@@ -413,19 +464,44 @@ std::shared_ptr<const NativeCode> build_native(const Context& ctx, const NativeO
   for (const char* a : {"-std=c++20", "-fPIC", "-shared", "-fvisibility=hidden", "-fvisibility-inlines-hidden"})
     argv.emplace_back(a);
   argv.push_back("-I" FBCHART_SOURCE_DIR);
-  argv.insert(argv.end(), {src.string(), "-o", lib.string()});
-  const int rc = run_to_log(argv, log.string());
-  if (rc != 0) {
-    std::string cmd;
-    for (const auto& a : argv) cmd += (cmd.empty() ? "" : " ") + a;
-    throw NativeBuildError(rc < 0 ? fmt::format("native code: cannot run the C++ compiler '{}' (set FBCHART_CXX)",
-                                                argv[0])
-                                  : fmt::format("native code: the C++ compiler failed (exit {}): {}{}", rc, cmd,
-                                                first_lines(log.string(), 12)));
-  }
+  std::string cmd;
+  for (const auto& a : argv) cmd += (cmd.empty() ? "" : " ") + a;
 
   std::shared_ptr<NativeCode> code(new NativeCode());
-  code->library_ = dlopen(lib.c_str(), RTLD_NOW | RTLD_LOCAL);
+  // The cache: a library is found by a hash of everything that makes it, and used only if the
+  // key kept beside it is that whole text (no trust in the hash alone).
+  const fs::path cache = cache_folder(options);
+  fs::path cached_lib, cached_key;
+  std::string key;
+  if (!cache.empty()) {
+    key = fmt::format("fbchart native {} abi {}\n{}\n{}\n{}", FBCHART_VERSION, kNativeAbi, cmd, headers_digest(),
+                      source);
+    const std::string name = fmt::format("{:016x}", fnv1a(key));
+    cached_lib = cache / (name + ".so");
+    cached_key = cache / (name + ".key");
+    code->from_cache_ = fs::exists(cached_lib, ec) && read_file(cached_key) == key;
+  }
+  fs::path load = lib;
+  if (code->from_cache_) {
+    load = cached_lib;
+  } else {
+    argv.insert(argv.end(), {src.string(), "-o", lib.string()});
+    const int rc = run_to_log(argv, log.string());
+    if (rc != 0)
+      throw NativeBuildError(rc < 0 ? fmt::format("native code: cannot run the C++ compiler '{}' (set FBCHART_CXX)",
+                                                  argv[0])
+                                    : fmt::format("native code: the C++ compiler failed (exit {}): {} {} -o {}{}", rc,
+                                                  cmd, src.string(), lib.string(), first_lines(log.string(), 12)));
+    if (!cache.empty()) {
+      const fs::path key_file = dir / "chart.key";
+      fs::create_directories(cache, ec);
+      // Each by a rename, the key first: a reader finds a whole key and a whole library, or a miss.
+      if (!ec && (write_file(key_file, key), publish(cached_key, key_file)) && publish(cached_lib, lib))
+        load = cached_lib;
+    }
+  }
+  code->library_path_ = load == lib ? std::string() : load.string();
+  code->library_ = dlopen(load.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!code->library_) throw NativeBuildError(fmt::format("native code: cannot load the library: {}", dlerror()));
   using AbiFn = int (*)();
   const auto abi = reinterpret_cast<AbiFn>(dlsym(code->library_, "fbchart_native_abi"));

@@ -23,6 +23,10 @@ struct NativeOptions {
   std::string flags;            // empty: $FBCHART_NATIVE_FLAGS, else fbchart's own optimisation flags
   std::size_t blocks_per_function = 256;  // keeps the compiler's time linear in the chart's size
   std::string keep_source;      // non-empty: also write the generated C++ to this file
+  // Where built libraries are kept for the next run with the same source, compiler, flags and
+  // fbchart headers. Empty: $FBCHART_NATIVE_CACHE, else $XDG_CACHE_HOME/fbchart/native, else
+  // ~/.cache/fbchart/native. "off": build every time. A folder that cannot be written is not used.
+  std::string cache_dir;
   // Unset: every signal is computed and stored, as the interpreter does. Set:
   // the signals the run reads (its traces, metrics). An output of an inlined
   // block that no block reads, that is no output of the chart and is not
@@ -56,7 +60,9 @@ class NativeCode {
   std::size_t inlined() const { return inlined_; }  // blocks compiled in
   std::size_t called() const { return called_; }    // blocks called through their step pointer
   const std::vector<Slot>& left_out() const { return left_out_; }  // unobserved_outputs() when built
-  double build_seconds() const { return build_s_; }
+  double build_seconds() const { return build_s_; }  // generating, and compiling or finding in the cache
+  bool from_cache() const { return from_cache_; }      // the library was built by an earlier run
+  const std::string& library_path() const { return library_path_; }  // in the cache; else removed once loaded
 
  private:
   friend std::shared_ptr<const NativeCode> build_native(const Context&, const NativeOptions&);
@@ -69,6 +75,8 @@ class NativeCode {
   std::vector<Slot> left_out_;
   std::size_t inlined_ = 0, called_ = 0;
   double build_s_ = 0;
+  bool from_cache_ = false;
+  std::string library_path_;
 };
 
 // Generates, compiles and loads the native code of ctx's chart. Throws

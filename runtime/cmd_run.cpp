@@ -47,8 +47,10 @@ int run(const RunArgs& a, std::ostream& out, std::ostream& err) {
       err << "error: " << e.what() << '\n';
       return kExitFailure;
     }
-    out << fmt::format("native code: {} block(s) compiled in, {} called through their step; built in {:.1f} s\n",
-                       plan->native->inlined(), plan->native->called(), plan->native->build_seconds());
+    const NativeCode& n = *plan->native;
+    out << fmt::format("native code: {} block(s) compiled in, {} called through their step; {} {:.1f} s{}\n",
+                       n.inlined(), n.called(), n.from_cache() ? "found built in the cache in" : "built in",
+                       n.build_seconds(), n.library_path().empty() ? "" : " (" + n.library_path() + ")");
   }
   const RunOutputs outputs{c->experiment.has_value(), c->experiment.has_value() || a.plot};
   std::string why;
@@ -91,7 +93,8 @@ const CommandRegistration reg{
        cmd.add_flag("--force", a->force, "overwrite existing results in the output folder");
        cmd.add_flag("--native", a->native,
                     "compile the chart's groups to native code with the C++ compiler first (same results, faster "
-                    "cycles; takes seconds to build)");
+                    "cycles; takes seconds to build, kept in ~/.cache/fbchart/native for the next run; "
+                    "FBCHART_NATIVE_CACHE=DIR or off)");
        return [a] { return run(*a, std::cout, std::cerr); };
      }}};
 

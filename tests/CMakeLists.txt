@@ -18,4 +18,6 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/main.cpp PROPERTIES SKIP
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   target_compile_options(fbchart_tests PRIVATE -Wno-array-bounds -Wno-stringop-overflow -Wno-stringop-overread)
 endif()
-catch_discover_tests(fbchart_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# No test reads or fills the user's cache of native libraries; those that test it name their own.
+catch_discover_tests(fbchart_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                     PROPERTIES ENVIRONMENT "FBCHART_NATIVE_CACHE=off")

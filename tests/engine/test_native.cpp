@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 #include <random>
 #include <stdlib.h>
@@ -232,6 +234,38 @@ TEST_CASE("native: shipped experiments with plant models run bit-identical", "[n
   }
 }
 
+TEST_CASE("native: a built library is kept in the cache and found by the next build; a bad key misses", "[native]") {
+  const auto chart = must_compile(bench::synthetic_xml(8));
+  TempDir dir;
+  NativeOptions o;
+  o.cache_dir = dir.file("cache");
+  Context ctx(chart);
+  const auto first = build_native(ctx, o);
+  CHECK_FALSE(first->from_cache());
+  REQUIRE_FALSE(first->library_path().empty());
+  CHECK(first->library_path().rfind(o.cache_dir + "/", 0) == 0);
+  CHECK(std::filesystem::exists(first->library_path()));
+
+  const auto second = build_native(ctx, o);
+  CHECK(second->from_cache());
+  CHECK(second->library_path() == first->library_path());
+  Context interp(chart), native(chart);
+  native.use_native(second);
+  expect_same_run(interp, native, 50, [](int, std::size_t) { return 0.0; });
+
+  // A key that is not this build's (another source under the same hash, a file cut short): built again.
+  const std::string key = first->library_path().substr(0, first->library_path().size() - 3) + ".key";
+  REQUIRE(std::filesystem::exists(key));
+  { std::ofstream(key) << "not this chart"; }
+  CHECK_FALSE(build_native(ctx, o)->from_cache());
+  CHECK(build_native(ctx, o)->from_cache());  // and kept again
+
+  o.cache_dir = "off";
+  const auto off = build_native(ctx, o);
+  CHECK_FALSE(off->from_cache());
+  CHECK(off->library_path().empty());
+}
+
 TEST_CASE("native: a context refuses code built for another chart", "[native]") {
   const auto a = must_compile(bench::synthetic_xml(8));
   const auto b = must_compile(bench::synthetic_xml(8));
@@ -280,14 +314,25 @@ TEST_CASE("native: fbchart run --native and sweep --native write the interpreter
   TempDir dir;
   const std::string exp = "charts/experiments/fig13.xml --duration 1s";
   const auto a = run_fbchart("run " + exp + " --out '" + dir.file("interp") + "'");
-  const auto b = run_fbchart("run " + exp + " --native --out '" + dir.file("native") + "'");
+  const auto b = run_fbchart("run " + exp + " --native --out '" + dir.file("native") + "'", "FBCHART_NATIVE_CACHE=off");
   INFO(a.err << b.err);
   REQUIRE(a.exit_code == 0);
   REQUIRE(b.exit_code == 0);
   CHECK_THAT(b.out, Catch::StartsWith("native code: 26 block(s) compiled in, 7 called through their step; built in "));
+  // With a cache: the first run builds and keeps the library, the next finds it.
+  const std::string cache = "FBCHART_NATIVE_CACHE='" + dir.file("cache") + "'";
+  const auto b1 = run_fbchart("run " + exp + " --native --out '" + dir.file("native1") + "'", cache);
+  const auto b2 = run_fbchart("run " + exp + " --native --out '" + dir.file("native2") + "'", cache);
+  INFO(b1.err << b2.err);
+  CHECK_THAT(b1.out, Catch::StartsWith("native code: 26 block(s) compiled in, 7 called through their step; built in "));
+  CHECK_THAT(b2.out, Catch::StartsWith("native code: 26 block(s) compiled in, 7 called through their step; found "
+                                       "built in the cache in "));
+  CHECK_THAT(b2.out, Catch::Contains(dir.file("cache")));
   for (const char* f : {"trace.csv", "summary.csv", "plot.svg"}) {
     INFO(f);
-    CHECK(read_file(dir.file(std::string("interp/") + f)) == read_file(dir.file(std::string("native/") + f)));
+    const std::string want = read_file(dir.file(std::string("interp/") + f));
+    CHECK(want == read_file(dir.file(std::string("native/") + f)));
+    CHECK(want == read_file(dir.file(std::string("native2/") + f)));
   }
   const std::string sweep = "sweep charts/experiments/fig13.xml --duration 0.5s --vary bench.dyn.k=20,60 --vary Ts=1ms,2ms";
   const auto c = run_fbchart(sweep + " --out '" + dir.file("sweep_interp") + "'");

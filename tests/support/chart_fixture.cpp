@@ -67,10 +67,11 @@ std::string read_file(const std::string& path) {
   return ss.str();
 }
 
-CliResult run_fbchart(const std::string& args) {
+CliResult run_fbchart(const std::string& args, const std::string& env) {
   TempDir tmp;
   const std::string out = tmp.file("stdout"), err = tmp.file("stderr");
-  const std::string cmd = "cd '" + source_dir() + "' && '" + std::string(FBCHART_BINARY) + "' " + args + " >'" + out +
+  const std::string cmd = "cd '" + source_dir() + "' && " + (env.empty() ? "" : "env " + env + " ") + "'" +
+                          std::string(FBCHART_BINARY) + "' " + args + " >'" + out +
                           "' 2>'" + err + "' </dev/null";
   const int status = std::system(cmd.c_str());
   CliResult r;

@@ -44,7 +44,8 @@ struct CliResult {
 };
 
 // Runs the fbchart binary with `args` (a shell-quoted string) in the source folder.
-CliResult run_fbchart(const std::string& args);
+// env: "NAME=value ..." set for that run only.
+CliResult run_fbchart(const std::string& args, const std::string& env = "");
 
 std::string read_file(const std::string& path);
 
