@@ -52,6 +52,7 @@ struct Scope {
   std::optional<int> group_override;
   std::map<std::string, int> params;  // name -> index in CompiledChart::params
   NameIndex blocks;                   // name -> flat block index
+  std::vector<std::string_view> block_names;  // of blocks, sorted: made for the first hint that lists them
   std::map<std::string, std::unique_ptr<Scope>> subs;
   std::vector<std::variant<int, Scope*>> order;  // items in document order
   std::map<std::string, std::optional<Source>> inputs, outputs;  // resolved on demand
@@ -625,8 +626,11 @@ class Compiler {
     }
     std::vector<std::string_view> names;
     if (!diags_.full()) {  // else the hint is not shown: spare the list of every block
-      names = sc.blocks.names();
-      std::sort(names.begin(), names.end());
+      if (sc.block_names.empty()) {  // sorted once per scope: a chart may name a hundred wrong blocks
+        sc.block_names = sc.blocks.names();
+        std::sort(sc.block_names.begin(), sc.block_names.end());
+      }
+      names = sc.block_names;
       for (const auto& [n, i] : sc.subs) names.push_back(n);
     }
     diags_.error(ps.loc, fmt::format("{}: from=\"{}\": no block or sub-chart '{}' in chart '{}'; {}", what, ps.text,
