@@ -115,7 +115,9 @@ std::shared_ptr<const fbc::NativeCode> native_code(const Context& ctx, const std
   static std::map<std::string, std::shared_ptr<const fbc::NativeCode>> cache;
   auto& code = cache[name];
   if (!code || code->chart() != &ctx.chart()) {
-    code = fbc::build_native(ctx, o);
+    fbc::NativeOptions uncached = o;
+    uncached.cache_dir = "off";  // the summary reports the compiler's time
+    code = fbc::build_native(ctx, uncached);
     g_native_build_s[name] = code->build_seconds();
   }
   return code;
@@ -168,11 +170,12 @@ BENCHMARK(BM_compile)
     ->MinTime(1.5)
     ->Unit(benchmark::kMillisecond);
 
-// What a user sees: `fbchart check` of the chart in a new process, with its peak memory and page
-// faults (getrusage of the child). The best of `runs`.
+// What a user sees: `fbchart check` of the chart in a new process, with its page faults (the
+// child's rusage; its maxrss would count this process's memory, which the spawn shares until exec).
+// The best of `runs`.
 struct ProcessFigures {
   double wall_s = 0, user_s = 0, sys_s = 0;
-  long max_rss_kb = 0, minor_faults = 0;
+  long minor_faults = 0;
 };
 ProcessFigures fresh_process(const std::string& chart, int runs) {
   ProcessFigures best;
@@ -194,7 +197,7 @@ ProcessFigures fresh_process(const std::string& chart, int runs) {
     if (best.wall_s == 0 || wall < best.wall_s)
       best = {wall, static_cast<double>(ru.ru_utime.tv_sec) + static_cast<double>(ru.ru_utime.tv_usec) * 1e-6,
               static_cast<double>(ru.ru_stime.tv_sec) + static_cast<double>(ru.ru_stime.tv_usec) * 1e-6,
-              ru.ru_maxrss, ru.ru_minflt};
+              ru.ru_minflt};
   }
   return best;
 }
@@ -352,10 +355,10 @@ void summary(const Collector& c) {
     const auto f = fresh_process(synthetic_file(100'000), 3);
     const double mib = fresh_memory_ms_per_mib();
     if (f.wall_s > 0)
-      std::printf("  fbchart check, 100 000 blocks, new process: %.3f s (user %.3f s, system %.3f s), peak %.0f MiB, "
-                  "%ld page faults; fresh memory costs %.2f ms/MiB here, %.0f ms for that peak\n",
-                  f.wall_s, f.user_s, f.sys_s, static_cast<double>(f.max_rss_kb) / 1024.0, f.minor_faults, mib,
-                  mib * static_cast<double>(f.max_rss_kb) / 1024.0);
+      std::printf("  fbchart check, 100 000 blocks, new process: %.3f s (target <= 0.5 s: %s; user %.3f s, system "
+                  "%.3f s), %ld page faults; fresh memory in 4 KiB pages costs %.2f ms/MiB here (fbchart asks "
+                  "glibc for 2 MiB pages)\n",
+                  f.wall_s, verdict(f.wall_s <= 0.5), f.user_s, f.sys_s, f.minor_faults, mib);
   }
   if (const double r = counter(c, "ideal_bench", "realtime"); r > 0)
     std::printf("  ideal bench: %.0fx real time\n", r);
@@ -381,7 +384,8 @@ void summary(const Collector& c) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  fbc::keep_freed_memory();  // as fbchart does: compile/N times the same work at every size
+  fbc::rerun_with_huge_pages(argv);  // as fbchart does
+  fbc::keep_freed_memory();          // as fbchart does: compile/N times the same work at every size
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   Collector c;

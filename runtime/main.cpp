@@ -13,6 +13,7 @@
 #include "runtime/version.hpp"
 
 int main(int argc, char** argv) {
+  fbc::rerun_with_huge_pages(argv);
   fbc::keep_freed_memory();
   CLI::App app{"fbchart: DCC-style function-block charts, checked, compiled and simulated"};
   app.require_subcommand(1);
