@@ -54,11 +54,21 @@ PinSpec fault_output() {
   return out("FAULT", DataType::BOOL, "", "latched until reset: non-finite input, speed clamped at W_MAX, or too stiff");
 }
 
+// The substeps per TA of the last cycle and what they came from: the same inputs give the same
+// count, so it is worked out again only when one changes (it was a tenth of Fig. 13's time).
+struct SubstepCount {
+  bool known = false;  // a zeroed state knows nothing
+  std::int32_t requested = 0;
+  double ta = 0, lambda = 0;
+  int n = 0;
+};
+
 // A model with its guard: the block state.
 template <class Model>
 struct Plant {
   Model m;
   Guard g;
+  SubstepCount sub;
 };
 
 // The model's real-valued state, one name per double (BlockType::states).
@@ -77,8 +87,13 @@ void write_motion(BlockIo& io, int first, double w, double phi, double alpha) {
   drive::put_lreal(io, first + ALPHA, alpha);
 }
 
-int nsub(const BlockIo& io, int common, double lambda) {
-  return drive::substeps(io.dint(common + NSUB), io.ta_lreal(), lambda);
+int nsub(const BlockIo& io, int common, double lambda, SubstepCount& c) {
+  const std::int32_t requested = io.dint(common + NSUB);
+  const double ta = io.ta_lreal();
+  // == is false for a NaN: never taken from the cache, as substeps() decides anew
+  if (!c.known || c.requested != requested || !(c.ta == ta) || !(c.lambda == lambda))
+    c = {true, requested, ta, lambda, drive::substeps(requested, ta, lambda)};
+  return c.n;
 }
 
 // --- MECH_RIGID and LOAD_FLYWHEEL: one model, the flywheel without Coulomb friction
@@ -113,7 +128,7 @@ struct Shaft {
       p.ts = io.lreal(T_S);
     }
     s.g.w_max = io.lreal(C0 + W_MAX);
-    s.m.advance(p, io.lreal(T_M) - io.lreal(T_L), io.ta_lreal(), nsub(io, C0, drive::RigidShaft::lambda(p)), s.g);
+    s.m.advance(p, io.lreal(T_M) - io.lreal(T_L), io.ta_lreal(), nsub(io, C0, drive::RigidShaft::lambda(p), s.sub), s.g);
     write(io, s);
   }
 };
@@ -198,7 +213,7 @@ void step(BlockIo& io, State& s) {
   if (io.boolean(C0 + S)) return reset(io, s);
   const auto p = params(io);
   s.g.w_max = io.lreal(C0 + W_MAX);
-  s.m.advance(p, io.lreal(T_M) - io.lreal(T_EXT), io.ta_lreal(), nsub(io, C0, drive::Pendulum::lambda(p)), s.g);
+  s.m.advance(p, io.lreal(T_M) - io.lreal(T_EXT), io.ta_lreal(), nsub(io, C0, drive::Pendulum::lambda(p), s.sub), s.g);
   write(io, s, p);
 }
 
@@ -256,7 +271,7 @@ void step(BlockIo& io, State& s) {
   if (io.boolean(C0 + S)) return reset(io, s);
   const auto p = params(io);
   s.g.w_max = io.lreal(C0 + W_MAX);
-  s.m.advance(p, io.lreal(T_M), io.lreal(T_L), io.ta_lreal(), nsub(io, C0, drive::TwoMass::lambda(p)), s.g);
+  s.m.advance(p, io.lreal(T_M), io.lreal(T_L), io.ta_lreal(), nsub(io, C0, drive::TwoMass::lambda(p), s.sub), s.g);
   write(io, s, p);
 }
 

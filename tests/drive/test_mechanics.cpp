@@ -42,6 +42,23 @@ TEST_CASE("MECH_RIGID coasts down as w0·exp(-B·t/J)", "[drive][mech]") {
   CHECK(b.get("FAULT") == 0);
 }
 
+TEST_CASE("MECH_RIGID takes more substeps the cycle its damping makes it stiff", "[drive][mech]") {
+  BlockHarness b("MECH_RIGID", kTa);
+  const double j = 0.0112, w0 = 100;
+  b.set("J", j);
+  b.set("B", 0.01);
+  b.set("OMEGA0", w0);
+  set_state(b);
+  b.step(10);  // 5 substeps per cycle, counted once and kept
+  const double w1 = b.get("OMEGA");
+  CHECK(w1 == Approx(w0 * std::exp(-0.01 / j * 10 * kTa)).epsilon(1e-9));
+  // B/J = 1e5 1/s: 25 substeps keep h·λ at 0.5 (RK4 within 1 % over the cycle); the 5 of
+  // before would give 0.648^5 = 0.11 of w1 where e^(−12.5) = 3.7e-6 is right.
+  b.set("B", 1e5 * j);
+  b.step();
+  CHECK(b.get("OMEGA") == Approx(w1 * std::exp(-1e5 * kTa)).epsilon(0.02));
+}
+
 TEST_CASE("MECH_RIGID with Coulomb friction stops at the closed-form instant and stays", "[drive][mech]") {
   BlockHarness b("MECH_RIGID", kTa);
   const double j = 0.0112, bv = 0.01, tc = 0.5, w0 = 50, k = bv / j, wc = tc / bv;
