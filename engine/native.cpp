@@ -75,6 +75,13 @@ struct Plan {
     const CompiledBlock& b = block(e);
     return inlined[e] && b.type->pins[k].dir == PinDir::Out && !kept(chart.pin_slot(b, static_cast<int>(k)));
   }
+  // How an inlined block's connector k is held: a literal compiled in (an input that holds a
+  // constant nothing writes), a local nobody reads (an output left out), or its slot in memory.
+  enum class Held { Literal, Local, Slot };
+  Held held(std::size_t e, std::size_t k) const {
+    if (chart.pin_fixed[block(e).pin_begin + k]) return Held::Literal;
+    return left_out(e, k) ? Held::Local : Held::Slot;
+  }
 
   const CompiledChart& chart;
   Kept kept;
@@ -125,16 +132,14 @@ Shape shape_of(const Context& ctx, const Plan& plan, std::size_t e) {
   sh.key.push_back(reinterpret_cast<std::uintptr_t>(plan.inlined[e]));
   for (std::size_t k = 0; k < b.type->pins.size(); ++k) {
     const Slot sl = c.pin_slot(b, static_cast<int>(k));
-    const std::uint64_t type = static_cast<std::uint64_t>(sl.type) << 2;
-    if (c.pin_fixed[b.pin_begin + k]) {
+    const Plan::Held held = plan.held(e, k);
+    sh.key.push_back(static_cast<std::uint64_t>(sl.type) << 2 | static_cast<std::uint64_t>(held));
+    if (held == Plan::Held::Literal) {
       const double v = ctx.read(sl);
       std::uint64_t bits = 0;
       std::memcpy(&bits, &v, sizeof bits);
-      sh.key.insert(sh.key.end(), {type | 1, bits});
-    } else if (plan.left_out(e, k)) {
-      sh.key.push_back(type | 2);
-    } else {
-      sh.key.push_back(type);
+      sh.key.push_back(bits);
+    } else if (held == Plan::Held::Slot) {
       sh.numbers.push_back(sl.index);
     }
   }
@@ -210,10 +215,10 @@ void emit_block(std::string& out, const Context& ctx, const Plan& plan, std::siz
   const std::size_t np = b.type->pins.size();
   for (std::size_t k = 0; k < np; ++k) {
     const Slot sl = c.pin_slot(b, static_cast<int>(k));
-    if (c.pin_fixed[b.pin_begin + k])
+    if (plan.held(e, k) == Plan::Held::Literal)
       fmt::format_to(std::back_inserter(out), " const {} k{} = {};", cpp_name(sl.type), k,
                      literal(sl.type, ctx.read(sl)));
-    else if (plan.left_out(e, k))
+    else if (plan.held(e, k) == Plan::Held::Local)
       fmt::format_to(std::back_inserter(out), " {} o{};", cpp_name(sl.type), k);
   }
   if (np == 0) {
@@ -222,13 +227,16 @@ void emit_block(std::string& out, const Context& ctx, const Plan& plan, std::siz
     out += " void* const p[] = {";
     for (std::size_t k = 0; k < np; ++k) {
       const Slot sl = c.pin_slot(b, static_cast<int>(k));
-      if (c.pin_fixed[b.pin_begin + k])
-        fmt::format_to(std::back_inserter(out), "{}const_cast<{}*>(&k{})", k ? ", " : "", cpp_name(sl.type), k);
-      else if (plan.left_out(e, k))
-        fmt::format_to(std::back_inserter(out), "{}&o{}", k ? ", " : "", k);
-      else
-        fmt::format_to(std::back_inserter(out), "{}{} + {}", k ? ", " : "", kArray[static_cast<int>(sl.type)],
-                       at(sl.index));
+      switch (plan.held(e, k)) {
+        case Plan::Held::Literal:
+          fmt::format_to(std::back_inserter(out), "{}const_cast<{}*>(&k{})", k ? ", " : "", cpp_name(sl.type), k);
+          break;
+        case Plan::Held::Local: fmt::format_to(std::back_inserter(out), "{}&o{}", k ? ", " : "", k); break;
+        case Plan::Held::Slot:
+          fmt::format_to(std::back_inserter(out), "{}{} + {}", k ? ", " : "", kArray[static_cast<int>(sl.type)],
+                         at(sl.index));
+          break;
+      }
     }
     out += "};";
   }
