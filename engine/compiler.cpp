@@ -961,12 +961,10 @@ class Compiler {
   };
 
   void finish() {
-    std::size_t state = 0, pins = 0;
-    for (const auto& fb : flat_) pins += fb.slots.size();
+    std::size_t state = 0;
     // Sized up front: at 100 000 blocks the regrowth of these was most of the compile time.
     out_->blocks.reserve(flat_.size());
-    out_->pin_slots.reserve(out_->pin_slots.size() + pins);
-    out_->pin_fixed.reserve(out_->pin_slots.capacity());
+    out_->pin_fixed.reserve(pin_slot_.size());
     std::vector<std::uint8_t> is_fixed[kDataTypeCount];
     for (int t = 0; t < kDataTypeCount; ++t) is_fixed[t].assign(out_->slot_counts[t], 0);
     for (const Slot& s : fixed_) is_fixed[static_cast<int>(s.type)][s.index] = 1;
@@ -975,7 +973,7 @@ class Compiler {
       cb.name = qualified(fb);
       cb.type = fb.type;
       cb.group = group_index(fb.group_number);
-      cb.pin_begin = static_cast<std::uint32_t>(out_->pin_slots.size());
+      cb.pin_begin = fb.pin_begin;
       cb.loc = fb.decl->loc;
       if (fb.type->state_size) {
         const std::size_t a = fb.type->state_align;
@@ -983,7 +981,6 @@ class Compiler {
         cb.state_offset = state;
         state += fb.type->state_size;
       }
-      out_->pin_slots.insert(out_->pin_slots.end(), fb.slots.begin(), fb.slots.end());
       for (std::size_t k = 0; k < fb.slots.size(); ++k) {
         const PinSpec& p = fb.type->pins[k];
         out_->pin_fixed.push_back(p.dir == PinDir::In && is_fixed[static_cast<int>(p.type)][fb.slots[k]]);
@@ -991,6 +988,8 @@ class Compiler {
       out_->blocks.push_back(std::move(cb));
     }
     out_->state_size = state;
+    // Declared in flat order, so the per-pin slots are already the compiled chart's, at each block's pin_begin.
+    out_->pin_slots = std::move(pin_slot_);
     sort_signals();
   }
 
