@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 
 #include "blocks/drive/encoder.hpp"
 #include "blocks/drive/numerics.hpp"
@@ -82,6 +83,9 @@ class DriveAxis {
   DecayFactor decay_iq_;
   int phase_ = 0;  // current-controller cycles since the last speed-controller cycle
   bool at_limit_ = false, fault_ = false;
+  // Fills what would be padding: reset() copies a whole DriveAxis, which would leave padding
+  // bytes undefined, and a block state is compared byte for byte (interpreter against native).
+  std::uint16_t unused_ = 0;
 };
 
 }  // namespace fbc::drive

@@ -56,12 +56,16 @@ PinSpec fault_output() {
 
 // The substeps per TA of the last cycle and what they came from: the same inputs give the same
 // count, so it is worked out again only when one changes (it was a tenth of Fig. 13's time).
+// No padding: a copy of the whole struct would leave those bytes undefined, and
+// a block state is compared byte for byte (the interpreter against native code).
 struct SubstepCount {
-  bool known = false;  // a zeroed state knows nothing
-  std::int32_t requested = 0;
   double ta = 0, lambda = 0;
-  int n = 0;
+  std::int32_t known = 0;  // a zeroed state knows nothing
+  std::int32_t requested = 0;
+  std::int32_t n = 0;
+  std::int32_t unused = 0;
 };
+static_assert(sizeof(SubstepCount) == 2 * sizeof(double) + 4 * sizeof(std::int32_t));
 
 // A model with its guard: the block state.
 template <class Model>
@@ -92,7 +96,7 @@ int nsub(const BlockIo& io, int common, double lambda, SubstepCount& c) {
   const double ta = io.ta_lreal();
   // == is false for a NaN: never taken from the cache, as substeps() decides anew
   if (!c.known || c.requested != requested || !(c.ta == ta) || !(c.lambda == lambda))
-    c = {true, requested, ta, lambda, drive::substeps(requested, ta, lambda)};
+    c = {ta, lambda, 1, requested, drive::substeps(requested, ta, lambda), 0};
   return c.n;
 }
 

@@ -48,6 +48,12 @@ class BlockHarness {
 
   const BlockType& type() const { return *type_; }
 
+  // The block's state, byte for byte.
+  std::vector<unsigned char> state_bytes() {
+    const unsigned char* p = &make_io().state<unsigned char>();
+    return {p, p + type_->state_size};
+  }
+
  private:
   Slot slot(std::string_view pin) const {
     const int k = type_->pin_index(pin);
