@@ -1,4 +1,8 @@
 cmake_minimum_required(VERSION 3.25)
+# RelWithDebInfo with line tables only (-g1): backtraces, perf and callgrind still
+# name functions and lines, and the build takes about a third less time than with -g
+# (it is built twice in CI). Cached before project(), which then leaves it alone.
+set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g1 -DNDEBUG" CACHE STRING "flags of a RelWithDebInfo build")
 project(fbchart VERSION 0.1.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
