@@ -75,9 +75,15 @@ void DriveAxis::step(const AxisParams& p, const AxisInputs& in, double ta) {
   n_smooth_ = lag_r0063_.smooth(n_smooth_, w_meas, ta, p.t_r0063);
 
   const bool active = p.on && (speed_mode(p.p1300) || torque_mode(p.p1300));
-  const int n = cycles(ta, p.p0115_0, kMaxCurrentCycles);
-  const double h = ta / n;
-  const int k_n = cycles(p.p0115_1, h, kMaxCurrentCycles);
+  // == is false for a NaN: never taken as known, worked out anew
+  if (!(ta == split_.ta && p.p0115_0 == split_.p0115_0 && p.p0115_1 == split_.p0115_1)) {
+    const int cur = cycles(ta, p.p0115_0, kMaxCurrentCycles);
+    const double step = ta / cur;
+    split_ = {ta, p.p0115_0, p.p0115_1, step, cur, cycles(p.p0115_1, step, kMaxCurrentCycles)};
+  }
+  const int n = split_.n;
+  const double h = split_.h;
+  const int k_n = split_.k_n;
   const double a = decay_iq_.get(h, p.t_iq);
 
   if (!active) {  // pulses inhibited: no current, controller and ramp start from zero
@@ -91,7 +97,9 @@ void DriveAxis::step(const AxisParams& p, const AxisInputs& in, double ta) {
       m_ = a * m_ + (1 - a) * u_prev_;
       sum += m_;
       if (phase_ == 0) speed_cycle(p, u, k_n * h);
-      phase_ = (phase_ + 1) % k_n;
+      // (phase_ + 1) % k_n, without a division while phase_ stays below k_n (it leaves that only
+      // when p0115[1] shrinks between steps)
+      phase_ = phase_ + 1 < k_n ? phase_ + 1 : (phase_ + 1) % k_n;
       u_prev_ = u_;
     }
     m_mean_ = sum / n;

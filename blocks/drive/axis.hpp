@@ -81,6 +81,12 @@ class DriveAxis {
   double hi_ = 0, lo_ = 0;
   LagFactor lag_ctrl_, lag_r0063_, lag_r0080_;  // derived from ta and the times: not state
   DecayFactor decay_iq_;
+  // The step's split into current-controller cycles, derived from TA, p0115[0] and p0115[1]
+  // and kept while they stay the same (not state): n cycles of h, the speed controller every k_n.
+  struct CycleSplit {
+    double ta = -1, p0115_0 = -1, p0115_1 = -1, h = 0;
+    std::int32_t n = 1, k_n = 1;
+  } split_;
   int phase_ = 0;  // current-controller cycles since the last speed-controller cycle
   bool at_limit_ = false, fault_ = false;
   // Fills what would be padding: reset() copies a whole DriveAxis, which would leave padding

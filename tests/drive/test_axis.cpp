@@ -4,6 +4,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "tests/support/block_harness.hpp"
 
@@ -84,6 +85,39 @@ TEST_CASE("S120_INDUCTION speed step on a pure inertia matches the discrete clos
   CHECK(peak > 1.01 * w);                                  // the PI loop overshoots: the test sees dynamics
   CHECK(b.shaft.get("OMEGA") == Approx(w).epsilon(1e-3));  // integral action: no steady-state error
   CHECK(b.drive.get("r0063") == Approx(n_set).epsilon(1e-3));
+}
+
+TEST_CASE("the speed controller's period follows p0115_1 when it is changed during a run", "[drive][axis]") {
+  Bench b("S120_INDUCTION");
+  b.shaft.set("J", 0.0112);
+  b.drive.set("p1120", 0);
+  b.drive.set("p1070", 100);
+  // The steps (of 125 µs) after which the PI output r1480 has changed: the speed controller ran.
+  const auto runs = [&](int steps) {
+    std::vector<int> at;
+    for (int k = 0; k < steps; ++k) {
+      const double before = b.drive.get("r1480");
+      b.step();
+      if (b.drive.get("r1480") != before) at.push_back(k);
+    }
+    return at;
+  };
+  const auto stride = [](const std::vector<int>& at) {
+    std::vector<int> d;
+    for (std::size_t k = 1; k < at.size(); ++k) d.push_back(at[k] - at[k - 1]);
+    return d;
+  };
+  CHECK(runs(64).size() == 64);  // p0115_1 = p0115_0: every cycle
+  b.drive.set("p0115_1", 4 * kTa);
+  const auto slow = runs(64);
+  CHECK(slow.size() == 16);
+  CHECK(stride(slow) == std::vector<int>(15, 4));
+  b.drive.set("p0115_1", 2 * kTa);
+  const auto medium = runs(64);
+  CHECK(medium.size() == 32);
+  CHECK(stride(medium) == std::vector<int>(31, 2));
+  b.drive.set("p0115_1", kTa);
+  CHECK(runs(64).size() == 64);
 }
 
 TEST_CASE("a drive in a 1 ms group runs 8 current cycles per step and passes their mean torque", "[drive][axis]") {
