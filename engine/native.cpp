@@ -215,10 +215,11 @@ void emit_block(std::string& out, const Context& ctx, const Plan& plan, std::siz
   const std::size_t np = b.type->pins.size();
   for (std::size_t k = 0; k < np; ++k) {
     const Slot sl = c.pin_slot(b, static_cast<int>(k));
-    if (plan.held(e, k) == Plan::Held::Literal)
+    const Plan::Held held = plan.held(e, k);
+    if (held == Plan::Held::Literal)
       fmt::format_to(std::back_inserter(out), " const {} k{} = {};", cpp_name(sl.type), k,
                      literal(sl.type, ctx.read(sl)));
-    else if (plan.held(e, k) == Plan::Held::Local)
+    else if (held == Plan::Held::Local)
       fmt::format_to(std::back_inserter(out), " {} o{};", cpp_name(sl.type), k);
   }
   if (np == 0) {
@@ -348,19 +349,23 @@ std::filesystem::path cache_folder(const NativeOptions& o) {
 }
 
 // Every header the generated code can include, by name and contents: a block's step edited
-// in the source tree must not find the library built from the old one.
-std::string headers_digest() {
-  namespace fs = std::filesystem;
-  std::vector<fs::path> files;
-  std::error_code ec;
-  for (const char* sub : {"engine", "blocks"})
-    for (fs::recursive_directory_iterator it(fs::path(FBCHART_SOURCE_DIR) / sub, ec), end; !ec && it != end;
-         it.increment(ec))
-      if (it->path().extension() == ".hpp") files.push_back(it->path());
-  std::sort(files.begin(), files.end());
-  std::string d;
-  for (const auto& f : files) d += f.string() + '\n' + read_file(f).value_or("") + '\n';
-  return d;
+// in the source tree must not find the library built from the old one. Read once per process
+// (a sweep builds variant after variant).
+const std::string& headers_digest() {
+  static const std::string digest = [] {
+    namespace fs = std::filesystem;
+    std::vector<fs::path> files;
+    std::error_code ec;
+    for (const char* sub : {"engine", "blocks"})
+      for (fs::recursive_directory_iterator it(fs::path(FBCHART_SOURCE_DIR) / sub, ec), end; !ec && it != end;
+           it.increment(ec))
+        if (it->path().extension() == ".hpp") files.push_back(it->path());
+    std::sort(files.begin(), files.end());
+    std::string d;
+    for (const auto& f : files) d += f.string() + '\n' + read_file(f).value_or("") + '\n';
+    return d;
+  }();
+  return digest;
 }
 
 std::uint64_t fnv1a(std::string_view s) {
@@ -369,7 +374,7 @@ std::uint64_t fnv1a(std::string_view s) {
   return h;
 }
 
-// Writes text to p by way of a file of its own and a rename: a reader sees all of it or none.
+// Copies file `from` to p by way of a file of its own and a rename: a reader sees all of it or none.
 bool publish(const std::filesystem::path& p, const std::filesystem::path& from) {
   std::error_code ec;
   const auto tmp = p.string() + fmt::format(".{}.tmp", getpid());
@@ -504,8 +509,10 @@ std::shared_ptr<const NativeCode> build_native(const Context& ctx, const NativeO
       const fs::path key_file = dir / "chart.key";
       fs::create_directories(cache, ec);
       // Each by a rename, the key first: a reader finds a whole key and a whole library, or a miss.
-      if (!ec && (write_file(key_file, key), publish(cached_key, key_file)) && publish(cached_lib, lib))
-        load = cached_lib;
+      if (!ec) {
+        write_file(key_file, key);
+        if (publish(cached_key, key_file) && publish(cached_lib, lib)) load = cached_lib;
+      }
     }
   }
   code->library_path_ = load == lib ? std::string() : load.string();
