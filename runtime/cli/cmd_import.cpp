@@ -1,28 +1,55 @@
-// fbchart import plcopen FILE -o chart.xml: a PLCopen file (as export --to plcopen writes it) back into a chart.
+// fbchart import plcopen FILE -o chart.xml: the FBD programs of a PLCopen project as a chart,
+// its function blocks as sub-chart files beside it. The chart set is checked before it is
+// written; nothing is written when any part fails.
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <iostream>
+#include <random>
 
-#include "engine/loader.hpp"
+#include "engine/compiler.hpp"
 #include "engine/text.hpp"
 #include "runtime/cli/command.hpp"
-#include "runtime/cli/emit.hpp"
+#include "runtime/io/output.hpp"
 #include "runtime/port/plcopen.hpp"
+#include "runtime/port/plcopen_iec.hpp"
 
 namespace fbc {
 
 namespace {
 
+namespace fs = std::filesystem;
+
 struct ImportArgs {
   std::string from, file, out;
-  bool force = false;
+  port::PlcopenImportOptions opt;
+  bool force = false, mapping = false;
 };
 
+// A check error in a written file, said at the PLCopen element that line came from.
+SourceLoc origin_of(const port::PlcopenImport& r, const std::vector<std::string>& written, const SourceLoc& at) {
+  for (std::size_t f = 0; f < written.size(); ++f) {
+    if (!at.file || *at.file != written[f]) continue;
+    SourceLoc best{};
+    for (const auto& o : r.origins[f])
+      if (o.line <= at.line) best = o.from;
+    return best;
+  }
+  return at;
+}
+
 int import_chart(const ImportArgs& a, std::ostream& out, std::ostream& err) {
+  if (a.mapping) {
+    out << port::iec::mapping_markdown();
+    return kExitOk;
+  }
   if (a.from != "plcopen") {
-    err << fmt::format("error: import {}: only 'plcopen' is known\n", a.from);
+    err << fmt::format("error: import {}: only 'plcopen' is known (fbchart import plcopen FILE -o chart.xml)\n", a.from);
+    return kExitInvalid;
+  }
+  if (a.file.empty()) {
+    err << "error: import plcopen: the PLCopen file is required\n";
     return kExitInvalid;
   }
   const auto text = read_file(a.file);
@@ -30,25 +57,83 @@ int import_chart(const ImportArgs& a, std::ostream& out, std::ostream& err) {
     err << fmt::format("error: cannot read '{}'\n", a.file);
     return kExitFailure;
   }
+  port::PlcopenImportOptions opt = a.opt;
+  if (!a.out.empty()) opt.chart_file = fs::path(a.out).filename().string();
   Diagnostics d;
-  const std::string chart = port::plcopen_import(*text, a.file, d);
-  if (!chart.empty()) {
-    // The chart must load as written, or the import is wrong: check before writing it.
-    load_chart_text(chart, a.out.empty() ? "imported.xml" : a.out, d);
+  const port::PlcopenImport r = port::plcopen_import(*text, a.file, opt, d);
+  if (!r.files.empty()) {
+    // The chart set must check as written, or the import is wrong: check it in a private folder first.
+    std::error_code ec;
+    std::random_device rd;
+    const fs::path tmp = fs::temp_directory_path(ec) / fmt::format("fbchart-import-{:016x}", (std::uint64_t{rd()} << 32) | rd());
+    if (!fs::create_directory(tmp, ec)) {
+      err << fmt::format("error: cannot create a folder to check the import in ({})\n", ec.message());
+      return kExitFailure;
+    }
+    std::vector<std::string> written;
+    std::string why;
+    for (const auto& [name, content] : r.files) {
+      written.push_back((tmp / name).string());
+      if (!write_file_atomic(written.back(), content, &why)) {
+        err << fmt::format("error: {}\n", why);
+        fs::remove_all(tmp, ec);
+        return kExitFailure;
+      }
+    }
+    Diagnostics check;
+    compile_file(written[0], CompileOptions{}, check);
+    for (const auto& x : check.all()) {
+      if (x.severity == Severity::Note) continue;
+      const SourceLoc at = origin_of(r, written, x.loc);
+      if (x.severity == Severity::Error)
+        d.error(at, fmt::format("the imported chart does not check, an importer fault to report: {}", x.message));
+      else
+        d.warning(at, fmt::format("the imported chart: {}", x.message));
+    }
+    fs::remove_all(tmp, ec);
   }
   for (const auto& x : d.all()) err << x.str() << '\n';
-  if (chart.empty() || d.has_errors()) return kExitInvalid;
-  return port::emit(a.out, chart, a.force, fmt::format("wrote chart to {}", a.out), out, err);
+  if (r.files.empty() || d.has_errors()) {
+    err << fmt::format("{}: {} error(s), {} warning(s); nothing written\n", a.file, d.error_count(), d.warning_count());
+    return kExitInvalid;
+  }
+  if (a.out.empty()) {
+    if (r.files.size() > 1) {
+      err << fmt::format("error: the project has {} function block(s) that become sub-chart files: give -o chart.xml\n",
+                         r.files.size() - 1);
+      return kExitInvalid;
+    }
+    out << r.files[0].second;
+    return kExitOk;
+  }
+  const fs::path dir = fs::path(a.out).parent_path().empty() ? fs::path(".") : fs::path(a.out).parent_path();
+  std::vector<std::string> names;
+  for (const auto& f : r.files) names.push_back(f.first);
+  std::string why;
+  if (!prepare_output_dir(dir.string(), names, a.force, &why) || !write_output_files(dir.string(), r.files, &why)) {
+    err << fmt::format("error: {}\n", why);
+    return kExitFailure;
+  }
+  for (const auto& f : r.files) err << fmt::format("wrote {}\n", (dir / f.first).string());
+  return kExitOk;
 }
 
-const CommandRegistration reg{{"import", "read a PLCopen XML file back into a chart", 71, [](CLI::App& cmd) {
-                                 auto a = std::make_shared<ImportArgs>();
-                                 cmd.add_option("format", a->from, "plcopen")->required();
-                                 cmd.add_option("file", a->file, "the file to read")->required();
-                                 cmd.add_option("-o,--output", a->out, "chart file to write (default: standard output)");
-                                 cmd.add_flag("--force", a->force, "overwrite the output file");
-                                 return [a] { return import_chart(*a, std::cout, std::cerr); };
-                               }}};
+const CommandRegistration reg{
+    {"import", "read the FBD programs of a PLCopen XML file (Beremiz, OpenPLC, CODESYS, fbchart) into a chart", 71,
+     [](CLI::App& cmd) {
+       auto a = std::make_shared<ImportArgs>();
+       cmd.add_option("format", a->from, "plcopen");
+       cmd.add_option("file", a->file, "the PLCopen file to read (TC6 XML 2.01, or CODESYS's 2.00)");
+       cmd.add_option("-o,--output", a->out,
+                      "chart file to write; function blocks become sub-chart files beside it (default: standard output)");
+       cmd.add_option("--program", a->opt.program, "import this program only (needed when no task names one)");
+       cmd.add_option("--sampling", a->opt.sampling, "cycle time of a program no task runs (default 10ms)");
+       cmd.add_flag("--partial", a->opt.partial, "import what can be mapped, each skipped item a warning");
+       cmd.add_flag("--mapping,--markdown", a->mapping,
+                    "print the IEC standard functions and the free blocks they become (a Markdown table)");
+       cmd.add_flag("--force", a->force, "overwrite the output files");
+       return [a] { return import_chart(*a, std::cout, std::cerr); };
+     }}};
 
 }  // namespace
 }  // namespace fbc

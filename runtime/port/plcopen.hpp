@@ -1,9 +1,12 @@
-// PLCopen XML (IEC 61131-10, TC6 XML 2.01): export of a chart, and import back
-// into a chart file. The mapping is in docs/porting.md.
+// PLCopen TC6 XML 2.01 (the interchange format of IEC 61131-3 tools: Beremiz,
+// OpenPLC Editor, CODESYS ...): export of a chart, and import of FBD programs
+// into chart files. The mapping is in docs/porting.md.
 #pragma once
 
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "engine/diagnostics.hpp"
 #include "runtime/port/port_model.hpp"
@@ -12,8 +15,28 @@ namespace fbc::port {
 
 std::string plcopen_export(const PortChart& c);
 
-// Reads a PLCopen file written by plcopen_export (or shaped like it) and returns the chart XML;
-// empty with errors in `diags` (at the PLCopen file's line:column) when it cannot.
-std::string plcopen_import(std::string_view xml, const std::string& path, Diagnostics& diags);
+struct PlcopenImportOptions {
+  std::string chart_file = "chart.xml";  // name of the chart file; sub-charts are written beside it
+  std::string program;                   // the program to import when no task names one
+  std::string sampling = "10ms";         // its cycle when no task gives one (said as a warning)
+  bool partial = false;                  // skip what cannot be mapped, each as a warning
+};
+
+// Where a line of a written file came from in the PLCopen file.
+struct LineOrigin {
+  int line = 0;
+  SourceLoc from;
+};
+
+struct PlcopenImport {
+  // The chart file first, then one file per user function block (sub-chart), by file name.
+  std::vector<std::pair<std::string, std::string>> files;
+  std::vector<std::vector<LineOrigin>> origins;  // per file, ascending lines
+};
+
+// Reads a PLCopen project and writes its FBD programs as a chart (and sub-charts). Errors go to
+// `diags` at the PLCopen file's line:column; the result is empty when there is any.
+PlcopenImport plcopen_import(std::string_view xml, const std::string& path, const PlcopenImportOptions& options,
+                             Diagnostics& diags);
 
 }  // namespace fbc::port

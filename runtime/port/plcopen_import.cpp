@@ -1,239 +1,1465 @@
-// Reads the PLCopen shape plcopen_export writes back into a chart file: one
-// runtime group per task, its POU's blocks in executionOrderId order, the
-// resource's global variables as the interface and the parameters.
+// PLCopen FBD programs into chart files. Each program a task runs becomes the
+// blocks of one runtime group at the task's interval; IEC standard functions
+// become free blocks by the recipes of plcopen_iec; user function blocks become
+// sub-chart files; variables become the interface, parameters or wires. What
+// cannot be represented is an error at its place in the PLCopen file, never a
+// chart that computes something else.
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
+#include <functional>
 #include <map>
+#include <memory>
 #include <numeric>
-#include <pugixml.hpp>
+#include <set>
+#include <tuple>
 
+#include "engine/registry.hpp"
 #include "engine/units.hpp"
 #include "runtime/port/document.hpp"
 #include "runtime/port/plcopen.hpp"
+#include "runtime/port/plcopen_iec.hpp"
+#include "runtime/port/plcopen_source.hpp"
 
 namespace fbc::port {
 
 namespace {
 
+using plc::Elem;
+using plc::ElemKind;
+using plc::Pou;
+using plc::Var;
+using plc::VarKind;
+
+std::string upper(std::string s) {
+  for (auto& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return s;
+}
+
+bool identifier(std::string_view s) {
+  return !s.empty() && (std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_') &&
+         std::all_of(s.begin(), s.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+}
+
+// "PI test" -> "PI_test": a chart name is an identifier.
+std::string as_identifier(std::string s) {
+  for (auto& c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') c = '_';
+  if (s.empty() || std::isdigit(static_cast<unsigned char>(s[0]))) s = "_" + s;
+  return s;
+}
+
+// What a connection point carries: a value the chart can write on a connector.
+struct Val {
+  enum class K { None, Const, Param, Input, Node };
+  K k = K::None;
+  std::string text;  // Const: chart literal; Param, Input: the name
+  int node = -1;     // Node: the writing node
+  std::string pin;   // Node: its output
+  bool feedback = false;  // a recipe's own loop
+  std::optional<DataType> type;
+  bool time = false;      // an IEC TIME, held as REAL seconds
+  bool integer = false;   // an untyped whole-number literal
+};
+
+struct Node {
+  std::string type;  // DCC type; empty for a sub-chart instance
+  std::string file;  // sub-chart file
+  std::string name;
+  int group = 0;
+  std::vector<std::pair<std::string, Val>> pins;
+  std::vector<SourceLoc> pin_locs;
+  SourceLoc loc;
+  std::string comment;
+  const BlockType* bt = nullptr;
+  const Pou* fb = nullptr;  // sub-chart: its function block
+  int rank = -1;            // the place of its element in its body's run sequence
+};
+
+struct Param {
+  std::string name;
+  DataType type = DataType::REAL;
+  std::string value, unit, doc;
+  SourceLoc loc;
+};
+struct Signal {
+  std::string name;
+  DataType type = DataType::REAL;
+  std::string unit, doc, bico, value;  // value: an input's default
+  Val from;                            // an output's writer
+  SourceLoc loc;
+};
+struct Group {
+  int number = 0;
+  std::string sampling;
+  std::string comment;
+  SourceLoc loc;
+};
+
+// One chart file being written: the top chart, or a function block's sub-chart.
+struct Chart {
+  std::string name, file, doc;
+  std::string base_clock;
+  std::vector<std::string> notes;
+  std::vector<Group> groups;
+  std::vector<Param> params;
+  std::vector<Signal> inputs, outputs;
+  std::vector<Node> nodes;
+  std::vector<int> sequence;  // nodes as they run, every group
+  std::set<std::string> names;
+
+  std::string unique(std::string n) {
+    if (!names.count(n)) {
+      names.insert(n);
+      return n;
+    }
+    for (int k = 2;; ++k)
+      if (const std::string m = fmt::format("{}_{}", n, k); !names.count(m)) {
+        names.insert(m);
+        return m;
+      }
+  }
+};
+
+struct Importer;
+
+// One POU's FBD body as it is written into a chart: a program instance in a group, or a
+// function block's body in its sub-chart.
+struct Body {
+  const Pou* pou = nullptr;
+  Chart* chart = nullptr;
+  int group = 0;
+  std::string prefix;  // of its node and local names, when two program instances share a chart
+  std::map<std::string, const Elem*> by_id;
+  std::map<std::string, const Elem*> connectors;
+  std::map<std::string, std::vector<const Elem*>> writers;  // variable -> outVariable / inOutVariable
+  std::map<std::string, const Elem*> instance_elem;         // FB instance name -> its block
+  // Per block element: IEC output formal -> value; the nodes it emits, in order.
+  struct Expansion {
+    std::map<std::string, Val> outputs;
+    std::map<std::string, std::string> unreadable;  // output formal -> why
+    std::vector<int> nodes;
+    std::vector<int> after;  // NOT nodes of negated outputs
+    std::optional<iec::Recipe> recipe;
+    std::string passthrough;  // MOVE
+    bool failed = false;
+  };
+  std::map<const Elem*, Expansion> exp;
+  std::vector<const Elem*> order;  // blocks in run sequence
+  std::map<const Elem*, int> rank;  // place in `order`
+  // Variable -> how many blocks of `order` have run when its assignment happens: a block at a
+  // place below that reads the previous cycle's value.
+  std::map<std::string, int> write_after;
+  std::map<std::string, int> copy_of;           // variable -> the node that holds it between cycles
+  std::map<int, std::vector<int>> copies_at;    // place -> those nodes, run there
+  std::set<int> emitted_copies;
+  int current = 0;                              // the place being built
+  std::map<std::string, Val> var_cache;
+  std::set<std::string> resolving;
+  std::map<const Elem*, std::optional<DataType>> operand_cache;
+  std::set<const Elem*> typing;
+};
+
 struct Importer {
-  std::string_view text;
+  std::string_view xml;
   std::string path;
-  Diagnostics& diags;
-  std::vector<std::size_t> line_starts;
+  const PlcopenImportOptions& opt;
+  Diagnostics& d;
+  plc::Project p;
+  std::vector<std::unique_ptr<Chart>> charts;   // [0] the top chart
+  std::vector<std::unique_ptr<Body>> bodies;
+  std::map<std::string, Chart*> subchart_of;    // FB type -> its chart
+  std::map<std::string, std::pair<Body*, const Elem*>> global_writer;
+  bool order_note = false;
 
-  SourceLoc at(const pugi::xml_node& n) const {
-    const std::ptrdiff_t off = n.offset_debug();
-    SourceLoc l{intern_file_name(path), 0, 0};
-    if (off < 0) return l;
-    const auto it = std::upper_bound(line_starts.begin(), line_starts.end(), static_cast<std::size_t>(off));
-    l.line = static_cast<int>(it - line_starts.begin());
-    l.column = static_cast<int>(static_cast<std::size_t>(off) - line_starts[static_cast<std::size_t>(l.line - 1)]);
-    return l;
+  // An item that cannot be mapped: an error, or with --partial a warning and the item skipped.
+  void problem(const SourceLoc& at, std::string msg) {
+    if (opt.partial)
+      d.warning(at, msg + " (skipped: --partial)");
+    else
+      d.error(at, std::move(msg));
   }
 
-  std::string type_of(const pugi::xml_node& var) {
-    const auto t = var.child("type").first_child();
-    const std::string name = t.name();
-    if (!parse_type(name)) {
-      diags.error(at(var), fmt::format("variable '{}': type '{}' is not one fbchart has (BOOL, INT, DINT, REAL, LREAL)",
-                                       var.attribute("name").value(), name.empty() ? "(none)" : name));
-      return "REAL";
+  const Var* global(std::string_view n) const {
+    for (const auto& g : p.globals)
+      if (g.name == n) return &g;
+    return nullptr;
+  }
+  std::string global_list(const std::string& n) const {
+    const auto it = p.global_list.find(n);
+    return it == p.global_list.end() ? std::string() : it->second;
+  }
+
+  // A declared type as the chart holds it: TIME is REAL in s.
+  std::optional<DataType> chart_type(const Var& v, bool* time) {
+    *time = false;
+    const std::string t = upper(v.type);
+    if (t == "TIME") {
+      *time = true;
+      return DataType::REAL;
     }
-    return name;
-  }
-  static std::string unit_of(const pugi::xml_node& var) {
-    for (const auto& d : var.child("addData").children("data"))
-      if (std::string_view(d.attribute("name").value()) == "urn:fbchart:unit")
-        return d.first_child().attribute("value").value();
-    return {};
-  }
-  // IEC literals back into chart literals: TRUE/FALSE, typed forms REAL#1.0.
-  static std::string literal(std::string s) {
-    if (const auto h = s.find('#'); h != std::string::npos) s = s.substr(h + 1);
-    if (s == "TRUE") return "true";
-    if (s == "FALSE") return "false";
-    return s;
-  }
-  static std::string attr(const std::string& name, const std::string& value) {
-    return value.empty() ? std::string() : fmt::format(" {}=\"{}\"", name, html_escape(value));
+    if (auto dt = parse_type(t)) return dt;
+    return std::nullopt;
   }
 
-  std::string run() {
-    line_starts.push_back(0);
-    for (std::size_t k = 0; k < text.size(); ++k)
-      if (text[k] == '\n') line_starts.push_back(k + 1);
-    pugi::xml_document doc;
-    const auto r = doc.load_buffer(text.data(), text.size());
-    if (!r) {
-      SourceLoc l{intern_file_name(path), 0, 0};
-      const auto it = std::upper_bound(line_starts.begin(), line_starts.end(), static_cast<std::size_t>(r.offset));
-      l.line = static_cast<int>(it - line_starts.begin());
-      l.column = static_cast<int>(static_cast<std::size_t>(r.offset) - line_starts[static_cast<std::size_t>(l.line - 1)]) + 1;
-      diags.error(l, fmt::format("not well-formed XML: {}", r.description()));
+  std::string type_problem(const Var& v) {
+    if (v.array_or_struct) return fmt::format("variable '{}': {} types have no equivalent in a chart", v.name, v.type);
+    return fmt::format("variable '{}': type {} is not one fbchart has (BOOL, INT, DINT, REAL, LREAL, and TIME as "
+                       "REAL seconds)",
+                       v.name, v.type);
+  }
+
+  // ---- the variables a body sees ----
+  const Var* var_of(const Body& b, const std::string& n) {
+    if (const Var* v = b.pou->var(n)) {
+      if (v->kind == VarKind::External)
+        if (const Var* g = global(n)) return g;
+      return v;
+    }
+    return global(n);
+  }
+  bool is_global(const Body& b, const std::string& n) {
+    const Var* v = b.pou->var(n);
+    return (!v || v->kind == VarKind::External) && global(n);
+  }
+
+  // ---- values ----
+  Val literal_val(const std::string& text, const SourceLoc& at, bool* ok) {
+    std::string why;
+    const auto lit = iec::parse_literal(text, &why);
+    if (!lit) {
+      problem(at, fmt::format("'{}': {}", text, why));
+      *ok = false;
       return {};
     }
-    const auto project = doc.child("project");
-    if (!project) {
-      diags.error({intern_file_name(path), 1, 1}, "not a PLCopen file: no <project> element");
-      return {};
-    }
-    const std::string name = project.child("contentHeader").attribute("name").value();
-    const auto resource = project.child("instances").child("configurations").child("configuration").child("resource");
-    if (!resource) {
-      diags.error(at(project), "no <configuration>/<resource>: the tasks (runtime groups) are missing");
-      return {};
-    }
-    std::int64_t base = 0;
-    for (const auto& d : resource.child("addData").children("data"))
-      if (std::string_view(d.attribute("name").value()) == "urn:fbchart:baseClock")
-        base = d.first_child().attribute("ns").as_llong();
+    Val v;
+    v.k = Val::K::Const;
+    v.text = lit->text;
+    v.type = lit->type;
+    v.time = lit->time;
+    v.integer = lit->integer;
+    return v;
+  }
 
-    std::map<std::string, pugi::xml_node> globals_by_list;
-    for (const auto& gv : resource.children("globalVars")) globals_by_list[gv.attribute("name").value()] = gv;
-    std::map<std::string, std::string> kind;  // global name -> inputs/outputs/signals/parameters
-    for (const auto& [list, gv] : globals_by_list)
-      for (const auto& v : gv.children("variable")) kind[v.attribute("name").value()] = list;
+  static constexpr int kEndOfCycle = 1 << 30;
 
-    std::map<std::string, pugi::xml_node> pous;
-    for (const auto& p : project.child("types").child("pous").children("pou")) pous[p.attribute("name").value()] = p;
-
-    struct Group {
-      int number;
-      std::string sampling;
-      pugi::xml_node pou;
-    };
-    std::vector<Group> groups;
-    int n = 0;
-    std::int64_t gcd = 0;
-    for (const auto& t : resource.children("task")) {
-      ++n;
-      const std::string tname = t.attribute("name").value();
-      int number = n;
-      if (tname.rfind("group", 0) == 0) number = std::atoi(tname.c_str() + 5);
-      std::string interval = t.attribute("interval").value();
-      if (interval.rfind("T#", 0) == 0 || interval.rfind("t#", 0) == 0) interval = interval.substr(2);
+  // The value a block at place `reader` reads from variable `expr`: what was assigned to it, or
+  // where the assignment comes later in the cycle, the previous cycle's.
+  Val resolve_var(Body& b, const std::string& expr, const SourceLoc& at, int reader) {
+    Val base = var_value(b, expr, at);
+    const auto w = b.write_after.find(expr);
+    if (base.k == Val::K::None || !identifier(expr) || w == b.write_after.end() || w->second <= reader) return base;
+    const Var* v = var_of(b, expr);
+    bool time = false;
+    const auto t = v ? chart_type(*v, &time) : std::nullopt;
+    if (!t) return base;
+    const std::string init = initial_text(*v, *t, time);
+    auto starts_as = [&](double start, const char* what) {
       std::string why;
-      const auto ns = parse_duration_ns(interval, &why);
-      if (!ns || *ns <= 0) {
-        diags.error(at(t), fmt::format("task '{}': interval '{}' is not a sampling time: {}", tname,
-                                       t.attribute("interval").value(), why));
-        continue;
-      }
-      gcd = std::gcd(gcd, *ns);
-      const auto inst = t.child("pouInstance");
-      const auto pou = pous.find(inst.attribute("typeName").value());
-      if (pou == pous.end()) {
-        diags.error(at(t), fmt::format("task '{}': no POU '{}' for its program instance", tname,
-                                       inst.attribute("typeName").value()));
-        continue;
-      }
-      groups.push_back({number, interval, pou->second});
+      const auto iv = fbc::parse_literal(init, *t, "", &why);
+      if (iv && *iv != start)
+        problem(v->loc, fmt::format("variable '{}' starts at {} and is read before it is assigned; {} starts at {}",
+                                    expr, init, what, start));
+    };
+    if (base.k == Val::K::Param) return base;
+    if (base.k == Val::K::Const) {
+      std::string why;
+      starts_as(fbc::parse_literal(base.text, *t, "", &why).value_or(0), "the constant assigned to it");
+      return base;
     }
-    if (base == 0) base = gcd;  // no fbchart base clock recorded: the tasks' common divisor
-    if (diags.has_errors()) return {};
+    if (base.k == Val::K::Node && b.chart->nodes[static_cast<std::size_t>(base.node)].rank >= reader) {
+      // Its block runs at or after the reader: reading that block is reading the previous cycle.
+      const Node& src = b.chart->nodes[static_cast<std::size_t>(base.node)];
+      double start = 0;
+      if (src.bt)
+        for (const auto& ps : src.bt->pins)
+          if (ps.name == base.pin) start = ps.init;
+      starts_as(start, "the block output assigned to it");
+      return base;
+    }
+    // Its block ran before the reader: a copy taken where the assignment stands holds it over.
+    starts_as(0, "the copy that holds it between cycles");
+    const int copy = copy_node(b, expr, base, w->second, at);
+    if (copy < 0) return {};
+    Val out = base;
+    out.k = Val::K::Node;
+    out.node = copy;
+    out.pin = base.type == DataType::BOOL ? "Q" : "Y";
+    return out;
+  }
 
-    // Block outputs written to a global by an outVariable: where "from=" of a reader in another group points.
-    std::map<std::string, std::string> writer_of;
-    for (const auto& g : groups) {
-      std::map<std::string, std::string> instance;  // localId -> instanceName
-      for (const auto& b : g.pou.child("body").child("FBD").children("block"))
-        instance[b.attribute("localId").value()] = b.attribute("instanceName").value();
-      for (const auto& o : g.pou.child("body").child("FBD").children("outVariable")) {
-        const auto c = o.child("connectionPointIn").child("connection");
-        writer_of[o.child_value("expression")] =
-            instance[c.attribute("refLocalId").value()] + "." + c.attribute("formalParameter").value();
-      }
+  // A select block with its switch at 0: Y is X0, bit for bit, run at place `place`.
+  int copy_node(Body& b, const std::string& var, const Val& v, int place, const SourceLoc& at) {
+    if (const auto it = b.copy_of.find(var); it != b.copy_of.end()) return it->second;
+    std::string type = v.type == DataType::BOOL ? "BSW" : v.type == DataType::INT ? "NSW_I" : v.type == DataType::DINT ? "NSW_D"
+                       : v.type == DataType::REAL ? "NSW" : "";
+    if (type.empty()) {
+      problem(at, fmt::format("variable '{}' ({}) is read before it is assigned from a block that ran earlier; "
+                              "holding an {} over a cycle takes a block fbchart does not have",
+                              var, v.type ? type_name(*v.type) : "?", v.type ? type_name(*v.type) : "?"));
+      return -1;
     }
+    const int saved = b.current;
+    b.current = place;
+    const int n = add_node(b, type, b.prefix + var + "_held", at);
+    b.current = saved;
+    Node& node = b.chart->nodes[static_cast<std::size_t>(n)];
+    node.pins.push_back({type == "BSW" ? "I0" : "X0", v});
+    node.pin_locs.push_back(at);
+    node.comment = fmt::format("holds '{}' as assigned, for the blocks that read it earlier in the cycle", var);
+    b.copy_of[var] = n;
+    b.copies_at[place].push_back(n);
+    return n;
+  }
 
-    std::string out = fmt::format("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<!-- Imported by fbchart import "
-                                  "plcopen from {} -->\n<chart name=\"{}\" baseClock=\"{}\">\n  <runtimeGroups>\n",
-                                  html_escape(path), html_escape(name), format_duration(base));
-    for (const auto& g : groups)
-      out += fmt::format("    <group number=\"{}\" sampling=\"{}\"/>\n", g.number, html_escape(g.sampling));
-    out += "  </runtimeGroups>\n  <parameters>\n";
-    for (const auto& v : globals_by_list["parameters"].children("variable"))
-      out += fmt::format("    <param name=\"{}\" type=\"{}\" value=\"{}\"{}/>\n", v.attribute("name").value(),
-                         type_of(v), literal(v.child("initialValue").child("simpleValue").attribute("value").value()),
-                         attr("unit", unit_of(v)));
-    out += "  </parameters>\n  <interface>\n";
-    for (const auto& v : globals_by_list["inputs"].children("variable"))
-      out += fmt::format("    <input name=\"{}\" type=\"{}\"{} default=\"{}\"/>\n", v.attribute("name").value(),
-                         type_of(v), attr("unit", unit_of(v)),
-                         literal(v.child("initialValue").child("simpleValue").attribute("value").value()));
-    for (const auto& v : globals_by_list["outputs"].children("variable")) {
-      const std::string oname = v.attribute("name").value();
-      const auto w = writer_of.find(oname);
-      if (w == writer_of.end()) {
-        diags.error(at(v), fmt::format("output '{}': no outVariable of any POU writes it", oname));
-        continue;
-      }
-      out += fmt::format("    <output name=\"{}\" type=\"{}\"{} from=\"{}\"/>\n", oname, type_of(v),
-                         attr("unit", unit_of(v)), w->second);
+  void emit_copies(Body& b, int place) {
+    const auto it = b.copies_at.find(place);
+    if (it == b.copies_at.end()) return;
+    for (const int n : it->second)
+      if (b.emitted_copies.insert(n).second) b.chart->sequence.push_back(n);
+  }
+
+  Val var_value(Body& b, const std::string& expr, const SourceLoc& at) {
+    if (iec::looks_literal(expr)) {
+      bool ok = true;
+      return literal_val(expr, at, &ok);
     }
-    out += "  </interface>\n  <blocks>\n";
-    for (const auto& g : groups) {
-      const auto fbd = g.pou.child("body").child("FBD");
-      if (!fbd) {
-        diags.error(at(g.pou), fmt::format("POU '{}' has no FBD body", g.pou.attribute("name").value()));
-        continue;
+    if (const auto dot = expr.find('.'); dot != std::string::npos) {
+      const std::string inst = expr.substr(0, dot), out = expr.substr(dot + 1);
+      const auto it = b.instance_elem.find(inst);
+      if (it == b.instance_elem.end()) {
+        problem(at, fmt::format("'{}': no function block instance '{}' is called in this body", expr, inst));
+        return {};
       }
-      std::map<std::string, pugi::xml_node> by_id;
-      for (const auto& e : fbd.children()) by_id[e.attribute("localId").value()] = e;
-      std::vector<pugi::xml_node> blocks;
-      for (const auto& b : fbd.children("block")) blocks.push_back(b);
-      std::stable_sort(blocks.begin(), blocks.end(), [](auto& a, auto& b) {
-        return a.attribute("executionOrderId").as_ullong() < b.attribute("executionOrderId").as_ullong();
-      });
-      for (const auto& b : blocks) {
-        out += fmt::format("    <block type=\"{}\" name=\"{}\" group=\"{}\">", b.attribute("typeName").value(),
-                           b.attribute("instanceName").value(), g.number);
-        for (const auto& v : b.child("inputVariables").children("variable")) {
-          const auto c = v.child("connectionPointIn").child("connection");
-          if (!c) continue;  // the block's default
-          const std::string pin = v.attribute("formalParameter").value();
-          const auto src = by_id.find(c.attribute("refLocalId").value());
-          if (src == by_id.end()) {
-            diags.error(at(c), fmt::format("{}.{}: refLocalId {} names no element of the POU",
-                                           b.attribute("instanceName").value(), pin, c.attribute("refLocalId").value()));
-            continue;
+      return output_of(b, it->second, out, at, kEndOfCycle);
+    }
+    if (!identifier(expr)) {
+      problem(at, fmt::format("expression '{}': only a variable name or a literal can be mapped, not an "
+                              "expression",
+                              expr));
+      return {};
+    }
+    if (const auto it = b.var_cache.find(expr); it != b.var_cache.end()) return it->second;
+    if (b.resolving.count(expr)) {
+      problem(at, fmt::format("variable '{}' is assigned from itself with no block in between", expr));
+      return {};
+    }
+    const Var* v = var_of(b, expr);
+    if (!v) {
+      problem(at, fmt::format("'{}' is no variable of POU '{}' nor a global one", expr, b.pou->name));
+      return {};
+    }
+    if (v->derived) {
+      problem(at, fmt::format("'{}' is a {} instance, not a value: read one of its outputs ('{}.Q')", expr, v->type, expr));
+      return {};
+    }
+    bool time = false;
+    const auto t = chart_type(*v, &time);
+    if (!t) {
+      problem(v->loc, type_problem(*v));
+      return {};
+    }
+    const std::string key = (is_global(b, expr) ? "" : b.prefix) + (v->original.empty() ? expr : v->original);
+    b.resolving.insert(expr);
+    Val out;
+    const std::string list = is_global(b, expr) ? global_list(expr) : std::string();
+    // A written variable is a wire from its writer, in this body or (a global) in another.
+    std::vector<std::pair<Body*, const Elem*>> ws;
+    if (is_global(b, expr)) {
+      if (const auto g = global_writer.find(expr); g != global_writer.end()) ws.push_back(g->second);
+    } else {
+      for (const Elem* w : b.writers[expr]) ws.push_back({&b, w});
+    }
+    if (v->kind == VarKind::Input && !ws.empty()) {
+      problem(ws[0].second->loc, fmt::format("input variable '{}' is written in the body: an interface input cannot be", expr));
+    } else if (v->kind == VarKind::InOut) {
+      problem(v->loc, fmt::format("VAR_IN_OUT '{}': a chart interface has no in-out connector", expr));
+    } else if (v->kind == VarKind::Input || list == "inputs" || v->address.rfind("%I", 0) == 0) {
+      out.k = Val::K::Input;
+      out.text = key;
+      out.type = t;
+      out.time = time;
+      add_input(*b.chart, key, *v, *t, time);
+    } else if (!ws.empty()) {
+      if (ws.size() > 1 || (is_global(b, expr) && false)) {
+        problem(ws[1].second->loc, fmt::format("variable '{}' is written in {} places; a wire has one writer", expr, ws.size()));
+      } else {
+        Body& wb = *ws[0].first;
+        const Elem* w = ws[0].second;
+        if (w->in.links.size() != 1) {
+          problem(w->loc, fmt::format("assignment to '{}' has {} connections; it needs one", expr, w->in.links.size()));
+        } else {
+          const auto when = wb.write_after.find(expr);
+          out = resolve_link(wb, w->in.links[0], when == wb.write_after.end() ? kEndOfCycle : when->second);
+          if (out.k == Val::K::Node && wb.chart != b.chart) {
+            problem(at, fmt::format("'{}' is written inside function block '{}' and read outside it", expr, wb.pou->name));
+            out = {};
           }
-          const std::string sname = src->second.name();
-          if (sname == "block") {
-            // Reading a block that runs later (or itself) is the previous cycle's value: said so, as the
-            // exported chart had it.
-            const bool later = src->second.attribute("executionOrderId").as_ullong() >=
-                               b.attribute("executionOrderId").as_ullong();
-            out += fmt::format("<pin name=\"{}\" from=\"{}.{}\"{}/>", pin, src->second.attribute("instanceName").value(),
-                               c.attribute("formalParameter").value(), later ? " feedback=\"true\"" : "");
-            continue;
-          }
-          const std::string expr = src->second.child_value("expression");
-          const auto k = kind.find(expr);
-          if (k == kind.end())
-            out += fmt::format("<pin name=\"{}\" value=\"{}\"/>", pin, html_escape(literal(expr)));
-          else if (k->second == "parameters")
-            out += fmt::format("<pin name=\"{}\" param=\"{}\"/>", pin, expr);
-          else if (k->second == "inputs")
-            out += fmt::format("<pin name=\"{}\" input=\"{}\"/>", pin, expr);
-          else if (writer_of.count(expr))
-            out += fmt::format("<pin name=\"{}\" from=\"{}\"/>", pin, writer_of[expr]);
-          else
-            diags.error(at(src->second), fmt::format("{}.{}: global '{}' is written by no POU",
-                                                     b.attribute("instanceName").value(), pin, expr));
+          // The variable's own declaration decides the type of what it carries.
+          if (out.k == Val::K::Const) out.type = t, out.time = time, out.integer = false;
         }
-        out += "</block>\n";
+      }
+    } else if (v->kind == VarKind::Output) {
+      problem(v->loc, fmt::format("output variable '{}' is read but never written", expr));
+    } else {
+      // Read, never written: a parameter with the declared initial value.
+      out.k = Val::K::Param;
+      out.text = key;
+      out.type = t;
+      out.time = time;
+      add_param(*b.chart, key, *v, *t, time);
+    }
+    b.resolving.erase(expr);
+    // A value declared in s (fbchart's unit) is a time as much as a TIME is.
+    if (v->unit == "s" && (out.k == Val::K::Param || out.k == Val::K::Input)) out.time = true;
+    b.var_cache[expr] = out;
+    return out;
+  }
+
+  std::string initial_text(const Var& v, DataType t, bool time) {
+    if (v.initial.empty()) return t == DataType::BOOL ? "false" : "0";
+    std::string why;
+    const auto lit = iec::parse_literal(v.initial, &why);
+    if (!lit) {
+      problem(v.loc, fmt::format("variable '{}': initial value '{}': {}", v.name, v.initial, why));
+      return "0";
+    }
+    if (time != lit->time) {
+      problem(v.loc, fmt::format("variable '{}': initial value '{}' is {} a duration, the variable {}", v.name,
+                                 v.initial, lit->time ? "" : "not", time ? "is a TIME" : "is not"));
+      return "0";
+    }
+    std::string w;
+    if (!fbc::parse_literal(lit->text, t, "", &w)) {
+      problem(v.loc, fmt::format("variable '{}': initial value '{}' does not fit {}: {}", v.name, v.initial,
+                                 type_name(t), w));
+      return "0";
+    }
+    return lit->text;
+  }
+
+  void add_param(Chart& c, const std::string& name, const Var& v, DataType t, bool time) {
+    for (const auto& q : c.params)
+      if (q.name == name) return;
+    c.names.insert(name);
+    c.params.push_back({name, t, initial_text(v, t, time), time ? "s" : v.unit, v.doc, v.loc});
+  }
+  void add_input(Chart& c, const std::string& name, const Var& v, DataType t, bool time) {
+    for (const auto& q : c.inputs)
+      if (q.name == name) return;
+    c.names.insert(name);
+    Signal s{name, t, time ? "s" : v.unit, v.doc, v.bico, initial_text(v, t, time), {}, v.loc};
+    c.inputs.push_back(std::move(s));
+  }
+
+  // The value on a connection: a block's output, a variable, a connector's.
+  Val resolve_link(Body& b, const plc::Link& l, int reader) {
+    const auto it = b.by_id.find(l.ref);
+    if (it == b.by_id.end()) {
+      problem(l.loc, fmt::format("refLocalId {} names no element of POU '{}'", l.ref, b.pou->name));
+      return {};
+    }
+    const Elem* e = it->second;
+    switch (e->kind) {
+      case ElemKind::Block: return output_of(b, e, l.formal, l.loc, reader);
+      case ElemKind::InVariable:
+        if (e->negated) {
+          problem(e->loc, fmt::format("negated inVariable '{}': negate the block input instead", e->expression));
+          return {};
+        }
+        return resolve_var(b, e->expression, e->loc, reader);
+      case ElemKind::InOutVariable:
+        if (e->in.links.size() == 1) return resolve_link(b, e->in.links[0], reader);
+        return resolve_var(b, e->expression, e->loc, reader);
+      case ElemKind::Connector:  // CODESYS's CFC wires through connectors readers name directly
+        if (e->in.links.size() == 1) return resolve_link(b, e->in.links[0], reader);
+        problem(e->loc, fmt::format("connector '{}' needs one connection", e->name));
+        return {};
+      case ElemKind::Continuation: {
+        const auto c = b.connectors.find(e->name);
+        if (c == b.connectors.end()) {
+          problem(e->loc, fmt::format("continuation '{}' has no connector of that name", e->name));
+          return {};
+        }
+        if (c->second->in.links.size() != 1) {
+          problem(c->second->loc, fmt::format("connector '{}' needs one connection", e->name));
+          return {};
+        }
+        return resolve_link(b, c->second->in.links[0], reader);
+      }
+      default:
+        problem(l.loc, fmt::format("a connection reads <{}> (localId {}), which gives no value", e->tag, l.ref));
+        return {};
+    }
+  }
+
+  Val output_of(Body& b, const Elem* e, const std::string& formal, const SourceLoc& at, int reader) {
+    auto& x = b.exp[e];
+    if (x.failed) return {};
+    if (!x.passthrough.empty()) {
+      for (const auto& pin : e->inputs)
+        if (upper(pin.formal) == x.passthrough && pin.links.size() == 1) return resolve_link(b, pin.links[0], reader);
+      problem(e->loc, "MOVE: its input IN is not connected");
+      return {};
+    }
+    std::string f = upper(formal);
+    if (f.empty() && x.outputs.size() == 1) f = x.outputs.begin()->first;
+    // CODESYS names an operator's output Out1 (or "" in CFC, or after the function).
+    if (f.empty() || ((f == upper(e->type_name) || f == "OUT1") && x.outputs.count("OUT") && !x.outputs.count(f))) f = "OUT";
+    const auto it = x.outputs.find(f);
+    if (it == x.outputs.end()) {
+      if (const auto u = x.unreadable.find(f); u != x.unreadable.end())
+        problem(at, fmt::format("{}.{} is read: {}", e->instance.empty() ? e->type_name : e->instance, f, u->second));
+      else
+        problem(at, fmt::format("{} has no output '{}'", e->instance.empty() ? e->type_name : e->instance, formal));
+      return {};
+    }
+    return it->second;
+  }
+
+  // ---- types, before anything is built: a generic function's operands decide its block ----
+  std::optional<DataType> link_type(Body& b, const plc::Link& l, bool* integer_literal) {
+    const auto it = b.by_id.find(l.ref);
+    if (it == b.by_id.end()) return std::nullopt;
+    const Elem* e = it->second;
+    if (e->kind == ElemKind::InVariable || (e->kind == ElemKind::InOutVariable && e->in.links.empty())) {
+      const std::string& ex = e->expression;
+      if (iec::looks_literal(ex)) {
+        const auto lit = iec::parse_literal(ex, nullptr);
+        if (lit && lit->integer) *integer_literal = true;
+        return lit ? lit->type : std::nullopt;
+      }
+      if (const auto dot = ex.find('.'); dot != std::string::npos) {
+        const auto inst = b.instance_elem.find(ex.substr(0, dot));
+        if (inst == b.instance_elem.end()) return std::nullopt;
+        return output_type(b, inst->second, ex.substr(dot + 1));
+      }
+      const Var* v = var_of(b, ex);
+      bool time = false;
+      return v ? chart_type(*v, &time) : std::nullopt;
+    }
+    if ((e->kind == ElemKind::InOutVariable || e->kind == ElemKind::Connector) && e->in.links.size() == 1)
+      return link_type(b, e->in.links[0], integer_literal);
+    if (e->kind == ElemKind::Continuation) {
+      const auto c = b.connectors.find(e->name);
+      if (c == b.connectors.end() || c->second->in.links.size() != 1) return std::nullopt;
+      return link_type(b, c->second->in.links[0], integer_literal);
+    }
+    if (e->kind == ElemKind::Block) return output_type(b, e, l.formal);
+    return std::nullopt;
+  }
+
+  std::optional<DataType> output_type(Body& b, const Elem* e, const std::string& formal) {
+    const std::string t = upper(e->type_name), f = upper(formal);
+    if (const Pou* fb = p.pou(e->type_name); fb && !iec::is_standard(t)) {
+      for (const auto& v : fb->vars)
+        if (upper(v.name) == f && v.kind == VarKind::Output) {
+          bool time = false;
+          return chart_type(v, &time);
+        }
+      return std::nullopt;
+    }
+    if (iec::is_function_block(t)) return DataType::BOOL;  // Q, Q1 of RS, SR, triggers and timers
+    return iec::result_type(t, operand_type(b, e));
+  }
+
+  std::optional<DataType> operand_type(Body& b, const Elem* e) {
+    if (const auto it = b.operand_cache.find(e); it != b.operand_cache.end()) return it->second;
+    if (b.typing.count(e)) return std::nullopt;  // a loop: the other operands decide
+    b.typing.insert(e);
+    std::optional<DataType> t;
+    bool integer = false;
+    const std::string name = upper(e->type_name);
+    for (const auto& pin : e->inputs) {
+      if (!iec::is_operand(name, upper(pin.formal)) || pin.links.size() != 1) continue;
+      bool lit_int = false;
+      const auto pt = link_type(b, pin.links[0], &lit_int);
+      integer = integer || lit_int;
+      if (pt && !t) t = pt;
+    }
+    if (!t && integer) t = DataType::INT;  // whole-number literals only: IEC's ANY_INT, INT as a default
+    b.typing.erase(e);
+    b.operand_cache[e] = t;
+    return t;
+  }
+
+  // ---- building ----
+  int add_node(Body& b, std::string type, const std::string& name, const SourceLoc& at) {
+    Node n;
+    n.type = std::move(type);
+    n.name = b.chart->unique(name);
+    n.group = b.group;
+    n.loc = at;
+    n.bt = BlockRegistry::global().find(n.type);
+    n.rank = b.current;
+    b.chart->nodes.push_back(std::move(n));
+    return static_cast<int>(b.chart->nodes.size() - 1);
+  }
+
+  std::string node_base(const Body& b, const Elem* e) {
+    if (!e->instance.empty()) {
+      const Var* v = b.pou->var(e->instance);
+      return b.prefix + (v && !v->original.empty() ? v->original : e->instance);
+    }
+    return b.prefix + fmt::format("{}_{}", e->type_name, e->id);
+  }
+
+  // Phase 1: every block's nodes and output values, so a later block can be read (feedback).
+  void expand(Body& b, const Elem* e) {
+    auto& x = b.exp[e];
+    const std::string t = upper(e->type_name);
+    const std::string base = node_base(b, e);
+    if (!identifier(base)) {
+      problem(e->loc, fmt::format("block name '{}' is not an identifier", base));
+      x.failed = true;
+      return;
+    }
+    // A DCC block type declared as a function block (as fbchart's export writes it): that block.
+    if (const Pou* fb = p.pou(e->type_name); fb && !fb->dcc_type.empty()) {
+      const BlockType* bt = BlockRegistry::global().find(fb->dcc_type);
+      if (!bt) {
+        problem(fb->loc, fmt::format("function block '{}' declares DCC block type '{}', which fbchart does not have",
+                                     fb->name, fb->dcc_type));
+        x.failed = true;
+        return;
+      }
+      iec::Recipe r;
+      r.blocks.push_back({std::string(bt->name), "", {}});
+      for (const auto& ps : bt->pins)
+        if (ps.dir == PinDir::In)
+          r.blocks[0].pins.push_back({std::string(ps.name), iec::Arg{iec::Arg::Kind::Iec, upper(std::string(ps.name)), -1, {}, false, {}}});
+        else
+          r.outputs.push_back({upper(std::string(ps.name)), {0, std::string(ps.name)}});
+      x.nodes.push_back(add_node(b, std::string(bt->name), base, e->loc));
+      for (const auto& [formal, where] : r.outputs) {
+        Val o;
+        o.k = Val::K::Node;
+        o.node = x.nodes[0];
+        o.pin = where.second;
+        for (const auto& ps : bt->pins)
+          if (ps.name == o.pin) o.type = ps.type;
+        x.outputs[formal] = o;
+      }
+      x.recipe = std::move(r);
+      return;
+    }
+    // A user function block with an FBD body: a sub-chart.
+    if (const Pou* fb = p.pou(e->type_name); fb && !iec::is_standard(t)) {
+      if (fb->kind == plc::PouKind::Function) {
+        problem(e->loc, fmt::format("user function '{}': only function blocks become sub-charts; make it a function block",
+                                    fb->name));
+        x.failed = true;
+        return;
+      }
+      Chart* sub = subchart(*fb, b);
+      if (!sub) {
+        x.failed = true;
+        return;
+      }
+      if (e->instance.empty()) {
+        problem(e->loc, fmt::format("call of function block '{}' with no instance name", fb->name));
+        x.failed = true;
+        return;
+      }
+      Node n;
+      n.file = sub->file;
+      n.name = b.chart->unique(base);
+      n.group = b.group;
+      n.loc = e->loc;
+      n.fb = fb;
+      n.rank = b.current;
+      b.chart->nodes.push_back(std::move(n));
+      const int id = static_cast<int>(b.chart->nodes.size() - 1);
+      x.nodes.push_back(id);
+      for (const auto& v : fb->vars)
+        if (v.kind == VarKind::Output) {
+          bool time = false;
+          Val o;
+          o.k = Val::K::Node;
+          o.node = id;
+          o.pin = v.name;
+          o.type = chart_type(v, &time);
+          o.time = time;
+          x.outputs[upper(v.name)] = o;
+        }
+      return;
+    }
+    if (!iec::is_standard(t)) {
+      std::string pins;
+      for (const auto& i : e->inputs) pins += (pins.empty() ? "" : ", ") + i.formal;
+      std::string outs;
+      for (const auto& o : e->outputs) outs += (outs.empty() ? "" : ", ") + o.formal;
+      problem(e->loc, fmt::format("block type '{}' ({}): neither an IEC standard function nor a function block of "
+                                  "this file; inputs {}, outputs {}. docs/porting.md lists what is mapped",
+                                  e->type_name, e->instance.empty() ? "a function" : "instance " + e->instance,
+                                  pins.empty() ? "none" : pins, outs.empty() ? "none" : outs));
+      x.failed = true;
+      return;
+    }
+    std::vector<std::string> formals;
+    for (const auto& pin : e->inputs) {
+      const std::string f = upper(pin.formal);
+      if (f == "EN") continue;
+      formals.push_back(f);
+    }
+    std::string why;
+    auto r = iec::recipe(t, operand_type(b, e), formals, &why);
+    if (!r) {
+      problem(e->loc, fmt::format("{}{}: {}", e->type_name, e->instance.empty() ? "" : " " + e->instance, why));
+      x.failed = true;
+      return;
+    }
+    if (!r->passthrough.empty()) {
+      x.passthrough = r->passthrough;
+      return;
+    }
+    for (const auto& rb : r->blocks) {
+      std::string type = rb.type;
+      if (t == "MUX" && type == "NCM_I") {
+        // The comparators take K's type.
+        for (const auto& pin : e->inputs)
+          if (upper(pin.formal) == "K" && pin.links.size() == 1) {
+            bool li = false;
+            if (link_type(b, pin.links[0], &li) == DataType::DINT) type = "NCM_D";
+          }
+      }
+      x.nodes.push_back(add_node(b, type, rb.role.empty() ? base : base + "_" + rb.role, e->loc));
+    }
+    for (const auto& [formal, where] : r->outputs) {
+      Val o;
+      o.k = Val::K::Node;
+      o.node = x.nodes[static_cast<std::size_t>(where.first)];
+      o.pin = where.second;
+      const Node& n = b.chart->nodes[static_cast<std::size_t>(o.node)];
+      if (n.bt)
+        for (const auto& ps : n.bt->pins)
+          if (ps.name == o.pin) o.type = ps.type;
+      x.outputs[formal] = o;
+    }
+    for (const auto& [formal, reason] : r->unmapped_outputs) x.unreadable[formal] = reason;
+    // A negated output: a NOT right after the block, which every reader of that output reads.
+    for (const auto& op : e->outputs) {
+      const std::string f = upper(op.formal) == upper(e->type_name) ? "OUT" : upper(op.formal);
+      if (f == "ENO") continue;
+      if (!op.negated) continue;
+      auto it = x.outputs.find(f);
+      if (it == x.outputs.end()) continue;
+      if (it->second.type != DataType::BOOL) {
+        problem(op.loc, fmt::format("{}.{}: only a BOOL output can be negated", base, op.formal));
+        continue;
+      }
+      const int nn = add_node(b, "NOT", base + "_not" + f, op.loc);
+      b.chart->nodes[static_cast<std::size_t>(nn)].pins.push_back({"I", it->second});
+      b.chart->nodes[static_cast<std::size_t>(nn)].pin_locs.push_back(op.loc);
+      x.after.push_back(nn);
+      Val nv;
+      nv.k = Val::K::Node;
+      nv.node = nn;
+      nv.pin = "Q";
+      nv.type = DataType::BOOL;
+      it->second = nv;
+    }
+    x.recipe = std::move(r);
+  }
+
+  // A value that has to pass an inserted node first (negation, edge): that node runs before `before`.
+  Val through(Body& b, const std::string& type, const std::string& name, Val v, const SourceLoc& at,
+              std::vector<std::pair<std::string, Val>> extra = {}) {
+    const int n = add_node(b, type, name, at);
+    Node& node = b.chart->nodes[static_cast<std::size_t>(n)];
+    node.pins.push_back({node.bt && !node.bt->pins.empty() && node.bt->pins[0].name == "I1" ? "I1" : "I", std::move(v)});
+    node.pin_locs.push_back(at);
+    for (auto& e : extra) node.pins.push_back(std::move(e)), node.pin_locs.push_back(at);
+    b.chart->sequence.push_back(n);
+    Val out;
+    out.k = Val::K::Node;
+    out.node = n;
+    out.pin = "Q";
+    out.type = DataType::BOOL;
+    return out;
+  }
+
+  // Phase 2: in run sequence, each block's connectors.
+  void emit(Body& b, const Elem* e) {
+    auto& x = b.exp[e];
+    if (x.failed || !x.passthrough.empty()) return;
+    const std::string base = node_base(b, e);
+    std::map<std::string, std::pair<Val, SourceLoc>> in;  // IEC formal -> value
+    for (const auto& pin : e->inputs) {
+      const std::string f = upper(pin.formal);
+      if (pin.links.empty()) continue;
+      if (pin.links.size() > 1) {
+        problem(pin.loc, fmt::format("{}.{}: {} connections on one input", base, pin.formal, pin.links.size()));
+        continue;
+      }
+      Val v = resolve_link(b, pin.links[0], b.current);
+      if (v.k == Val::K::None) continue;
+      if (f == "EN") {
+        if (!(v.k == Val::K::Const && v.text == "true"))
+          problem(pin.loc, fmt::format("{}.EN: a block that runs only when enabled has no equivalent; connect EN "
+                                       "to TRUE or remove it",
+                                       base));
+        continue;
+      }
+      if (pin.negated || !pin.edge.empty()) {
+        if (v.type != DataType::BOOL) {
+          problem(pin.loc, fmt::format("{}.{}: only a BOOL input can be negated or edge-triggered", base, pin.formal));
+          continue;
+        }
+        if (pin.negated) {
+          if (v.k == Val::K::Const)
+            v.text = v.text == "true" ? "false" : "true";
+          else
+            v = through(b, "NOT", base + "_not" + f, v, pin.loc);
+        }
+        if (pin.edge == "rising") {
+          Val t0;
+          t0.k = Val::K::Const;
+          t0.text = "0";
+          v = through(b, "MFP", base + "_rise" + f, v, pin.loc, {{"T", t0}});
+        } else if (pin.edge == "falling") {
+          problem(pin.loc, fmt::format("{}.{}: a falling-edge input; use an F_TRIG block", base, pin.formal));
+          continue;
+        }
+      }
+      in[f] = {v, pin.loc};
+    }
+    for (const auto& pin : e->inouts)
+      if (!pin.links.empty()) problem(pin.loc, fmt::format("{}.{}: VAR_IN_OUT connectors have no equivalent", base, pin.formal));
+
+    if (x.nodes.size() == 1 && !x.recipe && b.chart->nodes[static_cast<std::size_t>(x.nodes[0])].fb) {
+      // A sub-chart instance: its inputs by name.
+      Node& n = b.chart->nodes[static_cast<std::size_t>(x.nodes[0])];
+      for (auto& [f, vl] : in) {
+        std::string name;
+        for (const auto& v : n.fb->vars)
+          if (upper(v.name) == f && v.kind == VarKind::Input) name = v.name;
+        if (name.empty()) {
+          problem(vl.second, fmt::format("{}: function block {} has no input '{}'", base, n.fb->name, f));
+          continue;
+        }
+        n.pins.push_back({name, vl.first});
+        n.pin_locs.push_back(vl.second);
+      }
+      b.chart->sequence.push_back(x.nodes[0]);
+      return;
+    }
+    const iec::Recipe& r = *x.recipe;
+    std::set<std::string> used;
+    for (std::size_t k = 0; k < r.blocks.size(); ++k) {
+      Node& n = b.chart->nodes[static_cast<std::size_t>(x.nodes[k])];
+      for (const auto& [pin, arg] : r.blocks[k].pins) {
+        Val v;
+        SourceLoc at = e->loc;
+        if (arg.kind == iec::Arg::Kind::Iec) {
+          const auto it = in.find(arg.iec);
+          used.insert(arg.iec);
+          if (it == in.end()) continue;  // open: the connector's default
+          v = it->second.first;
+          at = it->second.second;
+        } else if (arg.kind == iec::Arg::Kind::Node) {
+          v.k = Val::K::Node;
+          v.node = x.nodes[static_cast<std::size_t>(arg.node)];
+          v.pin = arg.pin;
+          v.feedback = arg.feedback;
+        } else {
+          v.k = Val::K::Const;
+          v.text = arg.value;
+        }
+        n.pins.push_back({pin, v});
+        n.pin_locs.push_back(at);
+      }
+      b.chart->sequence.push_back(x.nodes[k]);
+    }
+    for (const auto& [f, vl] : in)
+      if (!used.count(f))
+        problem(vl.second, fmt::format("{}: {} has no input '{}' fbchart maps", base, e->type_name, f));
+    // What the block's IEC semantics need that a free block does not check itself.
+    const std::string t = upper(e->type_name);
+    if (t == "LIMIT") {
+      const auto mn = in.find("MN"), mx = in.find("MX");
+      if (mn != in.end() && mx != in.end() && mn->second.first.k == Val::K::Const && mx->second.first.k == Val::K::Const &&
+          std::stod(mn->second.first.text) > std::stod(mx->second.first.text))
+        problem(e->loc, fmt::format("{}: MN > MX; IEC's LIMIT gives MN there, LIM gives MX", base));
+    }
+    if (t == "TP") {
+      const auto pt = in.find("PT");
+      if (pt == in.end() || (pt->second.first.k == Val::K::Const && std::stod(pt->second.first.text) == 0))
+        problem(e->loc, fmt::format("{}: PT = 0; IEC's TP gives no pulse, MFP one of one cycle", base));
+    }
+    for (const int nn : x.after) b.chart->sequence.push_back(nn);
+  }
+
+  void expand_all(Body& b) {
+    for (std::size_t j = 0; j < b.order.size(); ++j) {
+      b.current = static_cast<int>(j);
+      expand(b, b.order[j]);
+    }
+  }
+  void emit_all(Body& b) {
+    for (std::size_t j = 0; j < b.order.size(); ++j) {
+      b.current = static_cast<int>(j);
+      emit(b, b.order[j]);
+      emit_copies(b, static_cast<int>(j) + 1);
+    }
+    b.current = static_cast<int>(b.order.size());
+  }
+  void build(Body& b) {
+    expand_all(b);
+    emit_all(b);
+    finish_outputs(b);
+  }
+
+  // A function block type's sub-chart, built once.
+  Chart* subchart(const Pou& fb, const Body& from) {
+    if (const auto it = subchart_of.find(fb.name); it != subchart_of.end()) return it->second;
+    if (fb.body != "FBD") {
+      problem(fb.body_loc.file ? fb.body_loc : fb.loc,
+              fmt::format("function block '{}' has {} body; only FBD bodies can be imported",
+                          fb.name, fb.body.empty() ? "no" : "an " + fb.body));
+      subchart_of[fb.name] = nullptr;
+      return nullptr;
+    }
+    if (!identifier(fb.name)) {
+      problem(fb.loc, fmt::format("function block name '{}' is not an identifier", fb.name));
+      return nullptr;
+    }
+    auto c = std::make_unique<Chart>();
+    c->name = fb.name;
+    c->file = fb.subchart.empty() ? fb.name + ".xml" : fb.subchart;
+    c->doc = fb.doc;
+    c->base_clock = charts[0]->base_clock;
+    const Group& g = group_of(from.group);
+    c->groups.push_back({1, g.sampling, fmt::format("the sampling of the task that first calls {}; an instance's "
+                                                    "group= sets the one it runs in",
+                                                    fb.name),
+                         fb.loc});
+    Chart* raw = c.get();
+    charts.push_back(std::move(c));
+    subchart_of[fb.name] = raw;
+    auto body = std::make_unique<Body>();
+    body->pou = &fb;
+    body->chart = raw;
+    body->group = 1;
+    Body* bb = body.get();
+    bodies.push_back(std::move(body));
+    prepare(*bb);
+    build(*bb);
+    return raw;
+  }
+
+  const Group& group_of(int number) const {
+    for (const auto& g : charts[0]->groups)
+      if (g.number == number) return g;
+    return charts[0]->groups.front();
+  }
+
+  // Indexes a body and decides its run sequence.
+  void prepare(Body& b) {
+    const Pou& pou = *b.pou;
+    for (const Elem& e : pou.elems) {
+      if (!e.id.empty()) b.by_id[e.id] = &e;
+      if (e.kind == ElemKind::Connector) b.connectors[e.name] = &e;
+      if ((e.kind == ElemKind::OutVariable || e.kind == ElemKind::InOutVariable) && !e.in.links.empty()) {
+        b.writers[e.expression].push_back(&e);
+        if (is_global(b, e.expression)) {
+          if (global_writer.count(e.expression))
+            problem(e.loc, fmt::format("global '{}' is written by more than one program", e.expression));
+          else
+            global_writer[e.expression] = {&b, &e};
+        }
+      }
+      if (e.kind == ElemKind::Block && !e.instance.empty()) {
+        if (b.instance_elem.count(e.instance))
+          problem(e.loc, fmt::format("instance '{}' is called twice in one body; each call of an instance "
+                                     "needs a block of its own in a chart",
+                                     e.instance));
+        b.instance_elem[e.instance] = &e;
+      }
+      if (e.kind == ElemKind::Other)
+        problem(e.loc, fmt::format("<{}> in an FBD body: jumps, labels, returns and LD/SFC elements have no "
+                                   "equivalent in a chart",
+                                   e.tag));
+    }
+    for (const auto& v : pou.vars) {
+      bool time = false;
+      if (v.derived) {
+        if (!iec::is_standard(upper(v.type)) && !p.pou(v.type))
+          problem(v.loc, fmt::format("variable '{}': function block type '{}' is neither an IEC standard one nor "
+                                     "declared in this file",
+                                     v.name, v.type));
+        continue;
+      }
+      if (!chart_type(v, &time) && v.kind != VarKind::External) {
+        // Reported when read; a declared, unused variable of another type is harmless.
       }
     }
-    out += "  </blocks>\n</chart>\n";
-    return diags.has_errors() ? std::string() : out;
+    order_body(b);
+  }
+
+  // The blocks a connection reads, through connectors, continuations and in-out variables.
+  void sources(const Body& b, const plc::Link& l, std::vector<const Elem*>& out, int depth = 0) {
+    const auto it = b.by_id.find(l.ref);
+    if (it == b.by_id.end() || depth > 64) return;
+    const Elem* e = it->second;
+    if (e->kind == ElemKind::Block) {
+      out.push_back(e);
+    } else if (e->kind == ElemKind::Continuation) {
+      if (const auto c = b.connectors.find(e->name); c != b.connectors.end())
+        for (const auto& cl : c->second->in.links) sources(b, cl, out, depth + 1);
+    } else if (e->kind == ElemKind::Connector || e->kind == ElemKind::InOutVariable) {
+      for (const auto& cl : e->in.links) sources(b, cl, out, depth + 1);
+    }
+  }
+
+  // The run sequence. With executionOrderId on every block (and distinct), the file's order.
+  // Otherwise Beremiz's rule, which CODESYS's network order also meets: the assignments in
+  // sheet order (top to bottom, left to right, then the file's order), each first running the
+  // blocks its value comes from through wires, then the blocks nothing reads. A variable is
+  // assigned where its assignment stands, so a block before it reads the previous cycle's value.
+  void order_body(Body& b) {
+    const Pou& pou = *b.pou;
+    std::vector<const Elem*> blocks, writes;
+    for (const Elem& e : pou.elems) {
+      if (e.kind == ElemKind::Block) blocks.push_back(&e);
+      if (e.kind == ElemKind::OutVariable || e.kind == ElemKind::InOutVariable) writes.push_back(&e);
+    }
+    std::set<long> ids;
+    bool numbered = !blocks.empty();
+    for (const Elem* e : blocks) numbered = numbered && e->exec_order >= 0 && ids.insert(e->exec_order).second;
+    for (const Elem* e : writes)
+      if (e->exec_order >= 0) numbered = numbered && ids.insert(e->exec_order).second;
+    numbered = numbered && !(ids.size() == 1 && *ids.begin() == 0 && blocks.size() > 1);
+    if (!numbered && blocks.size() > 1 && !order_note) {
+      d.note(pou.body_loc, fmt::format("POU '{}': the blocks carry no executionOrderId of their own, so they run as "
+                                       "Beremiz runs them: each assignment in sheet order (top to bottom, left to "
+                                       "right, then the file's order, which is CODESYS's network order), after the "
+                                       "blocks its value is wired from",
+                                       pou.name));
+      order_note = true;
+    }
+    std::set<const Elem*> stack;
+    std::function<void(const Elem*)> pull = [&](const Elem* e) {
+      if (b.rank.count(e) || stack.count(e)) return;  // done, or a wired loop: read as the previous cycle
+      stack.insert(e);
+      for (const auto* pins : {&e->inputs, &e->inouts})
+        for (const auto& pin : *pins)
+          for (const auto& l : pin.links) {
+            std::vector<const Elem*> src;
+            sources(b, l, src);
+            for (const Elem* s : src)
+              if (!numbered || s->exec_order < 0) pull(s);
+          }
+      stack.erase(e);
+      b.rank[e] = static_cast<int>(b.order.size());
+      b.order.push_back(e);
+    };
+    auto assign = [&](const Elem* w) {
+      for (const auto& l : w->in.links) {
+        std::vector<const Elem*> src;
+        sources(b, l, src);
+        for (const Elem* s : src)
+          if (!numbered || s->exec_order < 0) pull(s);
+      }
+      if (!b.write_after.count(w->expression)) b.write_after[w->expression] = static_cast<int>(b.order.size());
+    };
+    auto sheet = [](const Elem* x, const Elem* y) {
+      return std::tie(x->y, x->x, x->order) < std::tie(y->y, y->x, y->order);
+    };
+    if (numbered) {
+      std::vector<const Elem*> items = blocks;
+      for (const Elem* w : writes)
+        if (w->exec_order >= 0) items.push_back(w);
+      std::stable_sort(items.begin(), items.end(), [](auto* x, auto* y) { return x->exec_order < y->exec_order; });
+      for (const Elem* e : items) e->kind == ElemKind::Block ? pull(e) : assign(e);
+      for (const Elem* w : writes)
+        if (w->exec_order < 0 && !b.write_after.count(w->expression)) b.write_after[w->expression] = static_cast<int>(b.order.size());
+      return;
+    }
+    std::stable_sort(writes.begin(), writes.end(), sheet);
+    std::stable_sort(blocks.begin(), blocks.end(), sheet);
+    for (const Elem* w : writes) assign(w);
+    for (const Elem* e : blocks) pull(e);
+  }
+
+  // Output variables of a body: the interface outputs of its chart.
+  void finish_outputs(Body& b) {
+    for (const auto& v : b.pou->vars) {
+      // A program's written variables can be watched from outside (IEC: instance.var): outputs too.
+      const bool watched = b.pou->kind == plc::PouKind::Program && !v.derived && !b.writers[v.name].empty() &&
+                           (v.kind == VarKind::Local || v.kind == VarKind::Temp);
+      if (v.kind != VarKind::Output && v.address.rfind("%Q", 0) != 0 && !watched) continue;
+      const std::string key = b.prefix + (v.original.empty() ? v.name : v.original);
+      bool time = false;
+      const auto t = chart_type(v, &time);
+      if (!t) {
+        problem(v.loc, type_problem(v));
+        continue;
+      }
+      if (b.writers[v.name].empty()) {
+        problem(v.loc, fmt::format("output variable '{}' is never written, so the chart has nothing to give it", v.name));
+        continue;
+      }
+      add_output(b, key, v, *t, time);
+    }
+  }
+
+  void add_output(Body& b, const std::string& key, const Var& v, DataType t, bool time) {
+    Val from = resolve_var(b, v.name, v.loc, kEndOfCycle);
+    if (from.k == Val::K::None) {
+      if (opt.partial) d.warning(v.loc, fmt::format("output '{}' left out: what writes it was skipped", v.name));
+      return;
+    }
+    if (from.k != Val::K::Node) {
+      // A chart output comes from a block: a copy of the value, at the end of the cycle.
+      const int n = copy_node(b, v.name, from, static_cast<int>(b.order.size()), v.loc);
+      if (n < 0) return;
+      emit_copies(b, static_cast<int>(b.order.size()));
+      from.k = Val::K::Node;
+      from.node = n;
+      from.pin = from.type == DataType::BOOL ? "Q" : "Y";
+    }
+    for (const auto& o : b.chart->outputs)
+      if (o.name == key) return;
+    b.chart->names.insert(key);
+    Signal s{key, t, time ? "s" : v.unit, v.doc, v.bico, {}, from, v.loc};
+    b.chart->outputs.push_back(std::move(s));
+  }
+
+  // ---- checks of what was built, at the PLCopen places ----
+  std::string val_text(const Chart& c, const Val& v) const {
+    switch (v.k) {
+      case Val::K::Const: return fmt::format("value=\"{}\"", html_escape(v.text));
+      case Val::K::Param: return fmt::format("param=\"{}\"", v.text);
+      case Val::K::Input: return fmt::format("input=\"{}\"", v.text);
+      case Val::K::Node: return fmt::format("from=\"{}.{}\"", c.nodes[static_cast<std::size_t>(v.node)].name, v.pin);
+      default: return {};
+    }
+  }
+
+  void check_pins(Chart& c) {
+    for (auto& n : c.nodes) {
+      if (!n.bt) continue;
+      for (std::size_t k = 0; k < n.pins.size(); ++k) {
+        auto& [pin, v] = n.pins[k];
+        const PinSpec* ps = nullptr;
+        for (const auto& s : n.bt->pins)
+          if (s.name == pin) ps = &s;
+        if (!ps) continue;
+        const SourceLoc at = k < n.pin_locs.size() ? n.pin_locs[k] : n.loc;
+        if (v.k == Val::K::Const) {
+          if (v.time && !ps->unit.empty() && ps->unit != "s") {
+            problem(at, fmt::format("{}.{}: a duration on a connector that is not a time (unit '{}')", n.name, pin, ps->unit));
+            continue;
+          }
+          std::string why;
+          if (!fbc::parse_literal(v.text, ps->type, "", &why))
+            problem(at, fmt::format("{}.{} ({} {}): {}", n.name, pin, n.type, type_name(ps->type), why));
+          continue;
+        }
+        if (v.type && *v.type != ps->type)
+          problem(at, fmt::format("{}.{}: a {} where {} takes {}; IEC would need a conversion here as well", n.name, pin,
+                                  type_name(*v.type), n.type, type_name(ps->type)));
+        else if (v.time && !ps->unit.empty() && ps->unit != "s")
+          problem(at, fmt::format("{}.{}: a TIME on a connector that is not a time", n.name, pin));
+        else if (!v.time && ps->unit == "s" && (v.k == Val::K::Param || v.k == Val::K::Input))
+          d.warning(at, fmt::format("{}.{} takes a time in s; '{}' is a {} taken as seconds", n.name, pin, v.text,
+                                    v.type ? type_name(*v.type) : "value"));
+      }
+    }
+  }
+
+  // ---- writing ----
+  struct Writer {
+    std::string text;
+    std::vector<LineOrigin> origins;
+    int line = 1;
+    void put(const std::string& s, const SourceLoc& from) {
+      if (from.file) origins.push_back({line, from});
+      text += s;
+      line += static_cast<int>(std::count(s.begin(), s.end(), '\n'));
+    }
+  };
+
+  static std::string attr(const char* n, const std::string& v) {
+    return v.empty() ? std::string() : fmt::format(" {}=\"{}\"", n, html_escape(v));
+  }
+
+  std::pair<std::string, std::vector<LineOrigin>> write(Chart& c) {
+    Writer w;
+    std::map<int, std::size_t> pos;
+    for (std::size_t k = 0; k < c.sequence.size(); ++k) pos[c.sequence[k]] = k;
+    w.put(fmt::format("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<!-- Imported by fbchart import plcopen from {} -->\n",
+                      html_escape(path)),
+          {});
+    for (const auto& n : c.notes) w.put(fmt::format("<!-- {} -->\n", html_escape(n)), {});
+    w.put(fmt::format("<chart name=\"{}\" baseClock=\"{}\"{}>\n  <runtimeGroups>\n", c.name, c.base_clock, attr("doc", c.doc)), p.loc);
+    for (const auto& g : c.groups) {
+      if (!g.comment.empty()) w.put(fmt::format("    <!-- {} -->\n", html_escape(g.comment)), g.loc);
+      w.put(fmt::format("    <group number=\"{}\" sampling=\"{}\"/>\n", g.number, g.sampling), g.loc);
+    }
+    w.put("  </runtimeGroups>\n  <parameters>\n", {});
+    for (const auto& q : c.params)
+      w.put(fmt::format("    <param name=\"{}\" type=\"{}\" value=\"{}\"{}{}/>\n", q.name, type_name(q.type), q.value,
+                        attr("unit", q.unit), attr("doc", q.doc)),
+            q.loc);
+    w.put("  </parameters>\n  <interface>\n", {});
+    for (const auto& s : c.inputs)
+      w.put(fmt::format("    <input name=\"{}\" type=\"{}\"{} default=\"{}\"{}{}/>\n", s.name, type_name(s.type),
+                        attr("unit", s.unit), s.value, attr("bico", s.bico), attr("doc", s.doc)),
+            s.loc);
+    for (const auto& s : c.outputs)
+      w.put(fmt::format("    <output name=\"{}\" type=\"{}\"{} {}{}{}/>\n", s.name, type_name(s.type), attr("unit", s.unit),
+                        val_text(c, s.from), attr("bico", s.bico), attr("doc", s.doc)),
+            s.loc);
+    w.put("  </interface>\n  <blocks>\n", {});
+    // Group by group, each in its run sequence: the chart's document order is its run sequence.
+    std::vector<int> groups;
+    for (const auto& g : c.groups) groups.push_back(g.number);
+    for (const int g : groups)
+      for (const int id : c.sequence) {
+        const Node& n = c.nodes[static_cast<std::size_t>(id)];
+        if (n.group != g) continue;
+        std::string pins;
+        for (const auto& [pin, v] : n.pins) {
+          if (v.k == Val::K::None) continue;
+          std::string extra;
+          if (v.k == Val::K::Node) {
+            const Node& src = c.nodes[static_cast<std::size_t>(v.node)];
+            if (v.feedback || (src.group == n.group && pos.count(v.node) && pos[v.node] >= pos[id])) extra = " feedback=\"true\"";
+          }
+          pins += fmt::format("<pin name=\"{}\" {}{}/>", pin, val_text(c, v), extra);
+        }
+        if (n.fb)
+          w.put(fmt::format("    <subchart name=\"{}\" file=\"{}\" group=\"{}\">{}</subchart>\n", n.name, html_escape(n.file),
+                            n.group, pins),
+                n.loc);
+        else
+          w.put(fmt::format("    <block type=\"{}\" name=\"{}\" group=\"{}\"{}>{}</block>\n", n.type, n.name, n.group,
+                            attr("comment", n.comment), pins),
+                n.loc);
+      }
+    w.put("  </blocks>\n</chart>\n", {});
+    return {w.text, w.origins};
+  }
+
+  // ---- the project ----
+  PlcopenImport run() {
+    PlcopenImport result;
+    auto proj = plc::read_project(xml, path, d);
+    if (!proj) return result;
+    p = std::move(*proj);
+    for (const auto& u : p.unknown) {
+      if (u.discardable)
+        d.note(u.loc, fmt::format("{} ignored: it says handleUnknown=\"discard\"", u.what));
+      else
+        problem(u.loc, fmt::format("{}: fbchart does not know what it means, so it cannot keep it", u.what));
+    }
+    auto top = std::make_unique<Chart>();
+    top->name = as_identifier(p.name.empty() ? "imported" : p.name);
+    if (top->name != p.name && !p.name.empty())
+      top->notes.push_back(fmt::format("project name '{}' written as the identifier '{}'", p.name, top->name));
+    top->file = opt.chart_file;
+    top->doc = p.chart_doc;
+    charts.push_back(std::move(top));
+    Chart& c = *charts[0];
+
+    // Program instances: from the tasks, or the one program of the file.
+    struct Instance {
+      std::string name;
+      const Pou* pou;
+      const plc::Task* task;
+    };
+    std::vector<Instance> instances;
+    std::vector<const plc::Task*> tasks;
+    for (const auto& t : p.tasks) {
+      if (t.name.empty()) {
+        problem(t.loc, fmt::format("program instance '{}' belongs to no task: it has no cycle time",
+                                   t.instances.empty() ? "" : t.instances[0].first));
+        continue;
+      }
+      if (!t.single.empty() || t.interval.empty()) {
+        problem(t.loc, fmt::format("task '{}' is triggered by an event ('{}'), not cyclic: a runtime group runs at a "
+                                   "fixed sampling time",
+                                   t.name, t.single));
+        continue;
+      }
+      tasks.push_back(&t);
+      for (const auto& [iname, type] : t.instances) {
+        const Pou* pou = p.pou(type);
+        if (!pou) {
+          problem(t.loc, fmt::format("task '{}' runs '{}', which no POU of the file declares", t.name, type));
+          continue;
+        }
+        if (!opt.program.empty() && pou->name != opt.program) continue;
+        instances.push_back({iname, pou, &t});
+      }
+    }
+    if (p.tasks.empty() || (tasks.empty() && instances.empty() && !d.has_errors())) {
+      std::vector<const Pou*> programs;
+      for (const auto& pou : p.pous)
+        if (pou.kind == plc::PouKind::Program && (opt.program.empty() || pou.name == opt.program)) programs.push_back(&pou);
+      if (programs.size() != 1) {
+        std::string names;
+        for (const auto& pou : p.pous)
+          if (pou.kind == plc::PouKind::Program) names += (names.empty() ? "" : ", ") + pou.name;
+        d.error(p.loc, programs.empty()
+                           ? fmt::format("no program to import{}; the file's programs: {}",
+                                         opt.program.empty() ? "" : " named '" + opt.program + "'",
+                                         names.empty() ? "none" : names)
+                           : fmt::format("no task says which program runs; name one with --program (of {})", names));
+        return result;
+      }
+      instances.push_back({programs[0]->name, programs[0], nullptr});
+    }
+    if (!opt.program.empty() && instances.empty()) {
+      d.error(p.loc, fmt::format("--program {}: no task runs a program of that name", opt.program));
+      return result;
+    }
+
+    // Runtime groups: one per task, in the order the tasks run at a shared instant.
+    std::vector<std::int64_t> intervals;
+    std::map<const plc::Task*, int> group_of_task;
+    std::vector<const plc::Task*> sorted = tasks;
+    std::stable_sort(sorted.begin(), sorted.end(), [](auto* a, auto* b) { return a->priority < b->priority; });
+    std::set<int> taken;
+    for (const auto* t : sorted) {
+      std::string iv = t->interval;
+      const auto lit = iec::parse_literal(iv, nullptr);
+      if (!lit || !lit->time || std::stod(lit->text) <= 0) {
+        problem(t->loc, fmt::format("task '{}': interval '{}' is not a cycle time (write T#10ms)", t->name, t->interval));
+        continue;
+      }
+      const auto ns = static_cast<std::int64_t>(std::llround(std::stod(lit->text) * 1e9));
+      intervals.push_back(ns);
+      int number = static_cast<int>(c.groups.size()) + 1;
+      if (t->name.rfind("group", 0) == 0 && identifier(t->name) && std::all_of(t->name.begin() + 5, t->name.end(), ::isdigit) &&
+          t->name.size() > 5)
+        number = std::atoi(t->name.c_str() + 5);
+      while (taken.count(number)) ++number;
+      taken.insert(number);
+      group_of_task[t] = number;
+      c.groups.push_back({number, format_duration(ns), fmt::format("task '{}' (priority {}, interval {})", t->name,
+                                                                     t->priority, t->interval),
+                          t->loc});
+    }
+    // fbchart runs faster groups first at a shared tick; IEC runs the higher priority first.
+    for (const auto* a : sorted)
+      for (const auto* b : sorted)
+        if (group_of_task.count(a) && group_of_task.count(b) && a->priority < b->priority) {
+          const auto ia = iec::parse_literal(a->interval, nullptr), ib = iec::parse_literal(b->interval, nullptr);
+          if (ia && ib && std::stod(ia->text) > std::stod(ib->text))
+            d.warning(a->loc, fmt::format("task '{}' has a higher priority than the faster task '{}': where both are due "
+                                          "IEC runs '{}' first, fbchart the faster group",
+                                          a->name, b->name, a->name));
+        }
+    if (tasks.empty() && !instances.empty()) {
+      std::string why;
+      const auto ns = parse_duration_ns(opt.sampling, &why);
+      if (!ns || *ns <= 0) {
+        d.error({}, fmt::format("--sampling {}: {}", opt.sampling, why));
+        return result;
+      }
+      intervals.push_back(*ns);
+      d.warning(instances[0].pou->loc, fmt::format("no task gives program '{}' a cycle time: it runs in group 1 every "
+                                                   "{} ({}--sampling)",
+                                                   instances[0].pou->name, format_duration(*ns),
+                                                   opt.sampling == PlcopenImportOptions{}.sampling ? "the default of " : ""));
+      c.groups.push_back({1, format_duration(*ns),
+                          fmt::format("no task in {}: the cycle time {} is the import's --sampling, not the file's",
+                                      path, format_duration(*ns)),
+                          instances[0].pou->loc});
+    }
+    if (c.groups.empty()) return result;  // nothing can run; the reasons are said
+    std::int64_t base = p.base_clock_ns;
+    if (base == 0) base = std::accumulate(intervals.begin(), intervals.end(), std::int64_t{0},
+                                          [](std::int64_t a, std::int64_t b) { return std::gcd(a, b); });
+    c.base_clock = format_duration(base);
+    std::sort(c.groups.begin(), c.groups.end(), [](const Group& a, const Group& b) { return a.number < b.number; });
+
+    // Names of two instances' locals and blocks would clash: each gets its instance's prefix then.
+    const bool prefix = instances.size() > 1 && [&] {
+      std::set<std::string> seen;
+      for (const auto& i : instances)
+        for (const Elem& e : i.pou->elems)
+          if (e.kind == ElemKind::Block && !e.instance.empty() && !seen.insert(e.instance).second) return true;
+      std::set<const Pou*> pous;
+      for (const auto& i : instances)
+        if (!pous.insert(i.pou).second) return true;
+      return false;
+    }();
+    for (const auto& i : instances) {
+      if (i.pou->body != "FBD") {
+        problem(i.pou->body_loc.file ? i.pou->body_loc : i.pou->loc,
+                fmt::format("program '{}' has {} body; only FBD bodies can be imported (ST, IL, LD and SFC cannot)",
+                            i.pou->name, i.pou->body.empty() ? "no" : "an " + i.pou->body));
+        continue;
+      }
+      auto body = std::make_unique<Body>();
+      body->pou = i.pou;
+      body->chart = &c;
+      body->group = i.task ? group_of_task[i.task] : 1;
+      body->prefix = prefix ? as_identifier(i.name) + "_" : "";
+      bodies.push_back(std::move(body));
+    }
+    const std::size_t programs = bodies.size();
+    for (std::size_t k = 0; k < programs; ++k) prepare(*bodies[k]);
+    // The interface and fbchart's parameters in the order they are declared, read or not.
+    for (std::size_t k = 0; k < programs; ++k)
+      for (const auto& v : bodies[k]->pou->vars)
+        if (v.kind == VarKind::Input || v.address.rfind("%I", 0) == 0) resolve_var(*bodies[k], v.name, v.loc, kEndOfCycle);
+    if (!bodies.empty())
+      for (const auto& g : p.globals)
+        if (const std::string list = global_list(g.name); list == "inputs" || list == "parameters")
+          for (std::size_t k = 0;; ++k) {
+            if (k == programs) {
+              // Declared, read by no program: kept, as the chart had it (check warns about it).
+              bool time = false;
+              if (const auto t = chart_type(g, &time); t && list == "parameters")
+                add_param(c, g.original.empty() ? g.name : g.original, g, *t, time);
+              else if (t)
+                add_input(c, g.original.empty() ? g.name : g.original, g, *t, time);
+              break;
+            }
+            if (bodies[k]->pou->var(g.name)) {
+              resolve_var(*bodies[k], g.name, g.loc, kEndOfCycle);
+              break;
+            }
+          }
+    for (std::size_t k = 0; k < programs; ++k) expand_all(*bodies[k]);
+    for (std::size_t k = 0; k < programs; ++k) emit_all(*bodies[k]);
+    for (std::size_t k = 0; k < programs; ++k) finish_outputs(*bodies[k]);
+    // Globals: fbchart's lists say what each is; another tool's written globals are outputs.
+    for (const auto& g : p.globals) {
+      const std::string list = global_list(g.name);
+      const auto w = global_writer.find(g.name);
+      if (w == global_writer.end() || list == "signals") continue;
+      bool time = false;
+      const auto t = chart_type(g, &time);
+      if (!t) {
+        problem(g.loc, type_problem(g));
+        continue;
+      }
+      add_output(*w->second.first, g.original.empty() ? g.name : g.original, g, *t, time);
+    }
+    for (auto& ch : charts) check_pins(*ch);
+    if (d.has_errors()) return result;
+    for (auto& ch : charts) {
+      auto [text, origins] = write(*ch);
+      result.files.push_back({ch->file, text});
+      result.origins.push_back(std::move(origins));
+    }
+    if (d.has_errors()) result = {};
+    return result;
   }
 };
 
 }  // namespace
 
-std::string plcopen_import(std::string_view xml, const std::string& path, Diagnostics& diags) {
-  return Importer{xml, path, diags, {}}.run();
+PlcopenImport plcopen_import(std::string_view xml, const std::string& path, const PlcopenImportOptions& options,
+                             Diagnostics& diags) {
+  return Importer{xml, path, options, diags, {}, {}, {}, {}, {}}.run();
 }
 
 }  // namespace fbc::port

@@ -185,7 +185,8 @@ TEST_CASE("plcopen: export -> import -> export is identical and simulates bit fo
     const auto a = load(path);
     const std::string x1 = port::plcopen_export(port::make_port_chart(*a.chart, *a.doc));
     Diagnostics d;
-    const std::string chart = port::plcopen_import(x1, "x1.xml", d);
+    const auto imported = port::plcopen_import(x1, "x1.xml", {}, d);
+    const std::string chart = imported.files.empty() ? std::string() : imported.files[0].second;
     INFO(diag_text(d) << chart);
     REQUIRE(!chart.empty());
     // A PLCopen task runs at a fixed interval: a parameter that set a group's sampling time (sampling="Ts")
@@ -253,7 +254,11 @@ TEST_CASE("plcopen: structure of the export; import CLI and its errors", "[port]
   CHECK_THAT(x, Catch::Contains("<task name=\"group1\" interval=\"T#1ms\" priority=\"1\"><pouInstance name=\"g1\" "
                                 "typeName=\"wired_g1\"/></task>"));
   CHECK_THAT(x, Catch::Contains("<task name=\"group2\" interval=\"T#16ms\""));
-  CHECK_THAT(x, Catch::Contains("<block localId=\"2\" typeName=\"LIM\" instanceName=\"lim\" executionOrderId=\"2\">"));
+  CHECK_THAT(x, Catch::Contains("<block localId=\"2\" typeName=\"DCC_LIM\" instanceName=\"lim\" executionOrderId=\"2\">"));
+  // Each DCC type is declared as a function block with its connectors; each instance as a variable.
+  CHECK_THAT(x, Catch::Contains("<pou name=\"DCC_LIM\" pouType=\"functionBlock\">"));
+  CHECK_THAT(x, Catch::Contains("<variable name=\"LU\"><type><REAL/></type><initialValue><simpleValue value=\"3.4028235e+38\"/>"));
+  CHECK_THAT(x, Catch::Contains("<variable name=\"lim\"><type><derived name=\"DCC_LIM\"/></type></variable>"));
   CHECK_THAT(x, Catch::Contains("<expression>lim_Y</expression></outVariable>"));  // into group 2 by a global
   CHECK_THAT(x, Catch::Contains("<variable formalParameter=\"X\"><connectionPointIn><connection refLocalId=\"1\" "
                                 "formalParameter=\"Y\"/></connectionPointIn></variable>"));

@@ -326,7 +326,7 @@ TEST_CASE("openness: refuses what DCC cannot run, at its file:line:column; --sub
   CHECK_THAT(r.out, Catch::Contains("1.5 (parameter load.mem)"));
   r = run_fbchart("export --to plcopen charts/experiments/fig13.xml --subchart bench.dyn");
   CHECK(r.exit_code == 0);
-  CHECK_THAT(r.out, Catch::Contains("typeName=\"SIN\""));
+  CHECK_THAT(r.out, Catch::Contains("typeName=\"DCC_SIN\""));
   r = run_fbchart("export --to openness charts/experiments/fig13.xml --subchart bench.nothing");
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Catch::Contains("has no sub-chart 'nothing'; it has 'dyn'"));

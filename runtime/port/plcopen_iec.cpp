@@ -1,0 +1,513 @@
+// The IEC 61131-3 standard library against the free blocks. A recipe is the
+// smallest set of blocks that computes the IEC function with the same bits;
+// where a block differs from IEC (rounding, a limit order), the table says so
+// and the importer refuses rather than change a program's meaning.
+#include "runtime/port/plcopen_iec.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdlib>
+
+namespace fbc::port::iec {
+
+namespace {
+
+using Kind = Arg::Kind;
+
+Arg iec(std::string f) { return {Kind::Iec, std::move(f), -1, {}, false, {}}; }
+Arg node(int n, std::string pin, bool feedback = false) { return {Kind::Node, {}, n, std::move(pin), feedback, {}}; }
+Arg constant(std::string v) { return {Kind::Const, {}, -1, {}, false, std::move(v)}; }
+
+// ADD -> ADD (REAL), ADD_I (INT), ADD_D (DINT); none for the other types.
+std::string typed(std::string_view base, std::optional<DataType> t) {
+  if (!t) return {};
+  switch (*t) {
+    case DataType::REAL: return std::string(base);
+    case DataType::INT: return std::string(base) + "_I";
+    case DataType::DINT: return std::string(base) + "_D";
+    default: return {};
+  }
+}
+
+const std::vector<Entry> kTable = {
+    {"ADD", "IN1, IN2, ... (extensible)", "ADD, ADD_I, ADD_D", "more than 4 inputs: a chain of blocks, summed left to right as IEC does"},
+    {"MUL", "IN1, IN2, ... (extensible)", "MUL, MUL_I, MUL_D", "as ADD"},
+    {"SUB", "IN1, IN2", "SUB, SUB_I, SUB_D", ""},
+    {"DIV", "IN1, IN2", "DIV, DIV_I, DIV_D", "division by zero gives DCC's result (integers: the range limit and QF), where IEC leaves it to the implementation"},
+    {"MOD", "IN1, IN2", "DIV_I, DIV_D (YMOD)", "INT and DINT; the remainder has the dividend's sign, as in IEC"},
+    {"MAX", "IN1, IN2, ... (extensible)", "MAS, MAS_I, MAS_D", ""},
+    {"MIN", "IN1, IN2, ... (extensible)", "MIS, MIS_I, MIS_D", ""},
+    {"LIMIT", "MN, IN, MX", "LIM, LIM_I, LIM_D", "MN > MX: IEC gives MN, LIM gives MX (its LU); constant limits in that order are refused"},
+    {"ABS", "IN", "AVA, AVA_I, AVA_D", ""},
+    {"SQRT", "IN", "SQR", "REAL"},
+    {"SIN", "IN", "SIN", "REAL"},
+    {"COS", "IN", "COS", "REAL"},
+    {"TAN", "IN", "TAN", "REAL"},
+    {"ATAN", "IN", "ATAN", "REAL"},
+    {"EXP", "IN", "EXP", "REAL"},
+    {"LN", "IN", "LN", "REAL"},
+    {"GT", "IN1, IN2", "NCM, NCM_I, NCM_D (QU)", "two inputs; a chained comparison (GT with three inputs) is refused"},
+    {"LT", "IN1, IN2", "NCM ... (QL)", "as GT"},
+    {"EQ", "IN1, IN2", "NCM ... (QE); BOOL: XOR then NOT", "as GT"},
+    {"GE", "IN1, IN2", "NCM ... (QL) then NOT", "as GT"},
+    {"LE", "IN1, IN2", "NCM ... (QU) then NOT", "as GT"},
+    {"NE", "IN1, IN2", "NCM ... (QE) then NOT; BOOL: XOR", "as GT"},
+    {"SEL", "G, IN0, IN1", "NSW, NSW_I, NSW_D; BOOL: BSW", ""},
+    {"MUX", "K, IN0, IN1, ...", "NCM_I or NCM_D (QE) and NSW per input after IN0", "K outside 0 ... n-1 gives IN0 (IEC: an error)"},
+    {"MOVE", "IN", "(a wire)", "no block: its readers read IN"},
+    {"AND", "IN1, IN2, ... (extensible)", "AND", "BOOL only; on integers IEC means bitwise, which no block does"},
+    {"OR", "IN1, IN2, ... (extensible)", "OR", "BOOL only"},
+    {"XOR", "IN1, IN2, ... (extensible)", "XOR", "BOOL only"},
+    {"NOT", "IN", "NOT", "BOOL only"},
+    {"INT_TO_REAL", "IN", "I_R", ""},
+    {"DINT_TO_REAL", "IN", "D_R", ""},
+    {"INT_TO_DINT", "IN", "I_D", ""},
+    {"DINT_TO_INT", "IN", "D_I", "out of range: DCC saturates, IEC leaves it to the implementation"},
+    {"REAL_TO_LREAL", "IN", "R_LR", ""},
+    {"LREAL_TO_REAL", "IN", "LR_R", ""},
+    {"TRUNC, REAL_TRUNC_INT, TRUNC_INT", "IN", "R_I", "towards 0, as IEC's TRUNC (to INT)"},
+    {"REAL_TRUNC_DINT, TRUNC_DINT", "IN", "R_D", "as TRUNC, to DINT"},
+    {"REAL_TO_INT, REAL_TO_DINT", "IN", "(none)", "IEC rounds to the nearest integer, R_I and R_D truncate: use TRUNC", false},
+    {"RS", "S, R1 -> Q1", "RSR", "reset dominant, as IEC's RS"},
+    {"SR", "S1, R -> Q1", "NOT, AND, RSR", "set dominant: RSR reset by R AND NOT S1"},
+    {"R_TRIG", "CLK -> Q", "MFP with T = 0", "a one-cycle pulse on a rising edge; a first cycle with CLK = 1 counts as an edge, as in IEC"},
+    {"F_TRIG", "CLK -> Q", "NOT, AND, OR", "Q = NOT CLK AND (CLK of the previous cycle, FALSE before the first)"},
+    {"TON", "IN, PT -> Q", "PDE", "PT in s on T; ET has no connector and cannot be read"},
+    {"TOF", "IN, PT -> Q", "PDF", "as TON"},
+    {"TP", "IN, PT -> Q", "MFP", "as TON; PT = 0 gives a one-cycle pulse where IEC gives none, so a constant PT = 0 is refused"},
+    {"CTU, CTD, CTUD", "", "(none)", "no free block counts", false},
+    {"EXPT, LOG, ASIN, ACOS, SHL, SHR, ROL, ROR", "", "(none)", "no free block", false},
+    {"string functions (LEN, CONCAT ...)", "", "(none)", "fbchart has no strings", false},
+};
+
+bool listed(std::string_view names, std::string_view name) {
+  std::size_t k = 0;
+  while (k < names.size()) {
+    const std::size_t e = std::min(names.find(',', k), names.size());
+    std::string_view one = names.substr(k, e - k);
+    while (!one.empty() && one.front() == ' ') one.remove_prefix(1);
+    if (one == name) return true;
+    k = e + 1;
+  }
+  return false;
+}
+
+std::optional<Recipe> fail(std::string* why, std::string text) {
+  if (why) *why = std::move(text);
+  return std::nullopt;
+}
+
+std::string type_text(std::optional<DataType> t) { return t ? std::string(type_name(*t)) : "an unknown type"; }
+
+// ADD, MUL, MAX, MIN, AND, OR, XOR: four inputs a block, chained.
+Recipe extensible(const std::string& type, std::string_view prefix, std::string_view out,
+                  const std::vector<std::string>& ins) {
+  Recipe r;
+  std::size_t k = 0;
+  int n = 0;
+  while (k < ins.size() || n == 0) {
+    RecipeBlock b{type, n == 0 ? "" : fmt::format("chain{}", n), {}};
+    int pin = 1;
+    if (n > 0) b.pins.push_back({fmt::format("{}1", prefix), node(n - 1, std::string(out))}), ++pin;
+    for (; pin <= 4 && k < ins.size(); ++pin) b.pins.push_back({fmt::format("{}{}", prefix, pin), iec(ins[k++])});
+    r.blocks.push_back(std::move(b));
+    ++n;
+  }
+  r.outputs.push_back({"OUT", {n - 1, std::string(out)}});
+  return r;
+}
+
+Recipe single(const std::string& type, std::vector<std::pair<std::string, Arg>> pins,
+              std::vector<std::pair<std::string, std::pair<int, std::string>>> outputs) {
+  Recipe r;
+  r.blocks.push_back({type, "", std::move(pins)});
+  r.outputs = std::move(outputs);
+  return r;
+}
+
+}  // namespace
+
+const std::vector<Entry>& table() { return kTable; }
+
+bool is_standard(std::string_view name) {
+  for (const auto& e : kTable)
+    if (listed(e.iec, name)) return true;
+  static const std::string_view kMore[] = {"CTU", "CTD", "CTUD", "EXPT", "LOG", "ASIN", "ACOS", "SHL", "SHR", "ROL",
+                                           "ROR", "LEN", "CONCAT", "LEFT", "RIGHT", "MID", "INSERT", "DELETE",
+                                           "REPLACE", "FIND", "REAL_TO_INT", "REAL_TO_DINT"};
+  return std::find(std::begin(kMore), std::end(kMore), name) != std::end(kMore);
+}
+
+bool is_function_block(std::string_view name) {
+  static const std::string_view kFbs[] = {"RS", "SR", "R_TRIG", "F_TRIG", "TON", "TOF", "TP", "CTU", "CTD", "CTUD"};
+  return std::find(std::begin(kFbs), std::end(kFbs), name) != std::end(kFbs);
+}
+
+bool is_operand(std::string_view name, std::string_view formal) {
+  if (name == "SEL") return formal == "IN0" || formal == "IN1";
+  if (name == "MUX") return formal != "K";
+  if (name == "LIMIT") return formal == "IN";
+  return formal != "EN";
+}
+
+std::optional<DataType> result_type(std::string_view name, std::optional<DataType> operand) {
+  static const std::string_view kBool[] = {"GT", "LT", "EQ", "GE", "LE", "NE"};
+  if (std::find(std::begin(kBool), std::end(kBool), name) != std::end(kBool)) return DataType::BOOL;
+  if (name == "INT_TO_REAL" || name == "DINT_TO_REAL" || name == "LREAL_TO_REAL") return DataType::REAL;
+  if (name == "INT_TO_DINT" || name == "REAL_TRUNC_DINT" || name == "TRUNC_DINT") return DataType::DINT;
+  if (name == "DINT_TO_INT" || name == "TRUNC" || name == "REAL_TRUNC_INT" || name == "TRUNC_INT") return DataType::INT;
+  if (name == "REAL_TO_LREAL") return DataType::LREAL;
+  return operand;
+}
+
+std::optional<Recipe> recipe(std::string_view name, std::optional<DataType> t, const std::vector<std::string>& ins,
+                             std::string* why) {
+  const std::string n(name);
+  auto need = [&](std::size_t count) { return ins.size() == count; };
+  auto numeric = [&](std::string_view base) -> std::optional<Recipe> {
+    const std::string ty = typed(base, t);
+    if (ty.empty()) return fail(why, fmt::format("{} on {}: no free block (REAL, INT and DINT only)", n, type_text(t)));
+    return Recipe{{{ty, "", {}}}, {}, {}, {}};
+  };
+  if (n == "ADD" || n == "MUL" || n == "MAX" || n == "MIN") {
+    if (ins.size() < 2) return fail(why, fmt::format("{} needs two inputs or more, it has {}", n, ins.size()));
+    const std::string base = n == "MAX" ? "MAS" : n == "MIN" ? "MIS" : n;
+    const std::string ty = typed(base, t);
+    if (ty.empty()) return fail(why, fmt::format("{} on {}: no free block (REAL, INT and DINT only)", n, type_text(t)));
+    return extensible(ty, "X", "Y", ins);
+  }
+  if (n == "AND" || n == "OR" || n == "XOR") {
+    if (ins.size() < 2) return fail(why, fmt::format("{} needs two inputs or more, it has {}", n, ins.size()));
+    if (t != DataType::BOOL)
+      return fail(why, fmt::format("{} on {}: IEC means a bitwise operation, and no free block does one", n, type_text(t)));
+    return extensible(n, "I", "Q", ins);
+  }
+  if (n == "SUB" || n == "DIV" || n == "MOD") {
+    if (!need(2)) return fail(why, fmt::format("{} has two inputs (IN1, IN2), not {}", n, ins.size()));
+    if (n == "MOD" && (t != DataType::INT && t != DataType::DINT))
+      return fail(why, fmt::format("MOD on {}: only INT and DINT have a remainder block (DIV_I, DIV_D)", type_text(t)));
+    auto r = numeric(n == "MOD" ? "DIV" : n);
+    if (!r) return r;
+    r->blocks[0].pins = {{"X1", iec(ins[0])}, {"X2", iec(ins[1])}};
+    r->outputs = {{"OUT", {0, n == "MOD" ? "YMOD" : "Y"}}};
+    return r;
+  }
+  if (n == "GT" || n == "LT" || n == "EQ" || n == "GE" || n == "LE" || n == "NE") {
+    if (!need(2)) return fail(why, fmt::format("{} with {} inputs: only the two-input comparison has a block", n, ins.size()));
+    if (t == DataType::BOOL) {
+      if (n != "EQ" && n != "NE") return fail(why, fmt::format("{} on BOOL: no free block", n));
+      Recipe r = single("XOR", {{"I1", iec(ins[0])}, {"I2", iec(ins[1])}}, {{"OUT", {0, "Q"}}});
+      if (n == "EQ") {
+        r.blocks.push_back({"NOT", "not", {{"I", node(0, "Q")}}});
+        r.outputs = {{"OUT", {1, "Q"}}};
+      }
+      return r;
+    }
+    auto r = numeric("NCM");
+    if (!r) return r;
+    r->blocks[0].pins = {{"X1", iec(ins[0])}, {"X2", iec(ins[1])}};
+    const std::string q = n == "GT" ? "QU" : n == "LT" ? "QL" : n == "EQ" ? "QE" : n == "GE" ? "QL" : n == "LE" ? "QU" : "QE";
+    r->outputs = {{"OUT", {0, q}}};
+    if (n == "GE" || n == "LE" || n == "NE") {
+      r->blocks.push_back({"NOT", "not", {{"I", node(0, q)}}});
+      r->outputs = {{"OUT", {1, "Q"}}};
+    }
+    return r;
+  }
+  if (n == "SEL") {
+    if (t == DataType::BOOL) return single("BSW", {{"I", iec("G")}, {"I0", iec("IN0")}, {"I1", iec("IN1")}}, {{"OUT", {0, "Q"}}});
+    auto r = numeric("NSW");
+    if (!r) return r;
+    r->blocks[0].pins = {{"I", iec("G")}, {"X0", iec("IN0")}, {"X1", iec("IN1")}};
+    r->outputs = {{"OUT", {0, "Y"}}};
+    return r;
+  }
+  if (n == "MUX") {
+    std::vector<std::string> data;
+    for (const auto& f : ins)
+      if (f != "K") data.push_back(f);
+    if (data.size() < 2) return fail(why, "MUX needs K and two inputs or more");
+    const bool boolean = t == DataType::BOOL;
+    const std::string sw = boolean ? "BSW" : typed("NSW", t);
+    if (sw.empty()) return fail(why, fmt::format("MUX on {}: no free block", type_text(t)));
+    Recipe r;
+    // K's type is not known here: the importer retypes the comparators to K's (INT or DINT).
+    int prev = -1;
+    for (std::size_t k = 1; k < data.size(); ++k) {
+      const int cmp = static_cast<int>(r.blocks.size());
+      r.blocks.push_back({"NCM_I", fmt::format("k{}", k), {{"X1", iec("K")}, {"X2", constant(std::to_string(k))}}});
+      RecipeBlock s{sw, k + 1 == data.size() ? "" : fmt::format("sel{}", k), {}};
+      const Arg lower = prev < 0 ? iec(data[0]) : node(prev, boolean ? "Q" : "Y");
+      s.pins = {{boolean ? "I0" : "X0", lower}, {boolean ? "I1" : "X1", iec(data[k])}, {"I", node(cmp, "QE")}};
+      prev = static_cast<int>(r.blocks.size());
+      r.blocks.push_back(std::move(s));
+    }
+    r.outputs = {{"OUT", {prev, boolean ? "Q" : "Y"}}};
+    return r;
+  }
+  if (n == "LIMIT") {
+    auto r = numeric("LIM");
+    if (!r) return r;
+    r->blocks[0].pins = {{"X", iec("IN")}, {"LL", iec("MN")}, {"LU", iec("MX")}};
+    r->outputs = {{"OUT", {0, "Y"}}};
+    return r;
+  }
+  if (n == "ABS") {
+    auto r = numeric("AVA");
+    if (!r) return r;
+    r->blocks[0].pins = {{"X", iec(ins.empty() ? "IN" : ins[0])}};
+    r->outputs = {{"OUT", {0, "Y"}}};
+    return r;
+  }
+  static const std::pair<std::string_view, std::string_view> kReal[] = {
+      {"SQRT", "SQR"}, {"SIN", "SIN"}, {"COS", "COS"}, {"TAN", "TAN"}, {"ATAN", "ATAN"}, {"EXP", "EXP"}, {"LN", "LN"}};
+  for (const auto& [i, b] : kReal)
+    if (n == i) {
+      if (t != DataType::REAL) return fail(why, fmt::format("{} on {}: the free block {} is REAL only", n, type_text(t), b));
+      return single(std::string(b), {{"X", iec(ins.empty() ? "IN" : ins[0])}}, {{"OUT", {0, "Y"}}});
+    }
+  if (n == "MOVE") {
+    Recipe r;
+    r.passthrough = ins.empty() ? "IN" : ins[0];
+    return r;
+  }
+  if (n == "NOT") {
+    if (t != DataType::BOOL) return fail(why, fmt::format("NOT on {}: bitwise, no free block", type_text(t)));
+    return single("NOT", {{"I", iec(ins.empty() ? "IN" : ins[0])}}, {{"OUT", {0, "Q"}}});
+  }
+  static const std::pair<std::string_view, std::string_view> kConv[] = {
+      {"INT_TO_REAL", "I_R"},     {"DINT_TO_REAL", "D_R"},    {"INT_TO_DINT", "I_D"},    {"DINT_TO_INT", "D_I"},
+      {"REAL_TO_LREAL", "R_LR"},  {"LREAL_TO_REAL", "LR_R"},  {"TRUNC", "R_I"},          {"REAL_TRUNC_INT", "R_I"},
+      {"TRUNC_INT", "R_I"},       {"REAL_TRUNC_DINT", "R_D"}, {"TRUNC_DINT", "R_D"}};
+  for (const auto& [i, b] : kConv)
+    if (n == i) return single(std::string(b), {{"X", iec(ins.empty() ? "IN" : ins[0])}}, {{"OUT", {0, "Y"}}});
+  if (n == "REAL_TO_INT" || n == "REAL_TO_DINT")
+    return fail(why, fmt::format("{} rounds to the nearest integer; R_I and R_D truncate towards 0. Use TRUNC "
+                                 "(REAL_TRUNC_INT) if truncation is meant",
+                                 n));
+  if (n == "RS") return single("RSR", {{"S", iec("S")}, {"R", iec("R1")}}, {{"Q1", {0, "Q"}}});
+  if (n == "SR") {
+    Recipe r;
+    r.blocks.push_back({"NOT", "nots", {{"I", iec("S1")}}});
+    r.blocks.push_back({"AND", "reset", {{"I1", iec("R")}, {"I2", node(0, "Q")}}});
+    r.blocks.push_back({"RSR", "", {{"S", iec("S1")}, {"R", node(1, "Q")}}});
+    r.outputs = {{"Q1", {2, "Q"}}};
+    return r;
+  }
+  if (n == "R_TRIG") return single("MFP", {{"I", iec("CLK")}, {"T", constant("0")}}, {{"Q", {0, "Q"}}});
+  if (n == "F_TRIG") {
+    Recipe r;
+    r.blocks.push_back({"NOT", "notclk", {{"I", iec("CLK")}}});
+    r.blocks.push_back({"AND", "", {{"I1", node(0, "Q")}, {"I2", node(2, "Q", true)}}});
+    r.blocks.push_back({"OR", "last", {{"I1", iec("CLK")}, {"I2", constant("0")}}});
+    r.outputs = {{"Q", {1, "Q"}}};
+    return r;
+  }
+  if (n == "TON" || n == "TOF" || n == "TP") {
+    Recipe r = single(n == "TON" ? "PDE" : n == "TOF" ? "PDF" : "MFP", {{"I", iec("IN")}, {"T", iec("PT")}}, {{"Q", {0, "Q"}}});
+    r.unmapped_outputs = {{"ET", "the free block has no elapsed-time output"}};
+    return r;
+  }
+  if (n == "CTU" || n == "CTD" || n == "CTUD") return fail(why, fmt::format("{}: no free block counts", n));
+  return fail(why, fmt::format("{}: no free block computes it", n));
+}
+
+std::string mapping_markdown() {
+  std::string s = "| IEC | inputs | free blocks | note |\n|---|---|---|---|\n";
+  for (const auto& e : kTable)
+    s += fmt::format("| {} | {} | {} | {} |\n", e.iec, e.inputs, e.blocks, e.note.empty() ? "" : e.note);
+  return s;
+}
+
+}  // namespace fbc::port::iec
+
+namespace fbc::port::iec {
+
+bool looks_literal(std::string_view s) {
+  if (s.empty()) return false;
+  const char c = s.front();
+  if (std::isdigit(static_cast<unsigned char>(c)) || c == '-' || c == '+' || c == '.') return true;
+  if (s.find('#') != std::string_view::npos) return true;
+  std::string u(s);
+  for (auto& ch : u) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+  return u == "TRUE" || u == "FALSE";
+}
+
+namespace {
+
+std::string upper(std::string_view s) {
+  std::string u(s);
+  for (auto& ch : u) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+  return u;
+}
+
+// T#1h2m3s4ms5us6ns, T#1.5s, T#-5ms: nanoseconds.
+std::optional<double> duration_ns(std::string_view s, std::string* why) {
+  bool negative = false;
+  if (!s.empty() && (s.front() == '-' || s.front() == '+')) negative = s.front() == '-', s.remove_prefix(1);
+  static const std::pair<std::string_view, double> kUnits[] = {{"D", 86400e9}, {"H", 3600e9}, {"MS", 1e6},
+                                                                {"M", 60e9},   {"S", 1e9},     {"US", 1e3},
+                                                                {"NS", 1}};
+  const std::string u = upper(s);
+  std::size_t k = 0;
+  double ns = 0;
+  bool any = false;
+  while (k < u.size()) {
+    if (u[k] == '_') {
+      ++k;
+      continue;
+    }
+    std::size_t e = k;
+    while (e < u.size() && (std::isdigit(static_cast<unsigned char>(u[e])) || u[e] == '.' || u[e] == '_')) ++e;
+    if (e == k) {
+      if (why) *why = fmt::format("'{}' is not a duration: a number must come before each unit (T#1m30s)", s);
+      return std::nullopt;
+    }
+    std::string num = u.substr(k, e - k);
+    num.erase(std::remove(num.begin(), num.end(), '_'), num.end());
+    double unit = 0;
+    std::size_t len = 0;
+    for (const auto& [name, f] : kUnits)
+      if (u.compare(e, name.size(), name) == 0) {
+        // "M" must not take the "MS" of milliseconds: kUnits lists MS first.
+        unit = f;
+        len = name.size();
+        break;
+      }
+    if (len == 0) {
+      if (why) *why = fmt::format("'{}' is not a duration: a unit (d, h, m, s, ms, us, ns) must follow {}", s, num);
+      return std::nullopt;
+    }
+    ns += std::stod(num) * unit;
+    k = e + len;
+    any = true;
+  }
+  if (!any) {
+    if (why) *why = "an empty duration";
+    return std::nullopt;
+  }
+  return negative ? -ns : ns;
+}
+
+}  // namespace
+
+std::optional<Literal> parse_literal(std::string_view text, std::string* why) {
+  Literal lit;
+  std::string s(text);
+  const std::string u = upper(s);
+  // TYPE#value: the type first (INT#16#FF has two '#').
+  static const std::pair<std::string_view, std::optional<DataType>> kTypes[] = {
+      {"BOOL", DataType::BOOL}, {"INT", DataType::INT},   {"DINT", DataType::DINT}, {"REAL", DataType::REAL},
+      {"LREAL", DataType::LREAL}, {"TIME", std::nullopt}, {"T", std::nullopt},      {"LTIME", std::nullopt}};
+  const auto hash = u.find('#');
+  if (hash != std::string::npos) {
+    const std::string prefix = u.substr(0, hash);
+    bool typed = false;
+    for (const auto& [name, t] : kTypes)
+      if (prefix == name) {
+        typed = true;
+        if (!t) {
+          std::string w;
+          const auto ns = duration_ns(std::string_view(s).substr(hash + 1), &w);
+          if (!ns) {
+            if (why) *why = w;
+            return std::nullopt;
+          }
+          lit.time = true;
+          lit.type = DataType::REAL;
+          lit.text = fmt::format("{}", *ns / 1e9);
+          return lit;
+        }
+        lit.type = t;
+        s = s.substr(hash + 1);
+        break;
+      }
+    if (!typed && prefix != "2" && prefix != "8" && prefix != "16") {
+      if (why)
+        *why = fmt::format("'{}': type {} is not one fbchart has (BOOL, INT, DINT, REAL, LREAL, TIME)", text, prefix);
+      return std::nullopt;
+    }
+  }
+  const std::string v = upper(s);
+  if (v == "TRUE" || v == "FALSE") {
+    if (lit.type && lit.type != DataType::BOOL) {
+      if (why) *why = fmt::format("'{}': TRUE/FALSE is a BOOL", text);
+      return std::nullopt;
+    }
+    lit.type = DataType::BOOL;
+    lit.text = v == "TRUE" ? "true" : "false";
+    return lit;
+  }
+  bool negative = false;
+  std::string body = v;
+  if (!body.empty() && (body[0] == '-' || body[0] == '+')) negative = body[0] == '-', body = body.substr(1);
+  body.erase(std::remove(body.begin(), body.end(), '_'), body.end());
+  if (const auto h = body.find('#'); h != std::string::npos) {
+    const int base = std::atoi(body.substr(0, h).c_str());
+    if (base != 2 && base != 8 && base != 16) {
+      if (why) *why = fmt::format("'{}': base {} is not 2, 8 or 16", text, base);
+      return std::nullopt;
+    }
+    const std::string digits = body.substr(h + 1);
+    if (digits.empty()) {
+      if (why) *why = fmt::format("'{}': no digits after '#'", text);
+      return std::nullopt;
+    }
+    long long value = 0;
+    for (const char c : digits) {
+      const int d = std::isdigit(static_cast<unsigned char>(c)) ? c - '0' : (c >= 'A' && c <= 'F') ? c - 'A' + 10 : 99;
+      if (d >= base) {
+        if (why) *why = fmt::format("'{}': '{}' is not a base-{} digit", text, c, base);
+        return std::nullopt;
+      }
+      value = value * base + d;
+      if (value > 0xFFFFFFFFLL) {
+        if (why) *why = fmt::format("'{}' is beyond 32 bits", text);
+        return std::nullopt;
+      }
+    }
+    // IEC: a based literal gives the bit pattern; 16#FFFF as INT is -1, as DINT 65535.
+    if (lit.type == DataType::INT && value <= 0xFFFF && value > 0x7FFF) value -= 0x10000;
+    if (lit.type == DataType::DINT && value > 0x7FFFFFFFLL) value -= 0x100000000LL;
+    lit.text = std::to_string(negative ? -value : value);
+    lit.integer = !lit.type;
+    if (lit.type == DataType::BOOL && value > 1) {
+      if (why) *why = fmt::format("'{}' is no BOOL", text);
+      return std::nullopt;
+    }
+    if (lit.type == DataType::BOOL) lit.text = value ? "true" : "false";
+    return lit;
+  }
+  if (body.empty() || !(std::isdigit(static_cast<unsigned char>(body[0])) || body[0] == '.')) {
+    if (why) *why = fmt::format("'{}' is neither a number nor a variable name", text);
+    return std::nullopt;
+  }
+  char* end = nullptr;
+  std::strtod(body.c_str(), &end);
+  if (*end != '\0') {
+    if (why) *why = fmt::format("'{}' is not a number", text);
+    return std::nullopt;
+  }
+  const bool real = body.find_first_of(".E") != std::string::npos;
+  if (real && lit.type && is_integer(*lit.type)) {
+    if (why) *why = fmt::format("'{}': a {} has no fraction", text, type_name(*lit.type));
+    return std::nullopt;
+  }
+  if (real && !lit.type) lit.type = DataType::REAL;  // IEC: ANY_REAL; REAL unless written LREAL#
+  lit.integer = !real && !lit.type;
+  std::string out = (negative ? "-" : "") + body;
+  for (auto& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (lit.type == DataType::BOOL) {
+    if (out != "0" && out != "1") {
+      if (why) *why = fmt::format("'{}' is no BOOL", text);
+      return std::nullopt;
+    }
+    out = out == "1" ? "true" : "false";
+  }
+  lit.text = out;
+  return lit;
+}
+
+}  // namespace fbc::port::iec

@@ -1,0 +1,122 @@
+// A PLCopen TC6 XML file (2.01, or CODESYS's 2.00) read into plain data: its POUs
+// with their variables and FBD networks, its tasks, its global variables. Every
+// item keeps where it stands in the file, so the importer's errors point there.
+// Nothing here knows fbchart's blocks; plcopen_import maps this onto them.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "engine/diagnostics.hpp"
+
+namespace fbc::port::plc {
+
+enum class VarKind { Input, Output, InOut, Local, Temp, External, Global, Access };
+
+struct Var {
+  std::string name;
+  std::string type;     // "REAL", "BOOL", ...; for a function block instance its type name
+  bool derived = false; // type is a user or standard function block (<derived name="..."/>)
+  bool array_or_struct = false;
+  std::string initial;  // the initial value's text, empty if none
+  bool constant = false;
+  VarKind kind = VarKind::Local;
+  std::string unit, doc;  // fbchart's addData (unit) and <documentation>
+  std::string bico;       // fbchart's addData (bico)
+  std::string address;    // a located variable: %IX0.0 (an input), %QW1 (an output), %MW2
+  std::string original;   // fbchart's addData: the chart's name where it is an IEC keyword ("int" as "int_")
+  SourceLoc loc;
+};
+
+// A connection of an input point: the element it reads and, for a block, which output.
+struct Link {
+  std::string ref;      // refLocalId
+  std::string formal;   // formalParameter of the source block's output, empty otherwise
+  SourceLoc loc;
+};
+
+struct Point {
+  std::string formal;   // formalParameter on a block; empty for variables
+  bool negated = false;
+  std::string edge;     // "rising"/"falling"/"" (IEC edge modifiers on an input)
+  std::vector<Link> links;
+  bool has_point = false;  // a connectionPointIn/Out is present
+  SourceLoc loc;
+};
+
+enum class ElemKind { Block, InVariable, OutVariable, InOutVariable, Connector, Continuation, Comment, Other };
+
+struct Elem {
+  ElemKind kind = ElemKind::Other;
+  std::string tag;        // the element's name, for messages ("jump", "label", ...)
+  std::string id;         // localId
+  std::string type_name;  // block: typeName
+  std::string instance;   // block: instanceName (empty for a function)
+  long exec_order = -1;   // executionOrderId; -1 when absent
+  std::string expression; // variables
+  std::string name;       // connector / continuation
+  bool negated = false;   // variables: negated attribute of the element
+  std::vector<Point> inputs, inouts, outputs;  // block pins
+  Point in;               // outVariable, inOutVariable, connector: what it reads
+  SourceLoc loc;
+  std::size_t order = 0;  // place in the body, for a stable data-flow order
+  double x = 0, y = 0;    // position on the sheet: Beremiz runs unnumbered elements top to bottom, left to right
+};
+
+enum class PouKind { Program, FunctionBlock, Function };
+
+struct Pou {
+  std::string name;
+  PouKind kind = PouKind::Program;
+  std::vector<Var> vars;
+  std::string body;        // "FBD", "ST", "IL", "LD", "SFC" or "" (no body); CODESYS's CFC reads as FBD
+  bool cfc = false;
+  SourceLoc body_loc;
+  std::vector<Elem> elems;
+  std::string dcc_type;    // fbchart's addData: this POU declares the DCC block type of that name
+  std::string subchart;    // fbchart's addData: the sub-chart file this POU came from
+  std::string doc;
+  SourceLoc loc;
+
+  const Var* var(std::string_view n) const;
+};
+
+struct Task {
+  std::string name;
+  std::string interval;    // as written, "T#10ms"
+  std::string single;      // an event-triggered task's trigger variable
+  int priority = 0;
+  std::vector<std::pair<std::string, std::string>> instances;  // (instance name, POU type name)
+  SourceLoc loc;
+};
+
+// An <addData><data> block neither fbchart nor a known editor writes.
+struct Unknown {
+  std::string what;
+  bool discardable = false;  // handleUnknown="discard"
+  SourceLoc loc;
+};
+
+struct Project {
+  std::string name;
+  std::string schema;      // "2.01" or "2.00"
+  std::vector<Pou> pous;
+  std::vector<Task> tasks;
+  std::vector<Var> globals;  // of every resource and configuration
+  std::map<std::string, std::string> global_list;  // global name -> its globalVars name ("inputs", ...)
+  std::vector<Unknown> unknown;  // addData and pragmas the importer must not ignore silently
+  std::int64_t base_clock_ns = 0;  // fbchart's addData
+  std::string chart_doc;
+  SourceLoc loc;
+
+  const Pou* pou(std::string_view n) const;
+};
+
+// Reads the file; nullopt with errors in d (file:line:column of the PLCopen file) when it is not
+// a PLCopen project.
+std::optional<Project> read_project(std::string_view xml, const std::string& path, Diagnostics& d);
+
+}  // namespace fbc::port::plc

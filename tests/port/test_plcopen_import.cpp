@@ -1,0 +1,290 @@
+// fbchart import plcopen on FBD programs written the way Beremiz, OpenPLC Editor and CODESYS
+// write them (tests/port/plcopen, described in its README.md): each imported, checked and run,
+// its outputs compared cycle by cycle with IEC 61131-3 semantics worked out independently.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstring>
+
+#include "engine/compiler.hpp"
+#include "engine/context.hpp"
+#include "runtime/port/plcopen.hpp"
+#include "runtime/port/plcopen_iec.hpp"
+#include "tests/support/chart_fixture.hpp"
+#include <filesystem>
+
+using namespace fbc;
+using namespace fbc::testing;
+
+namespace {
+
+std::string sample(const std::string& name) { return source_dir() + "/tests/port/plcopen/" + name; }
+
+// Imports a sample into dir and compiles it; the diagnostics of the import in *diags.
+std::shared_ptr<const CompiledChart> import_sample(const std::string& name, const TempDir& dir, Diagnostics& d,
+                                                   port::PlcopenImportOptions opt = {}) {
+  const auto r = port::plcopen_import(read_file(sample(name)), sample(name), opt, d);
+  if (r.files.empty()) return nullptr;
+  for (const auto& [file, text] : r.files) dir.write(file, text);
+  Diagnostics c;
+  auto chart = compile_file(dir.file(r.files[0].first), {}, c);
+  INFO(diag_text(c));
+  CHECK(c.warning_count() == 0);
+  return chart;
+}
+
+// Imports a sample that must import cleanly.
+std::shared_ptr<const CompiledChart> must_import(const std::string& name, const TempDir& dir) {
+  Diagnostics d;
+  auto c = import_sample(name, dir, d);
+  INFO(diag_text(d));
+  REQUIRE(c);
+  CHECK(d.error_count() == 0);
+  return c;
+}
+
+struct Run {
+  Context ctx;
+  explicit Run(std::shared_ptr<const CompiledChart> c) : ctx(std::move(c)) {}
+  Slot slot(const std::string& n) {
+    const auto s = ctx.chart().find_signal(n);
+    INFO(n);
+    REQUIRE(s);
+    return s->slot;
+  }
+  void set(const std::string& n, double v) { ctx.write(slot(n), v); }
+  double get(const std::string& n) { return ctx.read(slot(n)); }
+  // One cycle of the (single) task: every base-clock tick of its period.
+  void cycle() {
+    const auto ticks = ctx.chart().groups[0].period_ticks;
+    for (std::int64_t k = 0; k < ticks; ++k) ctx.step();
+  }
+};
+
+std::uint32_t bits(double v) {
+  const float f = static_cast<float>(v);
+  std::uint32_t u;
+  std::memcpy(&u, &f, sizeof u);
+  return u;
+}
+
+}  // namespace
+
+TEST_CASE("plcopen import: Beremiz PI loop, all executionOrderId 0, a feedback through a variable", "[port][plcopen]") {
+  TempDir dir;
+  const auto c = must_import("beremiz_pi.xml", dir);
+  CHECK(c->name == "PI_test");  // "PI test" is no identifier
+  REQUIRE(c->groups.size() == 1);
+  CHECK(c->groups[0].period_ticks * c->base_clock_ns == 10'000'000);
+  // Stimulus A (README): sp = 2, pv = 1. Replica in float: acc += err·ki_dt; u = LIMIT(err·kp + acc).
+  Run r(c);
+  r.set("sp", 2.0);
+  r.set("pv", 1.0);
+  float acc = 0;
+  const float kp = 0.5f, ki = 0.01f;
+  const std::uint32_t readme[] = {0x3f028f5c, 0x3f051eb8, 0x3f07ae14, 0, 0x3f0ccccd, 0, 0, 0, 0, 0x3f199999};
+  for (int k = 1; k <= 10; ++k) {
+    r.cycle();
+    const float err = 2.0f - 1.0f;
+    acc = acc + err * ki;
+    const float u = std::min(10.0f, std::max(-10.0f, err * kp + acc));
+    INFO("cycle " << k);
+    CHECK(bits(r.get("u")) == bits(u));
+    if (readme[k - 1]) CHECK(bits(r.get("u")) == readme[k - 1]);
+  }
+  // Stimulus B: sp = 100, pv = 0: u at LIMIT's upper bound.
+  Run rb(c);
+  rb.set("sp", 100.0);
+  for (int k = 1; k <= 3; ++k) {
+    rb.cycle();
+    CHECK(rb.get("u") == 10.0);
+  }
+}
+
+TEST_CASE("plcopen import: OpenPLC logic, negated pin, RS, R_TRIG, TON, based literals, located I/O", "[port][plcopen]") {
+  TempDir dir;
+  const auto c = must_import("openplc_logic.xml", dir);
+  Run r(c);
+  struct Row {
+    bool a, b, c;
+    int n;
+    bool out_and, out_or, latch, pulse, delayed, n_gt, n_eq;
+    double sel_out;
+  };
+  // README table: %IX inputs, %QX outputs.
+  const Row rows[] = {{true, false, true, 10, true, true, true, true, false, false, false, -2.25},
+                      {true, false, false, 255, true, false, true, false, false, true, true, -2.25},
+                      {false, true, false, 11, false, true, false, false, false, true, false, 1.5}};
+  int k = 0;
+  for (const auto& row : rows) {
+    ++k;
+    r.set("a", row.a);
+    r.set("b", row.b);
+    r.set("c", row.c);
+    r.set("n", row.n);
+    r.cycle();
+    INFO("cycle " << k);
+    CHECK(r.get("out_and") == row.out_and);
+    CHECK(r.get("out_or") == row.out_or);
+    CHECK(r.get("latch") == row.latch);
+    CHECK(r.get("pulse") == row.pulse);
+    CHECK(r.get("delayed") == row.delayed);
+    CHECK(r.get("n_gt") == row.n_gt);
+    CHECK(r.get("n_eq") == row.n_eq);
+    CHECK(r.get("sel_out") == row.sel_out);
+  }
+  // TON with PT = T#50ms in a 5 ms task: IN from cycle 1 on gives Q from cycle 11 (⌈50/5⌉ cycles later).
+  Run t(c);
+  t.set("a", 1);
+  for (int cyc = 1; cyc <= 12; ++cyc) {
+    t.cycle();
+    INFO("cycle " << cyc);
+    CHECK(t.get("delayed") == (cyc >= 11 ? 1.0 : 0.0));
+  }
+}
+
+TEST_CASE("plcopen import: a user function block becomes a sub-chart; connector and continuations", "[port][plcopen]") {
+  TempDir dir;
+  const auto c = must_import("user_fb.xml", dir);
+  CHECK(std::filesystem::exists(dir.file("Lag.xml")));
+  // y := state + k·(x − state); two instances with their own state; lag2 reads lag1 of the same cycle.
+  Run r(c);
+  r.set("u_in", 8.0);
+  double s1 = 0, s2 = 0;
+  const double readme_y2[] = {1.0, 2.25, 3.4375, 4.453125};  // exact in binary
+  for (int k = 1; k <= 6; ++k) {
+    r.cycle();
+    s1 = s1 + 0.5 * (8.0 - s1);
+    s2 = s2 + 0.25 * (s1 - s2);
+    INFO("cycle " << k);
+    CHECK(r.get("y1") == s1);
+    CHECK(r.get("y2") == s2);
+    if (k <= 4) CHECK(r.get("y2") == readme_y2[k - 1]);
+  }
+}
+
+TEST_CASE("plcopen import: CODESYS FBD and CFC, network order, a variable assigned after it is read", "[port][plcopen]") {
+  for (const std::string file : {"codesys_scale.xml", "codesys_scale_cfc.xml"}) {
+    INFO(file);
+    TempDir dir;
+    Diagnostics d;
+    // REAL_TO_INT rounds where R_I truncates: refused, naming it at its line.
+    CHECK(!import_sample(file, dir, d));
+    CHECK_THAT(diag_text(d), Catch::Contains("REAL_TO_INT rounds to the nearest integer"));
+    CHECK_THAT(diag_text(d), Catch::Contains(file + ":"));
+    // With --partial the rest imports, and root_i is said to be left out.
+    Diagnostics p;
+    port::PlcopenImportOptions opt;
+    opt.partial = true;
+    const auto c = import_sample(file, dir, p, opt);
+    INFO(diag_text(p));
+    REQUIRE(c);
+    CHECK_THAT(diag_text(p), Catch::Contains("output 'root_i' left out"));
+    CHECK_THAT(diag_text(p), Catch::Contains("no task gives program 'PLC_PRG' a cycle time"));
+    Run r(c);
+    const int raw[] = {57, -20, 900};
+    float prev = 0;
+    for (int k = 0; k < 3; ++k) {
+      r.set("raw", raw[k]);
+      r.cycle();
+      const float level = std::min(100.0f, std::max(static_cast<float>(raw[k]) * 0.5f / 4.0f, 0.0f));
+      INFO("cycle " << k + 1);
+      CHECK(r.get("level") == level);
+      CHECK(r.get("delta") == level - prev);  // prev_level is assigned after delta: last cycle's level
+      CHECK(bits(r.get("root")) == bits(std::sqrt(std::fabs(static_cast<float>(raw[k])))));
+      prev = level;
+    }
+  }
+}
+
+TEST_CASE("plcopen import: what cannot be represented is an error at its place, nothing written", "[port][plcopen]") {
+  TempDir dir;
+  struct Case {
+    std::string file, where, what;
+  } cases[] = {
+      {"st_body.xml", "st_body.xml:38:", "program 'program0' has an ST body"},
+      {"ld_body.xml", "ld_body.xml:41:", "program 'program0' has an LD body"},
+      {"unknown_fb.xml", "unknown_fb.xml:101:", "block type 'PID_FIXCYCLE' (instance pid0)"},
+      {"unknown_fb.xml", "unknown_fb.xml:47:", "addData 'http://www.3s-software.com/plcopenxml/attributes'"},
+      {"unknown_fb.xml", "unknown_fb.xml:231:", "addData 'http://www.example.com/plc/pragmas'"},
+  };
+  for (const auto& k : cases) {
+    INFO(k.file);
+    const std::string out = dir.file(k.file);
+    const auto r = run_fbchart("import plcopen " + sample(k.file) + " -o " + out);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Catch::Contains(k.where) && Catch::Contains(k.what));
+    CHECK_THAT(r.err, Catch::Contains("nothing written"));
+    CHECK(!std::filesystem::exists(out));
+  }
+}
+
+TEST_CASE("plcopen import: the CLI writes the chart set, checks it and refuses to overwrite", "[port][plcopen]") {
+  TempDir dir;
+  const std::string out = dir.file("lags.xml");
+  auto r = run_fbchart("import plcopen " + sample("user_fb.xml") + " -o " + out);
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.err, Catch::Contains("Lag.xml"));
+  r = run_fbchart("check " + out);
+  CHECK(r.exit_code == 0);
+  CHECK_THAT(r.out, Catch::Contains("lag1.ADD_6") && Catch::Contains("lag2.SUB_3"));
+  r = run_fbchart("import plcopen " + sample("user_fb.xml") + " -o " + out);
+  CHECK(r.exit_code == 1);  // exists: --force to overwrite
+  CHECK(run_fbchart("import plcopen " + sample("user_fb.xml") + " -o " + out + " --force").exit_code == 0);
+  // Sub-chart files cannot go to standard output.
+  r = run_fbchart("import plcopen " + sample("user_fb.xml"));
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("give -o chart.xml"));
+  // The mapping table, as docs/porting.md has it.
+  r = run_fbchart("import --mapping");
+  CHECK(r.exit_code == 0);
+  CHECK_THAT(r.out, Catch::Contains("| LIMIT | MN, IN, MX | LIM, LIM_I, LIM_D |"));
+  CHECK_THAT(read_file(source_dir() + "/docs/porting.md"), Catch::Contains(r.out));
+}
+
+TEST_CASE("plcopen import: IEC literals", "[port][plcopen]") {
+  struct Case {
+    const char* in;
+    const char* text;
+    bool time;
+  } ok[] = {{"2#1010", "10", false},     {"16#FF", "255", false},       {"8#17", "15", false},
+            {"INT#16#FFFF", "-1", false}, {"1_000", "1000", false},      {"REAL#1.5", "1.5", false},
+            {"-2.25", "-2.25", false},    {"1.5E3", "1.5e3", false},     {"TRUE", "true", false},
+            {"BOOL#0", "false", false},   {"T#50ms", "0.05", true},      {"TIME#1m30s", "90", true},
+            {"t#1h2m", "3720", true},     {"T#250us", "0.00025", true},  {"T#1.5s", "1.5", true}};
+  for (const auto& k : ok) {
+    INFO(k.in);
+    std::string why;
+    const auto l = port::iec::parse_literal(k.in, &why);
+    INFO(why);
+    REQUIRE(l);
+    CHECK(l->text == k.text);
+    CHECK(l->time == k.time);
+  }
+  for (const char* bad : {"2#102", "16#", "SINT#5", "INT#1.5", "T#5", "T#5xs", "BOOL#2", "1.2.3"}) {
+    INFO(bad);
+    std::string why;
+    CHECK(!port::iec::parse_literal(bad, &why));
+    CHECK(!why.empty());
+  }
+}
+
+TEST_CASE("plcopen import: each IEC function maps to blocks that compute it", "[port][plcopen]") {
+  using port::iec::recipe;
+  std::string why;
+  // Five inputs: a chain, left to right.
+  const auto add = recipe("ADD", DataType::INT, {"IN1", "IN2", "IN3", "IN4", "IN5"}, &why);
+  REQUIRE(add);
+  REQUIRE(add->blocks.size() == 2);
+  CHECK(add->blocks[0].type == "ADD_I");
+  CHECK(add->blocks[1].pins[0].second.kind == port::iec::Arg::Kind::Node);
+  CHECK(add->blocks[1].pins[1].second.iec == "IN5");
+  CHECK(recipe("GE", DataType::REAL, {"IN1", "IN2"}, &why)->blocks[1].type == "NOT");
+  CHECK(recipe("SEL", DataType::BOOL, {"G", "IN0", "IN1"}, &why)->blocks[0].type == "BSW");
+  CHECK(!recipe("AND", DataType::INT, {"IN1", "IN2"}, &why));
+  CHECK_THAT(why, Catch::Contains("bitwise"));
+  CHECK(!recipe("GT", DataType::REAL, {"IN1", "IN2", "IN3"}, &why));
+  CHECK(!recipe("CTU", std::nullopt, {"CU", "R", "PV"}, &why));
+  CHECK(!recipe("SQRT", DataType::LREAL, {"IN"}, &why));
+  CHECK(recipe("MOVE", DataType::REAL, {"IN"}, &why)->passthrough == "IN");
+}
