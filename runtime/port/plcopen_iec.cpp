@@ -80,6 +80,7 @@ const std::vector<Entry> kTable = {
     {"CTU, CTD, CTUD", "", "(none)", "no free block counts", false},
     {"EXPT, LOG, ASIN, ACOS, SHL, SHR, ROL, ROR", "", "(none)", "no free block", false},
     {"string functions (LEN, CONCAT ...)", "", "(none)", "fbchart has no strings", false},
+    {"other conversions (BOOL_TO_INT, REAL_TO_SINT, TO_REAL ...)", "", "(none)", "no free block; the types beyond BOOL, INT, DINT, REAL, LREAL have none", false},
 };
 
 bool listed(std::string_view names, std::string_view name) {
@@ -131,7 +132,19 @@ Recipe single(const std::string& type, std::vector<std::pair<std::string, Arg>> 
 
 const std::vector<Entry>& table() { return kTable; }
 
+// A type conversion of IEC's form: BOOL_TO_INT, REAL_TO_SINT, TO_REAL, INT_TO_STRING ...
+bool conversion(std::string_view name) {
+  static const std::string_view kTypes[] = {"BOOL", "SINT", "INT", "DINT", "LINT", "USINT", "UINT", "UDINT", "ULINT",
+                                            "REAL", "LREAL", "BYTE", "WORD", "DWORD", "LWORD", "TIME", "STRING",
+                                            "WSTRING", "DATE", "TOD", "DT"};
+  auto known = [&](std::string_view t) { return std::find(std::begin(kTypes), std::end(kTypes), t) != std::end(kTypes); };
+  const auto k = name.find("_TO_");
+  if (k == std::string_view::npos) return false;
+  return (k == 0 ? true : known(name.substr(0, k))) && known(name.substr(k + 4));
+}
+
 bool is_standard(std::string_view name) {
+  if (conversion(name) || (name.rfind("TO_", 0) == 0 && conversion("_" + std::string(name)))) return true;
   for (const auto& e : kTable)
     if (listed(e.iec, name)) return true;
   static const std::string_view kMore[] = {"CTU", "CTD", "CTUD", "EXPT", "LOG", "ASIN", "ACOS", "SHL", "SHR", "ROL",
@@ -311,6 +324,10 @@ std::optional<Recipe> recipe(std::string_view name, std::optional<DataType> t, c
     return r;
   }
   if (n == "CTU" || n == "CTD" || n == "CTUD") return fail(why, fmt::format("{}: no free block counts", n));
+  if (conversion(n) || n.rfind("TO_", 0) == 0)
+    return fail(why, fmt::format("{}: no free block makes this conversion (those there are: INT_TO_REAL, DINT_TO_REAL, "
+                                 "INT_TO_DINT, DINT_TO_INT, REAL_TO_LREAL, LREAL_TO_REAL, TRUNC)",
+                                 n));
   return fail(why, fmt::format("{}: no free block computes it", n));
 }
 

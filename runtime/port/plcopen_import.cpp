@@ -351,7 +351,9 @@ struct Importer {
       return {};
     }
     if (v->derived) {
-      problem(at, fmt::format("'{}' is a {} instance, not a value: read one of its outputs ('{}.Q')", expr, v->type, expr));
+      problem(at, fmt::format("'{}' is an instance of function block '{}', not a value: read one of its outputs "
+                              "('{}.<output>')",
+                              expr, v->type, expr));
       return {};
     }
     bool time = false;
@@ -375,7 +377,12 @@ struct Importer {
       problem(ws[0].second->loc, fmt::format("input variable '{}' is written in the body: an interface input cannot be", expr));
     } else if (v->kind == VarKind::InOut) {
       problem(v->loc, fmt::format("VAR_IN_OUT '{}': a chart interface has no in-out connector", expr));
-    } else if (v->kind == VarKind::Input || list == "inputs" || v->address.rfind("%I", 0) == 0) {
+    } else if (v->kind == VarKind::Input || list == "inputs" || v->address.rfind("%I", 0) == 0 ||
+               (v->kind == VarKind::External && !global(expr) && ws.empty())) {
+      if (v->kind == VarKind::External)
+        d.warning(v->loc, fmt::format("external variable '{}' is declared by no configuration or resource of this file "
+                                      "(an extension provides it): it becomes an interface input",
+                                      expr));
       out.k = Val::K::Input;
       out.text = key;
       out.type = t;
@@ -704,7 +711,23 @@ struct Importer {
       formals.push_back(f);
     }
     std::string why;
-    auto r = iec::recipe(t, operand_type(b, e), formals, &why);
+    const auto operand = operand_type(b, e);
+    auto r = iec::recipe(t, operand, formals, &why);
+    if (!r && !operand) {
+      // Say what the operands are, so the user sees which type fbchart lacks.
+      std::string what;
+      for (const auto& pin : e->inputs) {
+        if (!iec::is_operand(t, upper(pin.formal)) || pin.links.size() != 1) continue;
+        const auto src = b.by_id.find(pin.links[0].ref);
+        if (src == b.by_id.end()) continue;
+        std::string desc = src->second->kind == ElemKind::Block ? fmt::format("{} output {}", src->second->type_name, pin.links[0].formal)
+                                                                : fmt::format("'{}'", src->second->expression);
+        if (src->second->kind == ElemKind::InVariable)
+          if (const Var* v = var_of(b, src->second->expression)) desc += fmt::format(" ({})", v->type);
+        what += fmt::format("{}{} reads {}", what.empty() ? "" : ", ", pin.formal, desc);
+      }
+      if (!what.empty()) why += fmt::format("; {}", what);
+    }
     if (!r) {
       problem(e->loc, fmt::format("{}{}: {}", e->type_name, e->instance.empty() ? "" : " " + e->instance, why));
       x.failed = true;
@@ -985,10 +1008,11 @@ struct Importer {
     for (const auto& v : pou.vars) {
       bool time = false;
       if (v.derived) {
-        if (!iec::is_standard(upper(v.type)) && !p.pou(v.type))
-          problem(v.loc, fmt::format("variable '{}': function block type '{}' is neither an IEC standard one nor "
-                                     "declared in this file",
-                                     v.name, v.type));
+        // Only a call can compute something; an instance never called is an unused declaration.
+        if (!iec::is_standard(upper(v.type)) && !p.pou(v.type) && !b.instance_elem.count(v.name))
+          d.warning(v.loc, fmt::format("variable '{}': function block type '{}' is neither an IEC standard one nor "
+                                       "declared in this file; the body never calls it, so it is left out",
+                                       v.name, v.type));
         continue;
       }
       if (!chart_type(v, &time) && v.kind != VarKind::External) {
@@ -1088,7 +1112,8 @@ struct Importer {
     for (const auto& v : b.pou->vars) {
       // A program's written variables can be watched from outside (IEC: instance.var): outputs too.
       const bool watched = b.pou->kind == plc::PouKind::Program && !v.derived && !b.writers[v.name].empty() &&
-                           (v.kind == VarKind::Local || v.kind == VarKind::Temp);
+                           (v.kind == VarKind::Local || v.kind == VarKind::Temp ||
+                            (v.kind == VarKind::External && !global(v.name)));
       if (v.kind != VarKind::Output && v.address.rfind("%Q", 0) != 0 && !watched) continue;
       const std::string key = b.prefix + (v.original.empty() ? v.name : v.original);
       bool time = false;
@@ -1098,15 +1123,22 @@ struct Importer {
         continue;
       }
       if (b.writers[v.name].empty()) {
-        problem(v.loc, fmt::format("output variable '{}' is never written, so the chart has nothing to give it", v.name));
+        // It keeps its initial value: a block that gives that value stands for it.
+        Val init;
+        init.k = Val::K::Const;
+        init.text = initial_text(v, *t, time);
+        init.type = t;
+        d.warning(v.loc, fmt::format("output variable '{}' is never written: it stays at its initial value {}", v.name,
+                                     init.text));
+        add_output(b, key, v, *t, time, &init);
         continue;
       }
       add_output(b, key, v, *t, time);
     }
   }
 
-  void add_output(Body& b, const std::string& key, const Var& v, DataType t, bool time) {
-    Val from = resolve_var(b, v.name, v.loc, kEndOfCycle);
+  void add_output(Body& b, const std::string& key, const Var& v, DataType t, bool time, const Val* value = nullptr) {
+    Val from = value ? *value : resolve_var(b, v.name, v.loc, kEndOfCycle);
     if (from.k == Val::K::None) {
       if (opt.partial) d.warning(v.loc, fmt::format("output '{}' left out: what writes it was skipped", v.name));
       return;
@@ -1275,8 +1307,13 @@ struct Importer {
     std::vector<const plc::Task*> tasks;
     for (const auto& t : p.tasks) {
       if (t.name.empty()) {
-        problem(t.loc, fmt::format("program instance '{}' belongs to no task: it has no cycle time",
-                                   t.instances.empty() ? "" : t.instances[0].first));
+        for (const auto& [iname, type] : t.instances)
+          if (const Pou* pou = p.pou(type); pou && (opt.program.empty() || pou->name == opt.program)) {
+            d.warning(t.loc, fmt::format("program instance '{}' belongs to no task: it runs in a group of its own every "
+                                         "{} (--sampling)",
+                                         iname, opt.sampling));
+            instances.push_back({iname, pou, nullptr});
+          }
         continue;
       }
       if (!t.single.empty() || t.interval.empty()) {
@@ -1354,6 +1391,21 @@ struct Importer {
                                           "IEC runs '{}' first, fbchart the faster group",
                                           a->name, b->name, a->name));
         }
+    const bool untasked = std::any_of(instances.begin(), instances.end(), [](const Instance& i) { return !i.task; });
+    int untasked_group = 1;
+    for (const auto& g : c.groups) untasked_group = std::max(untasked_group, g.number + 1);
+    if (untasked && !tasks.empty()) {
+      std::string why;
+      const auto ns = parse_duration_ns(opt.sampling, &why);
+      if (!ns || *ns <= 0) {
+        d.error({}, fmt::format("--sampling {}: {}", opt.sampling, why));
+        return result;
+      }
+      intervals.push_back(*ns);
+      c.groups.push_back({untasked_group, format_duration(*ns),
+                          fmt::format("programs no task runs: the cycle time {} is the import's --sampling", format_duration(*ns)),
+                          p.loc});
+    }
     if (tasks.empty() && !instances.empty()) {
       std::string why;
       const auto ns = parse_duration_ns(opt.sampling, &why);
@@ -1399,7 +1451,7 @@ struct Importer {
       auto body = std::make_unique<Body>();
       body->pou = i.pou;
       body->chart = &c;
-      body->group = i.task ? group_of_task[i.task] : 1;
+      body->group = i.task ? group_of_task[i.task] : tasks.empty() ? 1 : untasked_group;
       body->prefix = prefix ? as_identifier(i.name) + "_" : "";
       bodies.push_back(std::move(body));
     }

@@ -288,3 +288,60 @@ TEST_CASE("plcopen import: each IEC function maps to blocks that compute it", "[
   CHECK(!recipe("SQRT", DataType::LREAL, {"IN"}, &why));
   CHECK(recipe("MOVE", DataType::REAL, {"IN"}, &why)->passthrough == "IN");
 }
+
+TEST_CASE("plcopen import: a program no task runs, an extension's external variable, an output never written",
+          "[port][plcopen]") {
+  // Beremiz shape: the program instance stands in the resource, not in a task; PyVar comes from a
+  // Python extension (no global declares it).
+  const std::string xml = R"(<?xml version="1.0" encoding="utf-8"?>
+<project xmlns="http://www.plcopen.org/xml/tc6_0201">
+  <fileHeader companyName="Unknown" productName="Unnamed" productVersion="1" creationDateTime="2024-01-01T00:00:00"/>
+  <contentHeader name="ext"><coordinateInfo><fbd><scaling x="0" y="0"/></fbd><ld><scaling x="0" y="0"/></ld><sfc><scaling x="0" y="0"/></sfc></coordinateInfo></contentHeader>
+  <types><dataTypes/><pous>
+    <pou name="prog" pouType="program">
+      <interface>
+        <outputVars><variable name="idle"><type><INT/></type><initialValue><simpleValue value="7"/></initialValue></variable></outputVars>
+        <localVars><variable name="twice"><type><DINT/></type></variable></localVars>
+        <externalVars><variable name="PyVar"><type><DINT/></type></variable></externalVars>
+      </interface>
+      <body><FBD>
+        <inVariable localId="1"><position x="0" y="0"/><connectionPointOut/><expression>PyVar</expression></inVariable>
+        <block localId="2" typeName="ADD" executionOrderId="0"><position x="50" y="0"/>
+          <inputVariables>
+            <variable formalParameter="IN1"><connectionPointIn><connection refLocalId="1"/></connectionPointIn></variable>
+            <variable formalParameter="IN2"><connectionPointIn><connection refLocalId="1"/></connectionPointIn></variable>
+          </inputVariables><inOutVariables/>
+          <outputVariables><variable formalParameter="OUT"><connectionPointOut/></variable></outputVariables>
+        </block>
+        <outVariable localId="3"><position x="100" y="0"/><connectionPointIn><connection refLocalId="2" formalParameter="OUT"/></connectionPointIn><expression>twice</expression></outVariable>
+      </FBD></body>
+    </pou>
+  </pous></types>
+  <instances><configurations><configuration name="config"><resource name="resource1">
+    <pouInstance name="inst" typeName="prog"/>
+  </resource></configuration></configurations></instances>
+</project>
+)";
+  TempDir dir;
+  const std::string file = dir.write("ext.xml", xml);
+  Diagnostics d;
+  port::PlcopenImportOptions opt;
+  opt.sampling = "5ms";
+  const auto r = port::plcopen_import(xml, file, opt, d);
+  INFO(diag_text(d));
+  REQUIRE(r.files.size() == 1);
+  CHECK_THAT(diag_text(d), Catch::Contains("program instance 'inst' belongs to no task: it runs in a group of its own every 5ms"));
+  CHECK_THAT(diag_text(d), Catch::Contains("external variable 'PyVar' is declared by no configuration"));
+  CHECK_THAT(diag_text(d), Catch::Contains("output variable 'idle' is never written: it stays at its initial value 7"));
+  const std::string chart = dir.write("c.xml", r.files[0].second);
+  Diagnostics cd;
+  const auto c = compile_file(chart, {}, cd);
+  INFO(diag_text(cd));
+  REQUIRE(c);
+  CHECK(c->groups[0].period_ticks * c->base_clock_ns == 5'000'000);
+  Run run(c);
+  run.set("PyVar", 21);
+  run.cycle();
+  CHECK(run.get("twice") == 42);  // a written program variable is an output to watch
+  CHECK(run.get("idle") == 7);
+}
