@@ -1394,26 +1394,23 @@ struct Importer {
     const bool untasked = std::any_of(instances.begin(), instances.end(), [](const Instance& i) { return !i.task; });
     int untasked_group = 1;
     for (const auto& g : c.groups) untasked_group = std::max(untasked_group, g.number + 1);
-    if (untasked && !tasks.empty()) {
+    // --sampling: the cycle of programs no task runs.
+    std::optional<std::int64_t> ns;
+    if (untasked) {
       std::string why;
-      const auto ns = parse_duration_ns(opt.sampling, &why);
+      ns = parse_duration_ns(opt.sampling, &why);
       if (!ns || *ns <= 0) {
         d.error({}, fmt::format("--sampling {}: {}", opt.sampling, why));
         return result;
       }
       intervals.push_back(*ns);
+    }
+    if (untasked && !tasks.empty()) {
       c.groups.push_back({untasked_group, format_duration(*ns),
                           fmt::format("programs no task runs: the cycle time {} is the import's --sampling", format_duration(*ns)),
                           p.loc});
     }
     if (tasks.empty() && !instances.empty()) {
-      std::string why;
-      const auto ns = parse_duration_ns(opt.sampling, &why);
-      if (!ns || *ns <= 0) {
-        d.error({}, fmt::format("--sampling {}: {}", opt.sampling, why));
-        return result;
-      }
-      intervals.push_back(*ns);
       d.warning(instances[0].pou->loc, fmt::format("no task gives program '{}' a cycle time: it runs in group 1 every "
                                                    "{} ({}--sampling)",
                                                    instances[0].pou->name, format_duration(*ns),
