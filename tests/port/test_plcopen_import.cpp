@@ -1,6 +1,8 @@
 // fbchart import plcopen on FBD programs written the way Beremiz, OpenPLC Editor and CODESYS
 // write them (tests/port/plcopen, described in its README.md): each imported, checked and run,
 // its outputs compared cycle by cycle with IEC 61131-3 semantics worked out independently.
+#include <fmt/format.h>
+
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstring>
@@ -344,4 +346,154 @@ TEST_CASE("plcopen import: a program no task runs, an extension's external varia
   run.cycle();
   CHECK(run.get("twice") == 42);  // a written program variable is an output to watch
   CHECK(run.get("idle") == 7);
+}
+
+namespace {
+
+// A Beremiz-shape FBD program built from short descriptions, for the recipes' end-to-end test.
+struct Fbd {
+  std::string vars, body;
+  int id = 0;
+  int in(const std::string& expr) {
+    body += fmt::format("<inVariable localId=\"{}\"><position x=\"0\" y=\"{}\"/><connectionPointOut/><expression>{}</expression></inVariable>\n",
+                        ++id, id * 10, expr);
+    return id;
+  }
+  // pins: formal=ref[.OUT] ; a formal starting with '!' is negated, with '^' a rising edge.
+  int block(const std::string& type, const std::string& instance, const std::vector<std::pair<std::string, std::string>>& pins,
+            const std::vector<std::string>& outs, bool negate_out = false) {
+    std::string ins;
+    for (auto [formal, ref] : pins) {
+      std::string mod;
+      if (formal[0] == '!') mod = " negated=\"true\"", formal = formal.substr(1);
+      if (formal[0] == '^') mod = " edge=\"rising\"", formal = formal.substr(1);
+      const auto dot = ref.find('.');
+      const std::string conn = dot == std::string::npos ? fmt::format("<connection refLocalId=\"{}\"/>", ref)
+                                                        : fmt::format("<connection refLocalId=\"{}\" formalParameter=\"{}\"/>",
+                                                                      ref.substr(0, dot), ref.substr(dot + 1));
+      ins += fmt::format("<variable formalParameter=\"{}\"{}><connectionPointIn>{}</connectionPointIn></variable>", formal, mod, conn);
+    }
+    std::string os;
+    for (const auto& o : outs)
+      os += fmt::format("<variable formalParameter=\"{}\"{}><connectionPointOut/></variable>", o, negate_out ? " negated=\"true\"" : "");
+    body += fmt::format("<block localId=\"{}\" typeName=\"{}\"{} executionOrderId=\"0\"><position x=\"100\" y=\"{}\"/>"
+                        "<inputVariables>{}</inputVariables><inOutVariables/><outputVariables>{}</outputVariables></block>\n",
+                        ++id, type, instance.empty() ? "" : " instanceName=\"" + instance + "\"", id * 10, ins, os);
+    if (!instance.empty()) vars += fmt::format("<variable name=\"{}\"><type><derived name=\"{}\"/></type></variable>", instance, type);
+    return id;
+  }
+  void out(const std::string& var, const std::string& ref) {
+    const auto dot = ref.find('.');
+    body += fmt::format("<outVariable localId=\"{}\"><position x=\"300\" y=\"{}\"/><connectionPointIn><connection refLocalId=\"{}\" "
+                        "formalParameter=\"{}\"/></connectionPointIn><expression>{}</expression></outVariable>\n",
+                        ++id, id * 10, ref.substr(0, dot), ref.substr(dot + 1), var);
+  }
+  std::string project(const std::string& inputs, const std::string& outputs) const {
+    return fmt::format(R"(<?xml version="1.0" encoding="utf-8"?>
+<project xmlns="http://www.plcopen.org/xml/tc6_0201">
+  <fileHeader companyName="Unknown" productName="Unnamed" productVersion="1" creationDateTime="2024-01-01T00:00:00"/>
+  <contentHeader name="recipes"><coordinateInfo><fbd><scaling x="0" y="0"/></fbd><ld><scaling x="0" y="0"/></ld><sfc><scaling x="0" y="0"/></sfc></coordinateInfo></contentHeader>
+  <types><dataTypes/><pous><pou name="prog" pouType="program">
+    <interface><inputVars>{}</inputVars><outputVars>{}</outputVars><localVars>{}</localVars></interface>
+    <body><FBD>
+{}    </FBD></body>
+  </pou></pous></types>
+  <instances><configurations><configuration name="config"><resource name="resource1">
+    <task name="task0" priority="0" interval="T#1ms"><pouInstance name="inst" typeName="prog"/></task>
+  </resource></configuration></configurations></instances>
+</project>
+)",
+                       inputs, outputs, vars, body);
+  }
+};
+
+std::string decl(const std::string& names, const std::string& type) {
+  std::string s;
+  std::size_t k = 0;
+  while (k <= names.size()) {
+    const auto e = std::min(names.find(',', k), names.size());
+    s += fmt::format("<variable name=\"{}\"><type><{}/></type></variable>", names.substr(k, e - k), type);
+    k = e + 1;
+  }
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("plcopen import: SR, F_TRIG, MUX, GE/LE/NE, a 5-input ADD, negated output and rising edge run as IEC says",
+          "[port][plcopen]") {
+  Fbd f;
+  const int a = f.in("a"), b = f.in("b"), k = f.in("k");
+  const int x1 = f.in("x1"), x2 = f.in("x2"), x3 = f.in("x3"), x4 = f.in("x4"), x5 = f.in("x5");
+  auto s = [](int id) { return std::to_string(id); };
+  const int sr = f.block("SR", "SR0", {{"S1", s(a)}, {"R", s(b)}}, {"Q1"});
+  const int ft = f.block("F_TRIG", "F_TRIG0", {{"CLK", s(a)}}, {"Q"});
+  const int mux = f.block("MUX", "", {{"K", s(k)}, {"IN0", s(x1)}, {"IN1", s(x2)}, {"IN2", s(x3)}}, {"OUT"});
+  const int ge = f.block("GE", "", {{"IN1", s(x1)}, {"IN2", s(x2)}}, {"OUT"});
+  const int le = f.block("LE", "", {{"IN1", s(x1)}, {"IN2", s(x2)}}, {"OUT"});
+  const int ne = f.block("NE", "", {{"IN1", s(x1)}, {"IN2", s(x2)}}, {"OUT"});
+  const int sum = f.block("ADD", "", {{"IN1", s(x1)}, {"IN2", s(x2)}, {"IN3", s(x3)}, {"IN4", s(x4)}, {"IN5", s(x5)}}, {"OUT"});
+  const int nand = f.block("AND", "", {{"IN1", s(a)}, {"IN2", s(b)}}, {"OUT"}, true);
+  const int rise = f.block("AND", "", {{"^IN1", s(a)}, {"!IN2", s(b)}}, {"OUT"});
+  f.out("sr_q", s(sr) + ".Q1");
+  f.out("fall", s(ft) + ".Q");
+  f.out("mux", s(mux) + ".OUT");
+  f.out("ge", s(ge) + ".OUT");
+  f.out("le", s(le) + ".OUT");
+  f.out("ne", s(ne) + ".OUT");
+  f.out("sum5", s(sum) + ".OUT");
+  f.out("nand", s(nand) + ".OUT");
+  f.out("rise", s(rise) + ".OUT");
+  const std::string xml = f.project(decl("a,b", "BOOL") + decl("k", "INT") + decl("x1,x2,x3,x4,x5", "REAL"),
+                                    decl("sr_q,fall,ge,le,ne,nand,rise", "BOOL") + decl("mux,sum5", "REAL"));
+  TempDir dir;
+  const std::string file = dir.write("recipes.xml", xml);
+  Diagnostics d;
+  const auto r = port::plcopen_import(xml, file, {}, d);
+  INFO(diag_text(d) << xml);
+  REQUIRE(r.files.size() == 1);
+  Diagnostics cd;
+  const auto c = compile_file(dir.write("c.xml", r.files[0].second), {}, cd);
+  INFO(diag_text(cd) << r.files[0].second);
+  REQUIRE(c);
+  Run run(c);
+  struct In {
+    bool a, b;
+    int k;
+    float x[5];
+  };
+  // Rounding order matters for the sum: (((1e8 + 1) − 1e8) + 1) + 0.5 in float is 1.5.
+  const In seq[] = {{true, false, 0, {1e8f, 1, -1e8f, 1, 0.5f}}, {true, true, 1, {2, 2, 3, 4, 5}},
+                    {false, true, 2, {-0.0f, 0.0f, 7, 1, 1}},   {false, false, 3, {3, 1, 9, 0, 0}},
+                    {true, false, 1, {1, 3, 9, 0, 0}},          {false, false, 2, {5, 5, 6, 0, 0}}};
+  bool q1 = false, m_fall = false, m_rise = false;
+  int cyc = 0;
+  for (const auto& in : seq) {
+    ++cyc;
+    run.set("a", in.a);
+    run.set("b", in.b);
+    run.set("k", in.k);
+    for (int j = 0; j < 5; ++j) run.set(fmt::format("x{}", j + 1), in.x[j]);
+    run.cycle();
+    // IEC 61131-3: SR Q1 := S1 OR (NOT R AND Q1); F_TRIG Q := NOT CLK AND M, M := CLK; R_TRIG on an input.
+    q1 = in.a || (!in.b && q1);
+    const bool fall = !in.a && m_fall;
+    m_fall = in.a;
+    const bool edge = in.a && !m_rise;
+    m_rise = in.a;
+    float sum5 = in.x[0];
+    for (int j = 1; j < 5; ++j) sum5 = sum5 + in.x[j];
+    // MUX: K = 0 ... 2 selects; K = 3 is out of range (IEC: an error), where the chain gives IN0.
+    const float mux = in.k >= 0 && in.k <= 2 ? in.x[in.k] : in.x[0];
+    INFO("cycle " << cyc);
+    CHECK(run.get("sr_q") == q1);
+    CHECK(run.get("fall") == fall);
+    CHECK(bits(run.get("mux")) == bits(mux));
+    CHECK(run.get("ge") == (in.x[0] >= in.x[1]));  // -0.0 >= 0.0 and -0.0 == 0.0 in cycle 3
+    CHECK(run.get("le") == (in.x[0] <= in.x[1]));
+    CHECK(run.get("ne") == (in.x[0] != in.x[1]));
+    CHECK(bits(run.get("sum5")) == bits(sum5));
+    CHECK(run.get("nand") == !(in.a && in.b));
+    CHECK(run.get("rise") == (edge && !in.b));
+  }
 }
