@@ -307,6 +307,11 @@ struct Reader {
     std::map<std::string, std::string> fbc;
     add_data(r, &fbc);
     if (const auto it = fbc.find("baseClock.ns"); it != fbc.end()) p.base_clock_ns = std::atoll(it->second.c_str());
+    // CODESYS, exporting a device, keeps its application's POUs in the resource's addData.
+    for (const auto& ad : children(r, "addData"))
+      for (const auto& data : children(ad, "data"))
+        if (std::string_view(data.attribute("name").value()).find("/plcopenxml/pou") != std::string_view::npos)
+          for (const auto& e : children(data, "pou")) read_pou(e);
   }
 
   std::optional<Project> run() {

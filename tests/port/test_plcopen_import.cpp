@@ -165,7 +165,7 @@ TEST_CASE("plcopen import: a user function block becomes a sub-chart; connector 
 }
 
 TEST_CASE("plcopen import: CODESYS FBD and CFC, network order, a variable assigned after it is read", "[port][plcopen]") {
-  for (const std::string file : {"codesys_scale.xml", "codesys_scale_cfc.xml"}) {
+  for (const std::string file : {"codesys_scale.xml", "codesys_scale_cfc.xml", "codesys_device.xml"}) {
     INFO(file);
     TempDir dir;
     Diagnostics d;
@@ -181,7 +181,10 @@ TEST_CASE("plcopen import: CODESYS FBD and CFC, network order, a variable assign
     INFO(diag_text(p));
     REQUIRE(c);
     CHECK_THAT(diag_text(p), Catch::Contains("output 'root_i' left out"));
-    CHECK_THAT(diag_text(p), Catch::Contains("no task gives program 'PLC_PRG' a cycle time"));
+    if (file == "codesys_device.xml")  // the POU from the resource's addData, run by its task
+      CHECK(c->groups[0].period_ticks * c->base_clock_ns == 20'000'000);
+    else
+      CHECK_THAT(diag_text(p), Catch::Contains("no task gives program 'PLC_PRG' a cycle time"));
     Run r(c);
     const int raw[] = {57, -20, 900};
     float prev = 0;
