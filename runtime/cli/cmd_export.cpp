@@ -107,7 +107,9 @@ int export_chart(const ExportArgs& a, std::ostream& out, std::ostream& err) {
     }
     text = port::openness_csharp(pc, *nested, a.chart.chart + (a.subchart.empty() ? "" : " --subchart " + a.subchart), lo);
   } else if (a.to == "plcopen") {
-    text = port::plcopen_export(pc);
+    std::string note;
+    text = port::plcopen_export(pc, doc.get(), &note);
+    if (!note.empty()) err << "note: " << note << '\n';
   } else {
     err << fmt::format("error: --to {}: choose port-sheet, openness, openness-reader or plcopen\n", a.to);
     return kExitInvalid;

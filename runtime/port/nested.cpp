@@ -14,7 +14,7 @@ using Uses = std::vector<std::pair<std::string, const SubchartUse*>>;
 
 class Builder {
  public:
-  Builder(const PortChart& pc, Diagnostics& d) : pc_(pc), d_(d) {}
+  Builder(const PortChart& pc, Diagnostics& d, bool sibling_wires) : pc_(pc), d_(d), sibling_wires_(sibling_wires) {}
 
   std::optional<NestedView> build(const ChartDoc& doc) {
     add(&doc, nullptr, -1, pc_.name, "", {}, doc.loc);
@@ -213,7 +213,10 @@ class Builder {
                                           pb.name, pb.type->pins[k].name));
           continue;
         }
-        if (s.kind == Source::Kind::Block && chart_of(s.index) != parent_of(c)) {
+        const bool sibling = sibling_wires_ && s.kind == Source::Kind::Block && chart_of(s.index) != c &&
+                             chart_of(s.index) > 0 && parent_of(chart_of(s.index)) == parent_of(c);
+        if (sibling && output_iface(s.index, s.pin, parent_of(c), pbind->loc) < 0) continue;
+        if (s.kind == Source::Kind::Block && chart_of(s.index) != parent_of(c) && !sibling) {
           error(pbind->loc, fmt::format("'{}.{}' reads '{}' through two chart interfaces: no known Openness call "
                                         "connects two chart interfaces",
                                         pb.name, pb.type->pins[k].name, block(s.index).name));
@@ -261,12 +264,13 @@ class Builder {
   std::vector<const SubchartDecl*> decls_;
   std::map<std::string, int> by_prefix_;
   bool failed_ = false;
+  bool sibling_wires_ = false;
 };
 
 }  // namespace
 
-std::optional<NestedView> make_nested(const PortChart& pc, const ChartDoc& doc, Diagnostics& d) {
-  return Builder(pc, d).build(doc);
+std::optional<NestedView> make_nested(const PortChart& pc, const ChartDoc& doc, Diagnostics& d, bool sibling_wires) {
+  return Builder(pc, d, sibling_wires).build(doc);
 }
 
 }  // namespace fbc::port

@@ -59,7 +59,9 @@ struct NestedView {
 
 // Null when the chart cannot be rebuilt nested (a signal that crosses two chart boundaries, a
 // run sequence that interleaves a sub-chart with other blocks); the reasons are errors in d.
-std::optional<NestedView> make_nested(const PortChart& pc, const ChartDoc& doc, Diagnostics& d);
+// `sibling_wires`: an input of a sub-chart may read an output of another sub-chart of the same
+// chart (PLCopen wires one function block's output to another's input; Openness knows no call for it).
+std::optional<NestedView> make_nested(const PortChart& pc, const ChartDoc& doc, Diagnostics& d, bool sibling_wires = false);
 
 }  // namespace fbc::port
 

@@ -9,11 +9,15 @@
 #include <vector>
 
 #include "engine/diagnostics.hpp"
+#include "engine/model.hpp"
 #include "runtime/port/port_model.hpp"
 
 namespace fbc::port {
 
-std::string plcopen_export(const PortChart& c);
+// With the chart's document, sub-charts become function block POUs of their own (one per instance,
+// as each instance has its own parameter values); without it, or where a sub-chart runs in more
+// than one group, the chart is written flattened, as the compiler runs it, and *note says why.
+std::string plcopen_export(const PortChart& c, const ChartDoc* doc = nullptr, std::string* note = nullptr);
 
 struct PlcopenImportOptions {
   std::string chart_file = "chart.xml";  // name of the chart file; sub-charts are written beside it

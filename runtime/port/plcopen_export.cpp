@@ -15,6 +15,7 @@
 #include "engine/units.hpp"
 #include "runtime/io/format.hpp"
 #include "runtime/port/document.hpp"
+#include "runtime/port/nested.hpp"
 #include "runtime/port/plcopen.hpp"
 #include "runtime/port/plcopen_iec.hpp"
 
@@ -73,6 +74,7 @@ struct Var {
   DataType type = DataType::REAL;
   std::string unit, bico, doc;
   const std::string* initial = nullptr;
+  std::string qualified;  // a sub-chart's parameter: its name in the chart ("load.Jem")
 };
 
 std::string variable(const std::string& indent, const Var& v) {
@@ -83,6 +85,9 @@ std::string variable(const std::string& indent, const Var& v) {
   if (!v.unit.empty()) data += fmt::format("<data name=\"urn:fbchart:unit\" handleUnknown=\"discard\"><fbc:unit value=\"{}\"/></data>", html_escape(v.unit));
   if (!v.bico.empty()) data += fmt::format("<data name=\"urn:fbchart:bico\" handleUnknown=\"discard\"><fbc:bico value=\"{}\"/></data>", html_escape(v.bico));
   if (name != v.name) data += fmt::format("<data name=\"urn:fbchart:name\" handleUnknown=\"discard\"><fbc:name value=\"{}\"/></data>", html_escape(v.name));
+  if (!v.qualified.empty())
+    data += fmt::format("<data name=\"urn:fbchart:qualified\" handleUnknown=\"discard\"><fbc:qualified value=\"{}\"/></data>",
+                        html_escape(v.qualified));
   if (!data.empty()) s += "<addData>" + data + "</addData>";
   if (!v.doc.empty()) s += fmt::format("<documentation><xhtml:p>{}</xhtml:p></documentation>", html_escape(v.doc));
   return s + "</variable>\n";
@@ -97,7 +102,7 @@ std::string signal_global(const PortChart& c, int block, int pin) {
 std::string dcc_type_pou(const BlockType& t) {
   std::string ins, outs;
   for (const auto& p : t.pins) {
-    Var v{std::string(p.name), p.type, std::string(p.unit), {}, std::string(p.doc), nullptr};
+    Var v{std::string(p.name), p.type, std::string(p.unit), {}, std::string(p.doc), nullptr, {}};
     if (p.dir == PinDir::In) {
       const std::string init = iec_literal(p.init, p.type);
       v.initial = &init;
@@ -116,176 +121,381 @@ std::string dcc_type_pou(const BlockType& t) {
                      html_escape(std::string(t.summary)));
 }
 
-}  // namespace
+// The FBD bodies being written: blocks by key (a flat block index, or -1 - k for the instance of
+// nested chart k), with their connections; inVariables and outVariables beside them.
+struct Conn {
+  enum class Kind { None, Wire, Expr } kind = Kind::None;
+  int key = 0;          // Wire: the block or instance read
+  std::string formal;   // Wire: its output
+  std::string expr;     // Expr: a literal or a variable name
+  bool variable = false;  // Expr names a global (an external variable of the POU)
+};
 
-std::string plcopen_export(const PortChart& c) {
-  // Block outputs read by another group: global variables written by an outVariable.
-  std::map<std::pair<int, int>, std::string> crossing;
-  for (const auto& b : c.blocks)
-    for (std::size_t k = 0; k < b.in.size(); ++k)
-      if (b.type->pins[k].dir == PinDir::In && b.in[k].kind == Source::Kind::Block &&
-          c.blocks[static_cast<std::size_t>(b.in[k].index)].group != b.group)
-        crossing[{b.in[k].index, b.in[k].pin}] = signal_global(c, b.in[k].index, b.in[k].pin);
+struct Body {
+  std::string vars_in, blocks, vars_out, locals;
+  std::set<std::string> externals;
+  std::map<int, int> id;  // key -> localId
+  int next_id = 1, row = 0, seq = 0;
+};
 
-  std::map<std::string, const BlockType*> types;
-  for (const auto& b : c.blocks) types[std::string(b.type->name)] = b.type;
+class Exporter {
+ public:
+  Exporter(const PortChart& c, const NestedView* nv) : c_(c), nv_(nv) {
+    for (const auto& b : c.blocks)
+      for (std::size_t k = 0; k < b.in.size(); ++k)
+        if (b.type->pins[k].dir == PinDir::In && b.in[k].kind == Source::Kind::Block &&
+            c.blocks[static_cast<std::size_t>(b.in[k].index)].group != b.group)
+          crossing_[{b.in[k].index, b.in[k].pin}] = signal_global(c, b.in[k].index, b.in[k].pin);
+    for (const auto& p : c.params) global_type_[p.dcc_name] = p.type;
+    for (const auto& i : c.inputs) global_type_[i.name] = i.type;
+    for (const auto& o : c.outputs) global_type_[o.name] = o.type;
+    for (const auto& [bp, name] : crossing_) global_type_[name] = pin(bp.first, bp.second).type;
+    for (const auto& [n, t] : global_type_) globals_upper_.insert(upper(safe_name(n)));
+    for (const auto& b : c.blocks) types_[std::string(b.type->name)] = b.type;
+  }
 
-  // Every global's type, for the externalVars of the programs that use it.
-  std::map<std::string, DataType> global_type;
-  for (const auto& p : c.params) global_type[p.dcc_name] = p.type;
-  for (const auto& i : c.inputs) global_type[i.name] = i.type;
-  for (const auto& o : c.outputs) global_type[o.name] = o.type;
-  for (const auto& [bp, name] : crossing)
-    global_type[name] = c.blocks[static_cast<std::size_t>(bp.first)].type->pins[static_cast<std::size_t>(bp.second)].type;
+  std::string run() {
+    std::string pous;
+    for (const auto& [name, t] : types_) pous += dcc_type_pou(*t);
+    if (nv_) {
+      for (std::size_t k = nv_->charts.size(); k-- > 1;) pous += subchart_pou(static_cast<int>(k));
+    }
+    for (std::size_t gi = 0; gi < c_.groups.size(); ++gi) pous += program_pou(static_cast<int>(gi));
+    return project(pous);
+  }
 
-  // IEC names are case-insensitive and one POU sees its instances and the globals in one scope: an
-  // instance that would meet a global, a keyword or another instance gets a suffix.
-  auto upper = [](std::string s) {
+ private:
+  static std::string upper(std::string s) {
     for (auto& ch : s) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
     return s;
-  };
-  std::set<std::string> taken;
-  for (const auto& [n, t] : global_type) taken.insert(upper(safe_name(n)));
-  std::vector<std::string> instance(c.blocks.size());
-  for (std::size_t k = 0; k < c.blocks.size(); ++k) {
-    std::string n = safe_name(c.blocks[k].dcc_name);
+  }
+  const PinSpec& pin(int block, int p) const {
+    return c_.blocks[static_cast<std::size_t>(block)].type->pins[static_cast<std::size_t>(p)];
+  }
+  int chart_of(int b) const { return nv_ ? nv_->chart_of[static_cast<std::size_t>(b)] : 0; }
+  const NestedChart& chart(int k) const { return nv_->charts[static_cast<std::size_t>(k)]; }
+  std::string fb_name(int k) const {
+    std::string n = chart(k).path;
+    std::replace(n.begin(), n.end(), '/', '_');
+    return n;
+  }
+  // A sub-chart's blocks run in one group (or the whole export is flat): that group's index.
+  int group_of_chart(int k) const {
+    for (std::size_t b = 0; b < c_.blocks.size(); ++b)
+      for (int w = chart_of(static_cast<int>(b)); w >= 0; w = chart(w).parent)
+        if (w == k) return c_.blocks[b].group;
+    return 0;
+  }
+  // The output interface of chart w made on (block, pin); -1 if none.
+  int output_iface(int w, int block, int p) const {
+    const auto& f = chart(w).ifaces;
+    for (std::size_t k = 0; k < f.size(); ++k)
+      if (!f[k].input && f[k].block == block && f[k].pin == p) return static_cast<int>(k);
+    return -1;
+  }
+
+  // How a connector reads a flat source, seen from chart `at` in group `group`.
+  Conn conn(const Source& s, DataType t, int at, int group) const {
+    Conn x;
+    switch (s.kind) {
+      case Source::Kind::Default: break;
+      case Source::Kind::Constant: x = {Conn::Kind::Expr, 0, {}, iec_literal(s.value, t), false}; break;
+      case Source::Kind::Param:
+        x = {Conn::Kind::Expr, 0, {}, safe_name(c_.params[static_cast<std::size_t>(s.index)].dcc_name), true};
+        break;
+      case Source::Kind::Input: x = {Conn::Kind::Expr, 0, {}, safe_name(c_.inputs[static_cast<std::size_t>(s.index)].name), true}; break;
+      case Source::Kind::Block: {
+        if (c_.blocks[static_cast<std::size_t>(s.index)].group != group) {
+          x = {Conn::Kind::Expr, 0, {}, crossing_.at({s.index, s.pin}), true};
+          break;
+        }
+        const int w = chart_of(s.index);
+        if (w == at) {
+          x = {Conn::Kind::Wire, s.index, std::string(pin(s.index, s.pin).name), {}, false};
+        } else {
+          const int i = output_iface(w, s.index, s.pin);
+          x = {Conn::Kind::Wire, -1 - w, i >= 0 ? chart(w).ifaces[static_cast<std::size_t>(i)].name : "?", {}, false};
+        }
+        break;
+      }
+    }
+    return x;
+  }
+
+  std::string instance_name(Body& body, std::set<std::string>& taken, const std::string& name) {
+    std::string n = safe_name(name);
     while (taken.count(upper(n))) n += "_";
     taken.insert(upper(n));
-    instance[k] = n;
+    (void)body;
+    return n;
   }
 
-  std::string pous;
-  for (const auto& [name, t] : types) pous += dcc_type_pou(*t);
-  for (std::size_t gi = 0; gi < c.groups.size(); ++gi) {
-    const PortGroup& g = c.groups[gi];
-    std::string body, vars_in, vars_out, locals;
-    std::set<std::string> externals;
-    std::map<int, int> local_id;  // block -> localId
-    int next_id = 1;
-    for (const int bi : g.blocks) local_id[bi] = next_id++;
-    int row = 0;
-    for (const int bi : g.blocks) {
-      const PortBlock& b = c.blocks[static_cast<std::size_t>(bi)];
-      const std::string& inst = instance[static_cast<std::size_t>(bi)];
-      std::string data = inst != b.dcc_name ? fmt::format("<addData><data name=\"urn:fbchart:name\" handleUnknown=\"discard\"><fbc:name value=\"{}\"/></data></addData>", b.dcc_name) : "";
-      locals += fmt::format("            <variable name=\"{}\"><type><derived name=\"{}\"/></type>{}</variable>\n", inst,
-                            fb_type(*b.type), data);
-      const double x = 2 * kColumn, y = kRow * (1 + 3 * row++);
-      std::string ins, outs;
-      int in_row = 0;
-      for (std::size_t k = 0; k < b.type->pins.size(); ++k) {
-        const PinSpec& p = b.type->pins[k];
-        const std::string pin(p.name);
-        if (p.dir == PinDir::Out) {
-          outs += fmt::format("              <variable formalParameter=\"{}\"><connectionPointOut/></variable>\n", pin);
-          continue;
-        }
-        const Source& s = b.in[k];
-        std::string expr;
-        switch (s.kind) {
-          case Source::Kind::Default: break;
-          case Source::Kind::Constant: expr = iec_literal(s.value, p.type); break;
-          case Source::Kind::Param: expr = safe_name(c.params[static_cast<std::size_t>(s.index)].dcc_name); break;
-          case Source::Kind::Input: expr = safe_name(c.inputs[static_cast<std::size_t>(s.index)].name); break;
-          case Source::Kind::Block:
-            if (c.blocks[static_cast<std::size_t>(s.index)].group != b.group) expr = crossing[{s.index, s.pin}];
-            break;
-        }
-        if (s.kind == Source::Kind::Block && expr.empty()) {
-          ins += fmt::format("              <variable formalParameter=\"{}\"><connectionPointIn><connection "
-                             "refLocalId=\"{}\" formalParameter=\"{}\"/></connectionPointIn></variable>\n",
-                             pin, local_id[s.index],
-                             c.blocks[static_cast<std::size_t>(s.index)].type->pins[static_cast<std::size_t>(s.pin)].name);
-          continue;
-        }
-        if (expr.empty()) {  // left at the block's default
-          ins += fmt::format("              <variable formalParameter=\"{}\"><connectionPointIn/></variable>\n", pin);
-          continue;
-        }
-        if (s.kind != Source::Kind::Constant) externals.insert(expr);
-        const int id = next_id++;
-        vars_in += fmt::format("          <inVariable localId=\"{}\"><position x=\"{}\" y=\"{}\"/><connectionPointOut/>"
-                               "<expression>{}</expression></inVariable>\n",
-                               id, x - kColumn, y + kRow * 0.5 * in_row++, html_escape(expr));
-        ins += fmt::format("              <variable formalParameter=\"{}\"><connectionPointIn><connection "
-                           "refLocalId=\"{}\"/></connectionPointIn></variable>\n",
-                           pin, id);
+  void block(Body& body, int key, const std::string& type, const std::string& inst, const std::string& original,
+             const std::vector<std::pair<std::string, Conn>>& ins, const std::vector<std::string>& outs) {
+    const int id = body.id.at(key);
+    const double x = 2 * kColumn, y = kRow * (1 + 3 * body.row++);
+    std::string in_text, out_text;
+    int in_row = 0;
+    for (const auto& [name, cn] : ins) {
+      if (cn.kind == Conn::Kind::None) {
+        in_text += fmt::format("              <variable formalParameter=\"{}\"><connectionPointIn/></variable>\n", name);
+      } else if (cn.kind == Conn::Kind::Wire) {
+        in_text += fmt::format("              <variable formalParameter=\"{}\"><connectionPointIn><connection "
+                               "refLocalId=\"{}\" formalParameter=\"{}\"/></connectionPointIn></variable>\n",
+                               name, body.id.at(cn.key), cn.formal);
+      } else {
+        if (cn.variable) body.externals.insert(cn.expr);
+        const int v = body.next_id++;
+        body.vars_in += fmt::format("          <inVariable localId=\"{}\"><position x=\"{}\" y=\"{}\"/><connectionPointOut/>"
+                                    "<expression>{}</expression></inVariable>\n",
+                                    v, x - kColumn, y + kRow * 0.5 * in_row++, html_escape(cn.expr));
+        in_text += fmt::format("              <variable formalParameter=\"{}\"><connectionPointIn><connection "
+                               "refLocalId=\"{}\"/></connectionPointIn></variable>\n",
+                               name, v);
       }
-      body += fmt::format("          <block localId=\"{}\" typeName=\"{}\" instanceName=\"{}\" executionOrderId=\"{}\">"
-                          "<position x=\"{}\" y=\"{}\"/>\n            <inputVariables>\n{}            </inputVariables>\n"
-                          "            <inOutVariables/>\n            <outputVariables>\n{}            </outputVariables>\n"
-                          "          </block>\n",
-                          local_id[bi], fb_type(*b.type), inst, b.seq, x, y, ins, outs);
     }
-    // Outputs of this group's blocks that leave it: to another group, or to the interface.
-    auto out_var = [&](int block, int pin, const std::string& name) {
-      externals.insert(name);
-      const int id = next_id++;
-      vars_out += fmt::format("          <outVariable localId=\"{}\"><position x=\"{}\" y=\"{}\"/><connectionPointIn>"
-                              "<connection refLocalId=\"{}\" formalParameter=\"{}\"/></connectionPointIn>"
-                              "<expression>{}</expression></outVariable>\n",
-                              id, 4 * kColumn, kRow * id, local_id[block],
-                              c.blocks[static_cast<std::size_t>(block)].type->pins[static_cast<std::size_t>(pin)].name,
-                              html_escape(name));
-    };
-    for (const auto& [bp, name] : crossing)
-      if (c.blocks[static_cast<std::size_t>(bp.first)].group == static_cast<int>(gi)) out_var(bp.first, bp.second, name);
-    for (const auto& o : c.outputs)
-      if (o.from.kind == Source::Kind::Block && c.blocks[static_cast<std::size_t>(o.from.index)].group == static_cast<int>(gi))
-        out_var(o.from.index, o.from.pin, safe_name(o.name));
-    std::string ext;
-    for (const auto& e : externals) {
-      DataType t = DataType::REAL;
-      for (const auto& [n, gt] : global_type)
-        if (safe_name(n) == e) t = gt;
-      ext += "  " + variable("          ", Var{e, t, {}, {}, {}, nullptr});
-    }
-    pous += fmt::format("      <pou name=\"{}_g{}\" pouType=\"program\">\n        <interface>\n"
-                        "          <localVars>\n{}          </localVars>\n"
-                        "          <externalVars>\n{}          </externalVars>\n        </interface>\n"
-                        "        <body>\n          <FBD>\n{}{}{}          </FBD>\n        </body>\n"
-                        "        <documentation><xhtml:p>Runtime group {} of chart {}: its blocks in run sequence "
-                        "(executionOrderId), every {}.</xhtml:p></documentation>\n      </pou>\n",
-                        c.name, g.number, locals, ext, vars_in, body, vars_out, g.number, c.name,
-                        format_duration(g.sampling_ns));
+    for (const auto& o : outs)
+      out_text += fmt::format("              <variable formalParameter=\"{}\"><connectionPointOut/></variable>\n", o);
+    body.blocks += fmt::format("          <block localId=\"{}\" typeName=\"{}\" instanceName=\"{}\" executionOrderId=\"{}\">"
+                               "<position x=\"{}\" y=\"{}\"/>\n            <inputVariables>\n{}            </inputVariables>\n"
+                               "            <inOutVariables/>\n            <outputVariables>\n{}            </outputVariables>\n"
+                               "          </block>\n",
+                               id, type, inst, ++body.seq, x, y, in_text, out_text);
+    const std::string data =
+        inst != original ? fmt::format("<addData><data name=\"urn:fbchart:name\" handleUnknown=\"discard\"><fbc:name value=\"{}\"/></data></addData>",
+                                       html_escape(original))
+                         : "";
+    body.locals += fmt::format("            <variable name=\"{}\"><type><derived name=\"{}\"/></type>{}</variable>\n", inst,
+                               type, data);
   }
 
-  std::string tasks, inputs, outputs, signals, params;
-  for (const auto& g : c.groups)
-    tasks += fmt::format("          <task name=\"group{}\" interval=\"{}\" priority=\"{}\"><pouInstance name=\"g{}\" "
-                         "typeName=\"{}_g{}\"/></task>\n",
-                         g.number, iec_duration(g.sampling_ns), g.number, g.number, c.name, g.number);
-  for (const auto& i : c.inputs) {
-    const std::string v = iec_literal(i.initial, i.type);
-    inputs += variable("            ", Var{i.name, i.type, i.unit, i.bico, i.doc, &v});
+  void out_var(Body& body, const Conn& from, const std::string& name, bool global) {
+    if (global) body.externals.insert(name);
+    const int id = body.next_id++;
+    body.vars_out += fmt::format("          <outVariable localId=\"{}\"><position x=\"{}\" y=\"{}\"/><connectionPointIn>"
+                                 "<connection refLocalId=\"{}\" formalParameter=\"{}\"/></connectionPointIn>"
+                                 "<expression>{}</expression></outVariable>\n",
+                                 id, 4 * kColumn, kRow * id, body.id.at(from.key), from.formal, html_escape(name));
   }
-  for (const auto& o : c.outputs) outputs += variable("            ", Var{o.name, o.type, o.unit, o.bico, o.doc, nullptr});
-  for (const auto& [bp, name] : crossing) {
-    const PinSpec& p = c.blocks[static_cast<std::size_t>(bp.first)].type->pins[static_cast<std::size_t>(bp.second)];
-    signals += variable("            ", Var{name, p.type, std::string(p.unit), {}, {}, nullptr});
+
+  // The statements of chart k that run in group g (a sub-chart: all of its own), with their connectors.
+  void statements(Body& body, int k, int g, std::set<std::string>& taken) {
+    std::vector<NestedItem> items;
+    if (nv_) {
+      for (const auto& it : chart(k).sequence)
+        if (it.chart ? group_of_chart(it.index) == g : c_.blocks[static_cast<std::size_t>(it.index)].group == g) items.push_back(it);
+    } else {
+      for (const int b : c_.groups[static_cast<std::size_t>(g)].blocks) items.push_back({false, b});
+    }
+    for (const auto& it : items) body.id[it.chart ? -1 - it.index : it.index] = body.next_id++;
+    for (const auto& it : items) {
+      if (it.chart) {
+        const NestedChart& sub = chart(it.index);
+        std::vector<std::pair<std::string, Conn>> ins;
+        std::vector<std::string> outs;
+        for (const auto& f : sub.ifaces) {
+          if (f.input)
+            ins.push_back({f.name, conn(f.from, f.type, k, g)});
+          else
+            outs.push_back(f.name);
+        }
+        const std::string inst = instance_name(body, taken, sub.name);
+        block(body, -1 - it.index, fb_name(it.index), inst, sub.name, ins, outs);
+        continue;
+      }
+      const PortBlock& b = c_.blocks[static_cast<std::size_t>(it.index)];
+      std::vector<std::pair<std::string, Conn>> ins;
+      std::vector<std::string> outs;
+      for (std::size_t p = 0; p < b.type->pins.size(); ++p) {
+        const PinSpec& ps = b.type->pins[p];
+        if (ps.dir == PinDir::Out) {
+          outs.emplace_back(ps.name);
+          continue;
+        }
+        Conn cn = conn(b.in[p], ps.type, k, g);
+        if (nv_) {
+          const Feed& f = nv_->feeds[static_cast<std::size_t>(it.index)][p];
+          if (f.kind == Feed::Kind::Iface)
+            cn = {Conn::Kind::Expr, 0, {}, safe_name(chart(f.chart).ifaces[static_cast<std::size_t>(f.iface)].name), false};
+        }
+        ins.push_back({std::string(ps.name), cn});
+      }
+      const std::string local = nv_ ? nv_->local_name[static_cast<std::size_t>(it.index)] : b.dcc_name;
+      block(body, it.index, fb_type(*b.type), instance_name(body, taken, local), local, ins, outs);
+    }
   }
-  for (const auto& p : c.params) {
-    const std::string v = iec_literal(p.value, p.type);
-    params += variable("            ", Var{p.dcc_name, p.type, p.unit, {}, p.doc, &v});
+
+  std::string externals(const Body& body) const {
+    std::string ext;
+    for (const auto& e : body.externals) {
+      DataType t = DataType::REAL;
+      for (const auto& [n, gt] : global_type_)
+        if (safe_name(n) == e) t = gt;
+      ext += "  " + variable("          ", Var{e, t, {}, {}, {}, nullptr, {}});
+    }
+    return ext;
   }
-  // creationDateTime is required; a fixed one keeps the export reproducible (byte-identical for one chart).
-  return fmt::format(
-      "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-      "<project xmlns=\"http://www.plcopen.org/xml/tc6_0201\" xmlns:xhtml=\"http://www.w3.org/1999/xhtml\" "
-      "xmlns:fbc=\"urn:fbchart\">\n"
-      "  <fileHeader companyName=\"fbchart\" productName=\"fbchart\" productVersion=\"{}\" "
-      "creationDateTime=\"1970-01-01T00:00:00\" contentDescription=\"chart {} for DCC porting\"/>\n"
-      "  <contentHeader name=\"{}\">\n    <coordinateInfo><fbd><scaling x=\"1\" y=\"1\"/></fbd><ld><scaling x=\"1\" "
-      "y=\"1\"/></ld><sfc><scaling x=\"1\" y=\"1\"/></sfc></coordinateInfo>\n  </contentHeader>\n"
-      "  <types>\n    <dataTypes/>\n    <pous>\n{}    </pous>\n  </types>\n"
-      "  <instances>\n    <configurations>\n      <configuration name=\"drive\">\n        <resource name=\"dcc\">\n{}"
-      "          <globalVars name=\"inputs\">\n{}          </globalVars>\n"
-      "          <globalVars name=\"outputs\">\n{}          </globalVars>\n"
-      "          <globalVars name=\"signals\">\n{}          </globalVars>\n"
-      "          <globalVars name=\"parameters\" constant=\"true\">\n{}          </globalVars>\n"
-      "          {}\n        </resource>\n      </configuration>\n    </configurations>\n  </instances>\n</project>\n",
-      FBCHART_VERSION, c.name, c.name, pous, tasks, inputs, outputs, signals, params,
-      fbc_data("baseClock", fmt::format("ns=\"{}\"", c.base_clock_ns)));
+
+  std::string program_pou(int gi) {
+    const PortGroup& g = c_.groups[static_cast<std::size_t>(gi)];
+    Body body;
+    std::set<std::string> taken = globals_upper_;
+    statements(body, 0, gi, taken);
+    // Outputs of this group's statements that leave it: to another group, or to the interface.
+    auto leaving = [&](int block, int p, const std::string& name) {
+      const int w = chart_of(block);
+      if (w == 0) {
+        out_var(body, {Conn::Kind::Wire, block, std::string(pin(block, p).name), {}, false}, name, true);
+        return;
+      }
+      const int i = output_iface(w, block, p);
+      out_var(body, {Conn::Kind::Wire, -1 - w, chart(w).ifaces[static_cast<std::size_t>(i)].name, {}, false}, name, true);
+    };
+    for (const auto& [bp, name] : crossing_)
+      if (c_.blocks[static_cast<std::size_t>(bp.first)].group == gi) leaving(bp.first, bp.second, name);
+    for (const auto& o : c_.outputs)
+      if (o.from.kind == Source::Kind::Block && c_.blocks[static_cast<std::size_t>(o.from.index)].group == gi)
+        leaving(o.from.index, o.from.pin, safe_name(o.name));
+    return fmt::format("      <pou name=\"{}_g{}\" pouType=\"program\">\n        <interface>\n"
+                       "          <localVars>\n{}          </localVars>\n"
+                       "          <externalVars>\n{}          </externalVars>\n        </interface>\n"
+                       "        <body>\n          <FBD>\n{}{}{}          </FBD>\n        </body>\n"
+                       "        <documentation><xhtml:p>Runtime group {} of chart {}: its blocks in run sequence "
+                       "(executionOrderId), every {}.</xhtml:p></documentation>\n      </pou>\n",
+                       c_.name, g.number, body.locals, externals(body), body.vars_in, body.blocks, body.vars_out, g.number,
+                       c_.name, format_duration(g.sampling_ns));
+  }
+
+  // A sub-chart as a function block: its interface, its blocks and the sub-charts in it.
+  std::string subchart_pou(int k) {
+    const NestedChart& sc = chart(k);
+    Body body;
+    std::set<std::string> taken = globals_upper_;
+    std::string ins, outs;
+    for (const auto& f : sc.ifaces) {
+      taken.insert(upper(safe_name(f.name)));
+      if (f.input) {
+        // Unconnected, the input gives what the connector it is made on gives by default.
+        const std::string init = iec_literal(pin(f.block, f.pin).init, f.type);
+        ins += variable("            ", Var{f.name, f.type, f.unit, {}, f.doc, &init, {}});
+      } else {
+        outs += variable("            ", Var{f.name, f.type, f.unit, {}, f.doc, nullptr, {}});
+      }
+    }
+    statements(body, k, group_of_chart(k), taken);
+    for (const auto& f : sc.ifaces)
+      if (!f.input) {
+        body.id.count(f.block) ? out_var(body, {Conn::Kind::Wire, f.block, std::string(pin(f.block, f.pin).name), {}, false},
+                                         safe_name(f.name), false)
+                               : void();
+      }
+    // Its parameters, read or not, so a re-import gives the sub-chart all it had.
+    for (const auto& p : c_.params)
+      if (p.name.rfind(sc.prefix, 0) == 0 && p.name.find('.', sc.prefix.size()) == std::string::npos)
+        body.externals.insert(safe_name(p.dcc_name));
+    const std::string instance = sc.prefix.substr(0, sc.prefix.size() - 1);
+    return fmt::format("      <pou name=\"{}\" pouType=\"functionBlock\">\n        <interface>\n"
+                       "          <inputVars>\n{}          </inputVars>\n          <outputVars>\n{}          </outputVars>\n"
+                       "          <localVars>\n{}          </localVars>\n"
+                       "          <externalVars>\n{}          </externalVars>\n        </interface>\n"
+                       "        <body>\n          <FBD>\n{}{}{}          </FBD>\n        </body>\n        {}\n"
+                       "        <documentation><xhtml:p>Sub-chart instance {} of chart {}.</xhtml:p></documentation>\n"
+                       "      </pou>\n",
+                       fb_name(k), ins, outs, body.locals, externals(body), body.vars_in, body.blocks, body.vars_out,
+                       fbc_data("subchart", fmt::format("instance=\"{}\"", instance)), instance, c_.name);
+  }
+
+  std::string project(const std::string& pous) const {
+    std::string tasks, inputs, outputs, signals, params;
+    for (const auto& g : c_.groups)
+      tasks += fmt::format("          <task name=\"group{}\" interval=\"{}\" priority=\"{}\"><pouInstance name=\"g{}\" "
+                           "typeName=\"{}_g{}\"/></task>\n",
+                           g.number, iec_duration(g.sampling_ns), g.number, g.number, c_.name, g.number);
+    for (const auto& i : c_.inputs) {
+      const std::string v = iec_literal(i.initial, i.type);
+      inputs += variable("            ", Var{i.name, i.type, i.unit, i.bico, i.doc, &v, {}});
+    }
+    for (const auto& o : c_.outputs) outputs += variable("            ", Var{o.name, o.type, o.unit, o.bico, o.doc, nullptr, {}});
+    for (const auto& [bp, name] : crossing_) {
+      const PinSpec& p = pin(bp.first, bp.second);
+      signals += variable("            ", Var{name, p.type, std::string(p.unit), {}, {}, nullptr, {}});
+    }
+    for (const auto& p : c_.params) {
+      const std::string v = iec_literal(p.value, p.type);
+      Var var{p.dcc_name, p.type, p.unit, {}, p.doc, &v, {}};
+      // Nested: a sub-chart's parameter says whose it is, so the import gives it back to its sub-chart.
+      if (nv_ && p.name.find('.') != std::string::npos) var.qualified = p.name;
+      params += variable("            ", var);
+    }
+    // creationDateTime is required; a fixed one keeps the export reproducible (byte-identical for one chart).
+    return fmt::format(
+        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+        "<project xmlns=\"http://www.plcopen.org/xml/tc6_0201\" xmlns:xhtml=\"http://www.w3.org/1999/xhtml\" "
+        "xmlns:fbc=\"urn:fbchart\">\n"
+        "  <fileHeader companyName=\"fbchart\" productName=\"fbchart\" productVersion=\"{}\" "
+        "creationDateTime=\"1970-01-01T00:00:00\" contentDescription=\"chart {} for DCC porting{}\"/>\n"
+        "  <contentHeader name=\"{}\">\n    <coordinateInfo><fbd><scaling x=\"1\" y=\"1\"/></fbd><ld><scaling x=\"1\" "
+        "y=\"1\"/></ld><sfc><scaling x=\"1\" y=\"1\"/></sfc></coordinateInfo>\n  </contentHeader>\n"
+        "  <types>\n    <dataTypes/>\n    <pous>\n{}    </pous>\n  </types>\n"
+        "  <instances>\n    <configurations>\n      <configuration name=\"drive\">\n        <resource name=\"dcc\">\n{}"
+        "          <globalVars name=\"inputs\">\n{}          </globalVars>\n"
+        "          <globalVars name=\"outputs\">\n{}          </globalVars>\n"
+        "          <globalVars name=\"signals\">\n{}          </globalVars>\n"
+        "          <globalVars name=\"parameters\" constant=\"true\">\n{}          </globalVars>\n"
+        "          {}\n        </resource>\n      </configuration>\n    </configurations>\n  </instances>\n</project>\n",
+        FBCHART_VERSION, c_.name, nv_ ? ", sub-charts as function blocks" : "",
+        c_.name, pous, tasks, inputs, outputs, signals, params,
+        fbc_data("baseClock", fmt::format("ns=\"{}\"", c_.base_clock_ns)));
+  }
+
+  const PortChart& c_;
+  const NestedView* nv_;
+  std::map<std::pair<int, int>, std::string> crossing_;
+  std::map<std::string, DataType> global_type_;
+  std::set<std::string> globals_upper_;
+  std::map<std::string, const BlockType*> types_;
+};
+
+}  // namespace
+
+std::string plcopen_export(const PortChart& c, const ChartDoc* doc, std::string* note) {
+  std::string why;
+  if (doc) {
+    Diagnostics d;
+    const auto nv = make_nested(c, *doc, d, /*sibling_wires=*/true);
+    if (nv) {
+      // A function block runs in one task: every sub-chart's blocks must share a group.
+      bool one_group = true;
+      for (std::size_t k = 1; k < nv->charts.size() && one_group; ++k) {
+        std::set<int> groups;
+        for (std::size_t b = 0; b < c.blocks.size(); ++b)
+          for (int w = nv->chart_of[b]; w >= 0; w = nv->charts[static_cast<std::size_t>(w)].parent)
+            if (w == static_cast<int>(k)) groups.insert(c.blocks[b].group);
+        one_group = groups.size() == 1;
+      }
+      // A crossing from inside a sub-chart must leave it through its interface.
+      for (const auto& b : c.blocks)
+        for (std::size_t p = 0; p < b.in.size() && one_group; ++p)
+          if (b.type->pins[p].dir == PinDir::In && b.in[p].kind == Source::Kind::Block) {
+            const int w = nv->chart_of[static_cast<std::size_t>(b.in[p].index)];
+            if (w == 0 || c.blocks[static_cast<std::size_t>(b.in[p].index)].group == b.group) continue;
+            bool found = nv->charts[static_cast<std::size_t>(w)].parent == 0;
+            if (found) {
+              found = false;
+              for (const auto& f : nv->charts[static_cast<std::size_t>(w)].ifaces)
+                found = found || (!f.input && f.block == b.in[p].index && f.pin == b.in[p].pin);
+            }
+            one_group = found;
+          }
+      if (one_group && nv->charts.size() > 1) return Exporter(c, &*nv).run();
+      if (!one_group) why = "sub-charts flattened: one of them runs in more than one runtime group";
+    } else {
+      why = "sub-charts flattened, as they cannot be rebuilt nested: " +
+            (d.all().empty() ? std::string("their run sequence interleaves") : d.all()[0].message);
+    }
+  }
+  if (note) *note = why;
+  return Exporter(c, nullptr).run();
 }
 
 }  // namespace fbc::port

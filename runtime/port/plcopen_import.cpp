@@ -74,6 +74,7 @@ struct Node {
   std::string comment;
   const BlockType* bt = nullptr;
   const Pou* fb = nullptr;  // sub-chart: its function block
+  std::vector<std::string> bound_params;  // sub-chart: parameters bound to the including chart's
   int rank = -1;            // the place of its element in its body's run sequence
 };
 
@@ -108,6 +109,10 @@ struct Chart {
   std::vector<Node> nodes;
   std::vector<int> sequence;  // nodes as they run, every group
   std::set<std::string> names;
+  std::string instance;  // a sub-chart fbchart exported: its instance path ("dyn.load")
+  // Globals its body reads that belong to the including chart: each instance binds them
+  // (true: a parameter, `<param name= param=>`; false: an input, `<pin name= input=>`).
+  std::vector<std::pair<bool, std::string>> outer;
 
   std::string unique(std::string n) {
     if (!names.count(n)) {
@@ -362,7 +367,15 @@ struct Importer {
       problem(v->loc, type_problem(*v));
       return {};
     }
-    const std::string key = (is_global(b, expr) ? "" : b.prefix) + (v->original.empty() ? expr : v->original);
+    std::string key = (is_global(b, expr) ? "" : b.prefix) + (v->original.empty() ? expr : v->original);
+    // Inside a sub-chart, a global is either the sub-chart's own parameter (fbchart says whose it
+    // is) or the including chart's, which each instance binds.
+    const bool sub = b.chart != charts[0].get() && is_global(b, expr);
+    if (sub && !b.chart->instance.empty() && v->qualified.rfind(b.chart->instance + ".", 0) == 0 &&
+        v->qualified.find('.', b.chart->instance.size() + 1) == std::string::npos)
+      key = v->qualified.substr(b.chart->instance.size() + 1);
+    else if (sub)
+      b.chart->outer.push_back({global_list(expr) != "inputs", key});
     b.resolving.insert(expr);
     Val out;
     const std::string list = is_global(b, expr) ? global_list(expr) : std::string();
@@ -664,6 +677,7 @@ struct Importer {
         x.failed = true;
         return;
       }
+      bind_outer(b, *sub, e->loc);
       if (e->instance.empty()) {
         problem(e->loc, fmt::format("call of function block '{}' with no instance name", fb->name));
         x.failed = true;
@@ -676,6 +690,16 @@ struct Importer {
       n.loc = e->loc;
       n.fb = fb;
       n.rank = b.current;
+      for (const auto& [param, name] : sub->outer)
+        if (param) {
+          n.bound_params.push_back(name);
+        } else {
+          Val in;
+          in.k = Val::K::Input;
+          in.text = name;
+          n.pins.push_back({name, in});
+          n.pin_locs.push_back(e->loc);
+        }
       b.chart->nodes.push_back(std::move(n));
       const int id = static_cast<int>(b.chart->nodes.size() - 1);
       x.nodes.push_back(id);
@@ -934,6 +958,29 @@ struct Importer {
     finish_outputs(b);
   }
 
+  // What a sub-chart reads from the including chart, made there too (and passed further up).
+  void bind_outer(Body& b, const Chart& sub, const SourceLoc& at) {
+    for (const auto& [param, name] : sub.outer) {
+      const Var* g = global(name);
+      for (const auto& x : p.globals)
+        if (x.original == name) g = &x;
+      if (!g) {
+        problem(at, fmt::format("sub-chart {} reads '{}', which no global declares", sub.name, name));
+        continue;
+      }
+      bool time = false;
+      const auto t = chart_type(*g, &time);
+      if (!t) continue;
+      if (param)
+        add_param(*b.chart, name, *g, *t, time);
+      else
+        add_input(*b.chart, name, *g, *t, time);
+      if (b.chart != charts[0].get() &&
+          std::find(b.chart->outer.begin(), b.chart->outer.end(), std::make_pair(param, name)) == b.chart->outer.end())
+        b.chart->outer.push_back({param, name});
+    }
+  }
+
   // A function block type's sub-chart, built once.
   Chart* subchart(const Pou& fb, const Body& from) {
     if (const auto it = subchart_of.find(fb.name); it != subchart_of.end()) return it->second;
@@ -950,7 +997,16 @@ struct Importer {
     }
     auto c = std::make_unique<Chart>();
     c->name = fb.name;
-    c->file = fb.subchart.empty() ? fb.name + ".xml" : fb.subchart;
+    c->file = fb.name + ".xml";
+    c->instance = fb.instance;
+    // fbchart's own export: the sub-chart's parameters in the order the chart had them, read or not.
+    if (!fb.instance.empty())
+      for (const auto& g : p.globals)
+        if (global_list(g.name) == "parameters" && g.qualified.rfind(fb.instance + ".", 0) == 0 &&
+            g.qualified.find('.', fb.instance.size() + 1) == std::string::npos) {
+          bool time = false;
+          if (const auto t = chart_type(g, &time)) add_param(*c, g.qualified.substr(fb.instance.size() + 1), g, *t, time);
+        }
     c->doc = fb.doc;
     c->base_clock = charts[0]->base_clock;
     const Group& g = group_of(from.group);
@@ -1263,10 +1319,13 @@ struct Importer {
           }
           pins += fmt::format("<pin name=\"{}\" {}{}/>", pin, val_text(c, v), extra);
         }
-        if (n.fb)
-          w.put(fmt::format("    <subchart name=\"{}\" file=\"{}\" group=\"{}\">{}</subchart>\n", n.name, html_escape(n.file),
-                            n.group, pins),
+        if (n.fb) {
+          std::string params;
+          for (const auto& q : n.bound_params) params += fmt::format("<param name=\"{}\" param=\"{}\"/>", q, q);
+          w.put(fmt::format("    <subchart name=\"{}\" file=\"{}\" group=\"{}\">{}{}</subchart>\n", n.name, html_escape(n.file),
+                            n.group, params, pins),
                 n.loc);
+        }
         else
           w.put(fmt::format("    <block type=\"{}\" name=\"{}\" group=\"{}\"{}>{}</block>\n", n.type, n.name, n.group,
                             attr("comment", n.comment), pins),
@@ -1460,7 +1519,7 @@ struct Importer {
         if (v.kind == VarKind::Input || v.address.rfind("%I", 0) == 0) resolve_var(*bodies[k], v.name, v.loc, kEndOfCycle);
     if (!bodies.empty())
       for (const auto& g : p.globals)
-        if (const std::string list = global_list(g.name); list == "inputs" || list == "parameters")
+        if (const std::string list = global_list(g.name); (list == "inputs" || list == "parameters") && g.qualified.empty())
           for (std::size_t k = 0;; ++k) {
             if (k == programs) {
               // Declared, read by no program: kept, as the chart had it (check warns about it).

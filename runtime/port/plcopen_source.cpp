@@ -154,6 +154,7 @@ struct Reader {
       x.unit = fbc["unit.value"];
       x.bico = fbc["bico.value"];
       x.original = fbc["name.value"];
+      x.qualified = fbc["qualified.value"];
       out.push_back(std::move(x));
     }
   }
@@ -252,7 +253,7 @@ struct Reader {
     std::map<std::string, std::string> fbc;
     add_data(e, &fbc);
     pou.dcc_type = fbc["dccType.name"];
-    pou.subchart = fbc["subchart.file"];
+    pou.instance = fbc["subchart.instance"];
     if (const auto body = child(e, "body")) {
       pou.body_loc = at(body);
       for (const auto& b : body.children()) {
@@ -355,7 +356,7 @@ struct Reader {
 }  // namespace
 
 std::optional<Project> read_project(std::string_view xml, const std::string& path, Diagnostics& d) {
-  return Reader{xml, path, d}.run();
+  return Reader{xml, path, d, {0}, {}}.run();
 }
 
 }  // namespace fbc::port::plc

@@ -28,6 +28,7 @@ struct Var {
   std::string bico;       // fbchart's addData (bico)
   std::string address;    // a located variable: %IX0.0 (an input), %QW1 (an output), %MW2
   std::string original;   // fbchart's addData: the chart's name where it is an IEC keyword ("int" as "int_")
+  std::string qualified;  // fbchart's addData: a sub-chart's parameter, by its place ("load.Jem")
   SourceLoc loc;
 };
 
@@ -77,7 +78,7 @@ struct Pou {
   SourceLoc body_loc;
   std::vector<Elem> elems;
   std::string dcc_type;    // fbchart's addData: this POU declares the DCC block type of that name
-  std::string subchart;    // fbchart's addData: the sub-chart file this POU came from
+  std::string instance;    // fbchart's addData: the sub-chart instance this POU is ("dyn.load")
   std::string doc;
   SourceLoc loc;
 

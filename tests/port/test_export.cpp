@@ -180,13 +180,17 @@ TEST_CASE("plcopen: export -> import -> export is identical and simulates bit fo
   TempDir dir;
   const auto charts = shipped_charts();
   REQUIRE(charts.size() >= 3);
+  int nested = 0;
   for (const auto& path : charts) {
     INFO(path);
     const auto a = load(path);
-    const std::string x1 = port::plcopen_export(port::make_port_chart(*a.chart, *a.doc));
+    const std::string x1 = port::plcopen_export(port::make_port_chart(*a.chart, *a.doc), a.doc.get());
     Diagnostics d;
     const auto imported = port::plcopen_import(x1, "x1.xml", {}, d);
     const std::string chart = imported.files.empty() ? std::string() : imported.files[0].second;
+    // Sub-charts exported as function blocks come back as sub-chart files beside the chart.
+    for (std::size_t k = 1; k < imported.files.size(); ++k) dir.write(imported.files[k].first, imported.files[k].second);
+    if (x1.find("sub-charts as function blocks") != std::string::npos) ++nested;
     INFO(diag_text(d) << chart);
     REQUIRE(!chart.empty());
     // A PLCopen task runs at a fixed interval: a parameter that set a group's sampling time (sampling="Ts")
@@ -195,7 +199,7 @@ TEST_CASE("plcopen: export -> import -> export is identical and simulates bit fo
     for (const auto& p : a.chart->params)
       if (p.structural || !p.unread.empty()) unread.insert(port::dcc_name(p.name));
     const auto b = load_text(chart, dir.file("imported.xml"), unread);
-    const std::string x2 = port::plcopen_export(port::make_port_chart(*b.chart, *b.doc));
+    const std::string x2 = port::plcopen_export(port::make_port_chart(*b.chart, *b.doc), b.doc.get());
     CHECK(x1 == x2);
 
     // Same run: every interface output and every block output, each tick.
@@ -205,7 +209,9 @@ TEST_CASE("plcopen: export -> import -> export is identical and simulates bit fo
       for (const auto& pin : blk.type->pins) {
         const std::string n = std::string(".") + std::string(pin.name);
         const auto s = a.chart->find_signal(blk.name + n);
-        const auto t = b.chart->find_signal(port::dcc_name(blk.name) + n);
+        // Flattened, "load.friction" comes back as "load_friction"; nested, as it was.
+        auto t = b.chart->find_signal(blk.name + n);
+        if (!t) t = b.chart->find_signal(port::dcc_name(blk.name) + n);
         REQUIRE(s);
         REQUIRE(t);
         pairs.push_back({s->slot, t->slot});
@@ -229,6 +235,7 @@ TEST_CASE("plcopen: export -> import -> export is identical and simulates bit fo
       }
     }
   }
+  CHECK(nested >= 1);  // charts/deml/deml.xml: its load as a function block of its own
 }
 
 TEST_CASE("plcopen: the export validates against the TC6 2.01 schema", "[port]") {

@@ -358,9 +358,10 @@ struct Fbd {
   std::string vars, body;
   int id = 0;
   int in(const std::string& expr) {
+    const int n = ++id;
     body += fmt::format("<inVariable localId=\"{}\"><position x=\"0\" y=\"{}\"/><connectionPointOut/><expression>{}</expression></inVariable>\n",
-                        ++id, id * 10, expr);
-    return id;
+                        n, n * 10, expr);
+    return n;
   }
   // pins: formal=ref[.OUT] ; a formal starting with '!' is negated, with '^' a rising edge.
   int block(const std::string& type, const std::string& instance, const std::vector<std::pair<std::string, std::string>>& pins,
@@ -379,17 +380,19 @@ struct Fbd {
     std::string os;
     for (const auto& o : outs)
       os += fmt::format("<variable formalParameter=\"{}\"{}><connectionPointOut/></variable>", o, negate_out ? " negated=\"true\"" : "");
+    const int n = ++id;
     body += fmt::format("<block localId=\"{}\" typeName=\"{}\"{} executionOrderId=\"0\"><position x=\"100\" y=\"{}\"/>"
                         "<inputVariables>{}</inputVariables><inOutVariables/><outputVariables>{}</outputVariables></block>\n",
-                        ++id, type, instance.empty() ? "" : " instanceName=\"" + instance + "\"", id * 10, ins, os);
+                        n, type, instance.empty() ? "" : " instanceName=\"" + instance + "\"", n * 10, ins, os);
     if (!instance.empty()) vars += fmt::format("<variable name=\"{}\"><type><derived name=\"{}\"/></type></variable>", instance, type);
     return id;
   }
   void out(const std::string& var, const std::string& ref) {
     const auto dot = ref.find('.');
+    const int n = ++id;
     body += fmt::format("<outVariable localId=\"{}\"><position x=\"300\" y=\"{}\"/><connectionPointIn><connection refLocalId=\"{}\" "
                         "formalParameter=\"{}\"/></connectionPointIn><expression>{}</expression></outVariable>\n",
-                        ++id, id * 10, ref.substr(0, dot), ref.substr(dot + 1), var);
+                        n, n * 10, ref.substr(0, dot), ref.substr(dot + 1), var);
   }
   std::string project(const std::string& inputs, const std::string& outputs) const {
     return fmt::format(R"(<?xml version="1.0" encoding="utf-8"?>
@@ -487,11 +490,11 @@ TEST_CASE("plcopen import: SR, F_TRIG, MUX, GE/LE/NE, a 5-input ADD, negated out
     float sum5 = in.x[0];
     for (int j = 1; j < 5; ++j) sum5 = sum5 + in.x[j];
     // MUX: K = 0 ... 2 selects; K = 3 is out of range (IEC: an error), where the chain gives IN0.
-    const float mux = in.k >= 0 && in.k <= 2 ? in.x[in.k] : in.x[0];
+    const float selected = in.k >= 0 && in.k <= 2 ? in.x[in.k] : in.x[0];
     INFO("cycle " << cyc);
     CHECK(run.get("sr_q") == q1);
     CHECK(run.get("fall") == fall);
-    CHECK(bits(run.get("mux")) == bits(mux));
+    CHECK(bits(run.get("mux")) == bits(selected));
     CHECK(run.get("ge") == (in.x[0] >= in.x[1]));  // -0.0 >= 0.0 and -0.0 == 0.0 in cycle 3
     CHECK(run.get("le") == (in.x[0] <= in.x[1]));
     CHECK(run.get("ne") == (in.x[0] != in.x[1]));
@@ -499,4 +502,36 @@ TEST_CASE("plcopen import: SR, F_TRIG, MUX, GE/LE/NE, a 5-input ADD, negated out
     CHECK(run.get("nand") == !(in.a && in.b));
     CHECK(run.get("rise") == (edge && !in.b));
   }
+}
+
+TEST_CASE("plcopen: a foreign function block round trip, sub-charts as function blocks, is lossless", "[port][plcopen]") {
+  TempDir dir;
+  std::filesystem::create_directories(dir.file("one"));
+  std::filesystem::create_directories(dir.file("two"));
+  auto must = [](const CliResult& r) {
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+  };
+  must(run_fbchart("import plcopen " + sample("user_fb.xml") + " -o " + dir.file("one/c.xml")));
+  must(run_fbchart("export --to plcopen " + dir.file("one/c.xml") + " -o " + dir.file("one.plc.xml")));
+  const std::string x1 = read_file(dir.file("one.plc.xml"));
+  // lag1 and lag2 as function blocks of their own, lag1's output wired to lag2's input.
+  CHECK_THAT(x1, Catch::Contains("<pou name=\"Lag_cascade_lag1\" pouType=\"functionBlock\">"));
+  CHECK_THAT(x1, Catch::Contains("typeName=\"Lag_cascade_lag2\" instanceName=\"lag2\""));
+  must(run_fbchart("import plcopen " + dir.file("one.plc.xml") + " -o " + dir.file("two/c.xml")));
+  CHECK(std::filesystem::exists(dir.file("two/Lag_cascade_lag2.xml")));
+  must(run_fbchart("export --to plcopen " + dir.file("two/c.xml") + " -o " + dir.file("two.plc.xml")));
+  CHECK(read_file(dir.file("two.plc.xml")) == x1);
+  // And it still computes the cascade: y2 after one cycle of u_in = 8 is 0.25 · 4.
+  Diagnostics d;
+  const auto c = compile_file(dir.file("two/c.xml"), {}, d);
+  REQUIRE(c);
+  Run r(c);
+  r.set("u_in", 8.0);
+  r.cycle();
+  CHECK(r.get("y1") == 4.0);
+  CHECK(r.get("y2") == 1.0);
+  const std::string xsd = source_dir() + "/../shared/plcopen/tc6_xml_v201.xsd";
+  if (std::filesystem::exists(xsd) && std::system("xmllint --version >/dev/null 2>&1") == 0)
+    CHECK(std::system(("xmllint --noout --schema " + xsd + " " + dir.file("one.plc.xml") + " 2>/dev/null").c_str()) == 0);
 }
