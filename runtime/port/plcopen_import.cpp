@@ -1056,6 +1056,18 @@ struct Importer {
                                      e.instance));
         b.instance_elem[e.instance] = &e;
       }
+      if ((e.kind == ElemKind::InVariable || e.kind == ElemKind::OutVariable || e.kind == ElemKind::InOutVariable) &&
+          !e.modifier.empty())
+        problem(e.loc, fmt::format("<{}> '{}' with {}: a modifier on a variable has no equivalent in a chart; put it on "
+                                   "the block connector (negation) or use a block (NOT, R_TRIG, F_TRIG, SR, RS)",
+                                   e.tag, e.expression, e.modifier));
+      if (e.kind == ElemKind::Block)
+        for (const auto* pins : {&e.inputs, &e.outputs})
+          for (const auto& pin : *pins)
+            if (!pin.storage.empty() || (pins == &e.outputs && !pin.edge.empty()))
+              problem(pin.loc, fmt::format("{}.{}: a {} connector has no equivalent; use a block (SR, RS, R_TRIG)",
+                                           e.instance.empty() ? e.type_name : e.instance, pin.formal,
+                                           pin.storage.empty() ? pin.edge + "-edge" : "latching (" + pin.storage + ")"));
       if (e.kind == ElemKind::Other)
         problem(e.loc, fmt::format("<{}> in an FBD body: jumps, labels, returns and LD/SFC elements have no "
                                    "equivalent in a chart",

@@ -182,6 +182,8 @@ struct Reader {
       pt.negated = v.attribute("negated").as_bool();
       pt.edge = v.attribute("edge").value();
       if (pt.edge == "none") pt.edge.clear();
+      pt.storage = v.attribute("storage").value();
+      if (pt.storage == "none") pt.storage.clear();
       pins.push_back(std::move(pt));
     }
     return pins;
@@ -199,6 +201,11 @@ struct Reader {
       if (const auto a = e.attribute("executionOrderId")) x.exec_order = a.as_llong();
       x.expression = child(e, "expression").text().get();
       x.negated = e.attribute("negated").as_bool();
+      for (const char* a : {"negated", "edge", "storage", "negatedIn", "edgeIn", "storageIn", "negatedOut", "edgeOut",
+                            "storageOut"})
+        if (const auto at = e.attribute(a); at && x.modifier.empty() && std::string_view(at.value()) != "none" &&
+                                            std::string_view(at.value()) != "false" && std::string_view(at.value()) != "0")
+          x.modifier = fmt::format("{}=\"{}\"", a, at.value());
       x.name = e.attribute("name").value();
       if (const auto pos = child(e, "position")) x.x = pos.attribute("x").as_double(), x.y = pos.attribute("y").as_double();
       if (x.tag == "block") {

@@ -43,6 +43,7 @@ struct Point {
   std::string formal;   // formalParameter on a block; empty for variables
   bool negated = false;
   std::string edge;     // "rising"/"falling"/"" (IEC edge modifiers on an input)
+  std::string storage;  // "set"/"reset"/"" (a latching connector)
   std::vector<Link> links;
   bool has_point = false;  // a connectionPointIn/Out is present
   SourceLoc loc;
@@ -60,6 +61,7 @@ struct Elem {
   std::string expression; // variables
   std::string name;       // connector / continuation
   bool negated = false;   // variables: negated attribute of the element
+  std::string modifier;   // variables: the first of negated/edge/storage (or their In/Out forms) set, as written
   std::vector<Point> inputs, inouts, outputs;  // block pins
   Point in;               // outVariable, inOutVariable, connector: what it reads
   SourceLoc loc;

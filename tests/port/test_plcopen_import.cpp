@@ -535,3 +535,26 @@ TEST_CASE("plcopen: a foreign function block round trip, sub-charts as function 
   if (std::filesystem::exists(xsd) && std::system("xmllint --version >/dev/null 2>&1") == 0)
     CHECK(std::system(("xmllint --noout --schema " + xsd + " " + dir.file("one.plc.xml") + " 2>/dev/null").c_str()) == 0);
 }
+
+TEST_CASE("plcopen import: a modifier on a variable or a latching connector is refused, not dropped", "[port][plcopen]") {
+  for (const std::string mod : {"outVariable negated", "inOutVariable negatedIn", "block storage"}) {
+    INFO(mod);
+    Fbd f;
+    const int a = f.in("a");
+    const int n = f.block("AND", "", {{"IN1", std::to_string(a)}, {"IN2", std::to_string(a)}}, {"OUT"});
+    f.out("q", std::to_string(n) + ".OUT");
+    std::string xml = f.project(decl("a", "BOOL"), decl("q", "BOOL"));
+    const auto put = [&](const std::string& what, const std::string& attr) { xml.replace(xml.find(what), what.size(), what + attr); };
+    if (mod == "outVariable negated") put("<outVariable localId=\"3\"", " negated=\"true\"");
+    if (mod == "inOutVariable negatedIn") {
+      xml.replace(xml.find("<outVariable"), 12, "<inOutVariable negatedIn=\"true\"");
+      xml.replace(xml.find("</outVariable>"), 14, "<connectionPointOut/></inOutVariable>");
+    }
+    if (mod == "block storage") put("<variable formalParameter=\"IN2\"", " storage=\"set\"");
+    Diagnostics d;
+    const auto r = port::plcopen_import(xml, "mod.xml", {}, d);
+    INFO(xml);
+    CHECK(r.files.empty());
+    CHECK_THAT(diag_text(d), Catch::Contains(mod == "block storage" ? "latching (set)" : "a modifier on a variable"));
+  }
+}
