@@ -558,3 +558,31 @@ TEST_CASE("plcopen import: a modifier on a variable or a latching connector is r
     CHECK_THAT(diag_text(d), Catch::Contains(mod == "block storage" ? "latching (set)" : "a modifier on a variable"));
   }
 }
+
+TEST_CASE("plcopen: BICO, units and docs survive export -> import -> export", "[port][plcopen]") {
+  TempDir dir;
+  const std::string chart = dir.write("bico.xml", R"(<chart name="bico" baseClock="1ms">
+  <runtimeGroups><group number="1" sampling="2ms"/></runtimeGroups>
+  <parameters><param name="gain" value="0.5" unit="N·m·s/rad" doc="damping"/></parameters>
+  <interface>
+    <input name="omega_r" unit="rad/s" bico="r0063" doc="measured speed"/>
+    <output name="T_set" unit="N·m" from="m.Y" bico="p1503" doc="torque setpoint"/>
+  </interface>
+  <blocks><block type="MUL" name="m"><pin name="X1" input="omega_r"/><pin name="X2" param="gain"/></block></blocks>
+</chart>
+)");
+  auto r = run_fbchart("export --to plcopen " + chart + " -o " + dir.file("one.plc.xml"));
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const std::string x1 = read_file(dir.file("one.plc.xml"));
+  CHECK_THAT(x1, Catch::Contains("<fbc:bico value=\"r0063\"/>") && Catch::Contains("<fbc:bico value=\"p1503\"/>"));
+  r = run_fbchart("import plcopen " + dir.file("one.plc.xml") + " -o " + dir.file("back.xml"));
+  REQUIRE(r.exit_code == 0);
+  const std::string back = read_file(dir.file("back.xml"));
+  CHECK_THAT(back, Catch::Contains("<input name=\"omega_r\" type=\"REAL\" unit=\"rad/s\" default=\"0.0\" bico=\"r0063\" doc=\"measured speed\"/>"));
+  CHECK_THAT(back, Catch::Contains("bico=\"p1503\" doc=\"torque setpoint\""));
+  CHECK_THAT(back, Catch::Contains("<param name=\"gain\" type=\"REAL\" value=\"0.5\" unit=\"N·m·s/rad\" doc=\"damping\"/>"));
+  r = run_fbchart("export --to plcopen " + dir.file("back.xml") + " -o " + dir.file("two.plc.xml"));
+  REQUIRE(r.exit_code == 0);
+  CHECK(read_file(dir.file("two.plc.xml")) == x1);
+}
