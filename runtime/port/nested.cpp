@@ -14,7 +14,7 @@ using Uses = std::vector<std::pair<std::string, const SubchartUse*>>;
 
 class Builder {
  public:
-  Builder(const PortChart& pc, Diagnostics& d, bool sibling_wires) : pc_(pc), d_(d), sibling_wires_(sibling_wires) {}
+  Builder(const PortChart& pc, Diagnostics& d, bool function_blocks) : pc_(pc), d_(d), function_blocks_(function_blocks) {}
 
   std::optional<NestedView> build(const ChartDoc& doc) {
     add(&doc, nullptr, -1, pc_.name, "", {}, doc.loc);
@@ -150,16 +150,9 @@ class Builder {
     return -1;
   }
 
-  // The output interface of sub-chart w that block output (b, pin) feeds, made on first use.
-  int output_iface(int b, int pin, int reader_chart, const SourceLoc& loc) {
-    const int w = chart_of(b);
-    if (parent_of(w) != reader_chart) {
-      error(loc, fmt::format("'{}.{}' is read across more than one chart boundary: no known Openness call connects "
-                             "two chart interfaces",
-                             block(b).name, pin_name(b, pin)));
-      return -1;
-    }
-    const std::string from = fmt::format("{}.{}", v_.local_name[static_cast<std::size_t>(b)], pin_name(b, pin));
+  // The output interface of sub-chart w whose doc output reads `from` ("omega.Y", "load.omega_em"),
+  // made on block output (b, pin) on first use; -1 if there is none.
+  int own_output(int w, int b, int pin, const std::string& from) {
     for (const auto& o : docs_[static_cast<std::size_t>(w)]->outputs) {
       if (!o.from || o.from->kind != PinSource::Kind::From || o.from->text != from) continue;
       if (const int k = find_iface(w, o.name, false); k >= 0) return k;
@@ -175,9 +168,42 @@ class Builder {
       fs.push_back(std::move(f));
       return static_cast<int>(fs.size()) - 1;
     }
-    error(loc, fmt::format("'{}.{}' leaves chart '{}' through no output of its interface",
-                           block(b).name, pin_name(b, pin), v_.charts[static_cast<std::size_t>(w)].path));
     return -1;
+  }
+
+  // The output interface of sub-chart w that block output (b, pin) feeds, made on first use. With
+  // function_blocks the value may leave through several interfaces (load's, then dyn's): the result
+  // is then in the chart below reader_chart that holds w, returned in *via.
+  int output_iface(int b, int pin, int reader_chart, const SourceLoc& loc, int* via = nullptr) {
+    const int w = chart_of(b);
+    if (via) *via = w;
+    bool below = false;
+    for (int u = w; u >= 0; u = parent_of(u)) below = below || parent_of(u) == reader_chart;
+    if (parent_of(w) != reader_chart && !(function_blocks_ && below)) {
+      error(loc, fmt::format("'{}.{}' is read across more than one chart boundary: no known Openness call connects "
+                             "two chart interfaces",
+                             block(b).name, pin_name(b, pin)));
+      return -1;
+    }
+    int k = own_output(w, b, pin, fmt::format("{}.{}", v_.local_name[static_cast<std::size_t>(b)], pin_name(b, pin)));
+    int cur = w;
+    while (k >= 0 && parent_of(cur) != reader_chart) {
+      const int p = parent_of(cur);
+      const std::string name = v_.charts[static_cast<std::size_t>(cur)].ifaces[static_cast<std::size_t>(k)].name;
+      const int up = own_output(p, b, pin, fmt::format("{}.{}", v_.charts[static_cast<std::size_t>(cur)].name, name));
+      if (up >= 0) {
+        auto& f = v_.charts[static_cast<std::size_t>(p)].ifaces[static_cast<std::size_t>(up)];
+        f.via = name;
+        f.via_chart = cur;
+      }
+      k = up;
+      cur = p;
+    }
+    if (via) *via = cur;
+    if (k < 0)
+      error(loc, fmt::format("'{}.{}' leaves chart '{}' through no output of its interface",
+                             block(b).name, pin_name(b, pin), v_.charts[static_cast<std::size_t>(cur)].path));
+    return k;
   }
 
   // Input `name` of sub-chart c: what feeds it from outside, followed up through interface inputs
@@ -188,6 +214,31 @@ class Builder {
     if (ob && ob->source.kind == PinSource::Kind::Input && parent_of(c) != 0)
       return outer(parent_of(c), ob->source.text, flat);
     return flat;
+  }
+
+  // Input `name` of chart c, made on block pin (b, k) if new; where c's instance binds it to an
+  // input of the chart holding it, that input too, and so on up (function_blocks only).
+  int passed_input(int c, const std::string& name, int b, int k, const Source& s) {
+    auto& fs = v_.charts[static_cast<std::size_t>(c)].ifaces;
+    int i = find_iface(c, name, true);
+    if (i >= 0) {
+      if (chart_of(b) == c) fs[static_cast<std::size_t>(i)].more.push_back({b, k});
+      return i;
+    }
+    NestedIface nf;
+    nf.name = name;
+    for (const auto& in : docs_[static_cast<std::size_t>(c)]->inputs)
+      if (in.name == name) nf.type = in.type, nf.unit = in.unit, nf.doc = in.doc;
+    nf.block = b;
+    nf.pin = k;
+    nf.from = s;
+    const PinBinding* ob = binding(decls_[static_cast<std::size_t>(c)]->inputs, name);
+    if (ob && ob->source.kind == PinSource::Kind::Input && parent_of(c) != 0) {
+      nf.via = ob->source.text;
+      passed_input(parent_of(c), nf.via, b, k, s);
+    }
+    fs.push_back(std::move(nf));
+    return static_cast<int>(fs.size()) - 1;
   }
 
   void feed_block(int b) {
@@ -206,14 +257,17 @@ class Builder {
           // Passed on from an enclosing chart's input: a top-chart input is a published parameter on
           // this connector; a value is written on it.
           const Source o = outer(c, name, s);
-          if (o.kind == Source::Kind::Input) f.kind = Feed::Kind::Published;
-          else if (o.kind == Source::Kind::Block)
+          if (o.kind == Source::Kind::Input) {
+            f.kind = Feed::Kind::Published;
+          } else if (o.kind == Source::Kind::Block && function_blocks_) {
+            f = {Feed::Kind::Iface, c, passed_input(c, name, b, static_cast<int>(k), s)};
+          } else if (o.kind == Source::Kind::Block)
             error(pbind->loc, fmt::format("'{}.{}' reads a block through two chart interfaces: no known Openness "
                                           "call connects two chart interfaces",
                                           pb.name, pb.type->pins[k].name));
           continue;
         }
-        const bool sibling = sibling_wires_ && s.kind == Source::Kind::Block && chart_of(s.index) != c &&
+        const bool sibling = function_blocks_ && s.kind == Source::Kind::Block && chart_of(s.index) != c &&
                              chart_of(s.index) > 0 && parent_of(chart_of(s.index)) == parent_of(c);
         if (sibling && output_iface(s.index, s.pin, parent_of(c), pbind->loc) < 0) continue;
         if (s.kind == Source::Kind::Block && chart_of(s.index) != parent_of(c) && !sibling) {
@@ -246,8 +300,9 @@ class Builder {
           if (w == c) {
             f.kind = Feed::Kind::Block;
           } else {
-            const int i = output_iface(s.index, s.pin, c, pbind ? pbind->loc : pb.loc);
-            f = {Feed::Kind::SubOutput, w, i};
+            int u = w;
+            const int i = output_iface(s.index, s.pin, c, pbind ? pbind->loc : pb.loc, &u);
+            f = {Feed::Kind::SubOutput, u, i};
           }
           break;
         }
@@ -264,13 +319,13 @@ class Builder {
   std::vector<const SubchartDecl*> decls_;
   std::map<std::string, int> by_prefix_;
   bool failed_ = false;
-  bool sibling_wires_ = false;
+  bool function_blocks_ = false;
 };
 
 }  // namespace
 
-std::optional<NestedView> make_nested(const PortChart& pc, const ChartDoc& doc, Diagnostics& d, bool sibling_wires) {
-  return Builder(pc, d, sibling_wires).build(doc);
+std::optional<NestedView> make_nested(const PortChart& pc, const ChartDoc& doc, Diagnostics& d, bool function_blocks) {
+  return Builder(pc, d, function_blocks).build(doc);
 }
 
 }  // namespace fbc::port

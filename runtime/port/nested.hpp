@@ -30,6 +30,11 @@ struct NestedIface {
   // Inputs: what feeds it in the including chart. Kind::Block: a block there; otherwise its value
   // (Default, Constant, Param).
   Source from;
+  // With function_blocks, a value passed on through two interfaces. Inputs: the including chart's
+  // own input it is bound to (`from` is then what feeds that one, further up). Outputs: the output
+  // of sub-chart via_chart it gives on (block, pin stay the block output at the bottom).
+  std::string via;
+  int via_chart = -1;  // outputs, with function_blocks: the sub-chart whose output `via` this one passes on
 };
 
 struct NestedChart {
@@ -59,9 +64,10 @@ struct NestedView {
 
 // Null when the chart cannot be rebuilt nested (a signal that crosses two chart boundaries, a
 // run sequence that interleaves a sub-chart with other blocks); the reasons are errors in d.
-// `sibling_wires`: an input of a sub-chart may read an output of another sub-chart of the same
-// chart (PLCopen wires one function block's output to another's input; Openness knows no call for it).
-std::optional<NestedView> make_nested(const PortChart& pc, const ChartDoc& doc, Diagnostics& d, bool sibling_wires = false);
+// `function_blocks`: the view PLCopen's function blocks can take and Openness cannot: an input of a
+// sub-chart may read an output of a sibling sub-chart, and a value may pass on through two
+// interfaces (a block of the bench into dyn's input, on into load's).
+std::optional<NestedView> make_nested(const PortChart& pc, const ChartDoc& doc, Diagnostics& d, bool function_blocks = false);
 
 }  // namespace fbc::port
 

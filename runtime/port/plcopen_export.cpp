@@ -209,7 +209,8 @@ class Exporter {
           x = {Conn::Kind::Expr, 0, {}, crossing_.at({s.index, s.pin}), true};
           break;
         }
-        const int w = chart_of(s.index);
+        int w = chart_of(s.index);
+        while (w != at && w > 0 && chart(w).parent != at) w = chart(w).parent;
         if (w == at) {
           x = {Conn::Kind::Wire, s.index, std::string(pin(s.index, s.pin).name), {}, false};
         } else {
@@ -294,7 +295,9 @@ class Exporter {
         std::vector<std::pair<std::string, Conn>> ins;
         std::vector<std::string> outs;
         for (const auto& f : sub.ifaces) {
-          if (f.input)
+          if (f.input && !f.via.empty())  // passed on from this chart's own input
+            ins.push_back({f.name, {Conn::Kind::Expr, 0, {}, safe_name(f.via), false}});
+          else if (f.input)
             ins.push_back({f.name, conn(f.from, f.type, k, g)});
           else
             outs.push_back(f.name);
@@ -343,7 +346,8 @@ class Exporter {
     statements(body, 0, gi, taken);
     // Outputs of this group's statements that leave it: to another group, or to the interface.
     auto leaving = [&](int block, int p, const std::string& name) {
-      const int w = chart_of(block);
+      int w = chart_of(block);
+      while (w > 0 && chart(w).parent != 0) w = chart(w).parent;
       if (w == 0) {
         out_var(body, {Conn::Kind::Wire, block, std::string(pin(block, p).name), {}, false}, name, true);
         return;
@@ -383,12 +387,13 @@ class Exporter {
       }
     }
     statements(body, k, group_of_chart(k), taken);
-    for (const auto& f : sc.ifaces)
-      if (!f.input) {
-        body.id.count(f.block) ? out_var(body, {Conn::Kind::Wire, f.block, std::string(pin(f.block, f.pin).name), {}, false},
-                                         safe_name(f.name), false)
-                               : void();
-      }
+    for (const auto& f : sc.ifaces) {
+      if (f.input) continue;
+      if (f.via_chart >= 0)  // given on from a sub-chart inside
+        out_var(body, {Conn::Kind::Wire, -1 - f.via_chart, f.via, {}, false}, safe_name(f.name), false);
+      else if (body.id.count(f.block))
+        out_var(body, {Conn::Kind::Wire, f.block, std::string(pin(f.block, f.pin).name), {}, false}, safe_name(f.name), false);
+    }
     // Its parameters, read or not, so a re-import gives the sub-chart all it had.
     for (const auto& p : c_.params)
       if (p.name.rfind(sc.prefix, 0) == 0 && p.name.find('.', sc.prefix.size()) == std::string::npos)
@@ -462,7 +467,7 @@ std::string plcopen_export(const PortChart& c, const ChartDoc* doc, std::string*
   std::string why;
   if (doc) {
     Diagnostics d;
-    const auto nv = make_nested(c, *doc, d, /*sibling_wires=*/true);
+    const auto nv = make_nested(c, *doc, d, /*function_blocks=*/true);
     if (nv) {
       // A function block runs in one task: every sub-chart's blocks must share a group.
       bool one_group = true;
@@ -477,9 +482,10 @@ std::string plcopen_export(const PortChart& c, const ChartDoc* doc, std::string*
       for (const auto& b : c.blocks)
         for (std::size_t p = 0; p < b.in.size() && one_group; ++p)
           if (b.type->pins[p].dir == PinDir::In && b.in[p].kind == Source::Kind::Block) {
-            const int w = nv->chart_of[static_cast<std::size_t>(b.in[p].index)];
+            int w = nv->chart_of[static_cast<std::size_t>(b.in[p].index)];
+            while (w > 0 && nv->charts[static_cast<std::size_t>(w)].parent != 0) w = nv->charts[static_cast<std::size_t>(w)].parent;
             if (w == 0 || c.blocks[static_cast<std::size_t>(b.in[p].index)].group == b.group) continue;
-            bool found = nv->charts[static_cast<std::size_t>(w)].parent == 0;
+            bool found = true;
             if (found) {
               found = false;
               for (const auto& f : nv->charts[static_cast<std::size_t>(w)].ifaces)

@@ -235,7 +235,8 @@ TEST_CASE("plcopen: export -> import -> export is identical and simulates bit fo
       }
     }
   }
-  CHECK(nested >= 1);  // charts/deml/deml.xml: its load as a function block of its own
+  // deml.xml (its load), bench.xml and ideal_bench.xml (dyn, and load inside it) as function blocks.
+  CHECK(nested >= 3);
 }
 
 TEST_CASE("plcopen: the export validates against the TC6 2.01 schema", "[port]") {
