@@ -254,7 +254,12 @@ int sweep(const SweepArgs& a, std::ostream& out, std::ostream& err) {
     types = probe->types();
   }
 
-  const std::size_t total = variant_count(vary);
+  const auto count = variant_count(vary, &why);
+  if (!count) {
+    err << "error: " << why << '\n';
+    return kExitInvalid;
+  }
+  const std::size_t total = *count;
   std::vector<std::size_t> mine;
   for (std::size_t k = shard_i - 1; k < total; k += shard_n) mine.push_back(k);
   std::vector<std::string> files{kCsv};

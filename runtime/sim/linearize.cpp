@@ -303,11 +303,19 @@ std::optional<LinearModel> linearize(const std::shared_ptr<const CompiledChart>&
   const CompiledChart& c = *chart;
   LinearModel m;
   m.period_ticks = 1;
-  for (const auto& g : c.groups) m.period_ticks = std::lcm(m.period_ticks, g.period_ticks);
+  for (const auto& g : c.groups) {
+    // Checked before it can overflow: std::lcm of large periods wraps (to a negative period).
+    const std::int64_t step = g.period_ticks / std::gcd(m.period_ticks, g.period_ticks);
+    if (step > kMaxPeriodTicks / m.period_ticks) {
+      m.period_ticks = kMaxPeriodTicks + 1;
+      break;
+    }
+    m.period_ticks *= step;
+  }
   if (m.period_ticks > kMaxPeriodTicks) {
-    *why = fmt::format("the runtime groups' sampling times have a common period of {} ticks; give them sampling "
-                       "times that are multiples of each other",
-                       m.period_ticks);
+    *why = fmt::format("the runtime groups' sampling times have a common period of more than {} ticks; give them "
+                       "sampling times that are multiples of each other",
+                       kMaxPeriodTicks);
     return std::nullopt;
   }
   m.period_s = static_cast<double>(m.period_ticks * c.base_clock_ns) * 1e-9;

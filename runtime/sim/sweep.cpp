@@ -94,9 +94,24 @@ std::optional<VaryParam> parse_vary(std::string_view spec, std::string* why) {
   return v;
 }
 
-std::size_t variant_count(const std::vector<VaryParam>& vary) {
+std::optional<std::size_t> variant_count(const std::vector<VaryParam>& vary, std::string* why) {
   std::size_t n = 1;
-  for (const auto& v : vary) n *= v.values.size();
+  bool over = false;
+  std::string product;
+  for (const auto& v : vary) {
+    product += fmt::format("{}{}", product.empty() ? "" : " × ", v.values.size());
+    // Checked before multiplying: the product of a few large ranges wraps around 2^64.
+    if (over || (!v.values.empty() && n > kMaxVariants / v.values.size()))
+      over = true;
+    else
+      n *= v.values.size();
+  }
+  if (over) {
+    if (why)
+      *why = fmt::format("--vary gives {} = more than {} variants; narrow the ranges or sweep in parts", product,
+                         kMaxVariants);
+    return std::nullopt;
+  }
   return n;
 }
 

@@ -25,7 +25,9 @@ std::optional<VaryParam> parse_vary(std::string_view spec, std::string* why);
 
 // Number of variants, and variant k's value index per parameter: the first
 // --vary changes slowest, the last fastest (nested loops in the order given).
-std::size_t variant_count(const std::vector<VaryParam>& vary);
+// nullopt, with why, when the product exceeds kMaxVariants (a typo, or a sweep no machine finishes).
+inline constexpr std::size_t kMaxVariants = 10'000'000;
+std::optional<std::size_t> variant_count(const std::vector<VaryParam>& vary, std::string* why);
 std::vector<std::size_t> variant_indices(const std::vector<VaryParam>& vary, std::size_t k);
 
 // A summary figure of one run, from the signal values after every tick

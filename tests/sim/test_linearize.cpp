@@ -145,6 +145,26 @@ TEST_CASE("linearize: a positive feedback integrator is one pole outside the uni
   CHECK(std::abs(ps[0].z) > 1);
 }
 
+TEST_CASE("linearize: a common period beyond 64 bits is refused, not wrapped to a negative period", "[linearize]") {
+  // Three groups of about 2^31 ticks each, pairwise coprime: their period, near 2^93 ticks, wraps
+  // around in 64-bit arithmetic.
+  const auto c = must_compile(R"(
+<chart name="huge" baseClock="1ns">
+  <runtimeGroups>
+    <group number="1" sampling="2147483647ns"/><group number="2" sampling="2147483629ns"/>
+    <group number="3" sampling="2147483587ns"/>
+  </runtimeGroups>
+  <blocks>
+    <block type="PT1" name="a" group="1"><pin name="X" value="1"/><pin name="T" value="10s"/></block>
+    <block type="PT1" name="b" group="2"><pin name="X" from="a.Y"/><pin name="T" value="10s"/></block>
+    <block type="PT1" name="c" group="3"><pin name="X" from="b.Y"/><pin name="T" value="10s"/></block>
+  </blocks>
+</chart>)");
+  std::string why;
+  CHECK_FALSE(linearize(c, {}, &why));
+  CHECK_THAT(why, Catch::Contains("common period of more than 10000000 ticks"));
+}
+
 TEST_CASE("linearize the ideal DEML bench, Jm = Ĵm: the roots are −k and −(B̂m + h)/Jm", "[linearize][deml]") {
   const auto c = ideal_bench({"Ts=125us"});
   LinearizeOptions o;

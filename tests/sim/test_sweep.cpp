@@ -71,11 +71,27 @@ TEST_CASE("sweep: --vary lists and ranges, with units", "[sweep]") {
 
 TEST_CASE("sweep: variants are the cartesian product, the first --vary changing slowest", "[sweep]") {
   const std::vector<VaryParam> v{{"a", {"1", "2"}}, {"b", {"x", "y", "z"}}};
-  CHECK(variant_count(v) == 6);
+  CHECK(variant_count(v, nullptr) == 6u);
   CHECK(variant_indices(v, 0) == std::vector<std::size_t>{0, 0});
   CHECK(variant_indices(v, 2) == std::vector<std::size_t>{0, 2});
   CHECK(variant_indices(v, 3) == std::vector<std::size_t>{1, 0});
   CHECK(variant_indices(v, 5) == std::vector<std::size_t>{1, 2});
+}
+
+TEST_CASE("sweep: a product of ranges beyond the cap is refused, not wrapped around", "[sweep]") {
+  // Four ranges of 65536 values: 2^64 variants, which a std::size_t product wraps to 0.
+  std::string why;
+  std::vector<VaryParam> v;
+  for (const char* p : {"a", "b", "c", "d"}) v.push_back(*parse_vary(std::string(p) + "=1:65536:1", &why));
+  CHECK_FALSE(variant_count(v, &why));
+  CHECK_THAT(why, Catch::Contains("65536 × 65536 × 65536 × 65536 = more than 10000000 variants"));
+  // At the cap itself it is a count.
+  const std::vector<VaryParam> at{{"a", std::vector<std::string>(10'000, "1")}, {"b", std::vector<std::string>(1'000, "1")}};
+  CHECK(variant_count(at, &why) == kMaxVariants);
+  const auto r = run_fbchart("sweep charts/experiments/fig06.xml --vary bench.Jm=1:65536:1 --vary bench.Bm=1:65536:1 --out " +
+                             TempDir().file("s"));
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("more than 10000000 variants"));
 }
 
 TEST_CASE("sweep: figures of a run against hand computation", "[sweep]") {
