@@ -100,6 +100,10 @@ std::optional<Quantity> parse_quantity(std::string_view text, std::string* why) 
   }
   // "nan"/"inf" parse as numbers in from_chars' general format; they end up here too.
   Quantity q{v, trim(std::string_view(end, static_cast<std::size_t>(last - end)))};
+  if (!q.unit.empty() && (q.unit.front() == 'x' || q.unit.front() == 'X') && v == 0 && end - first == 1) {
+    *why = fmt::format("'{}': numbers are decimal here; write {} in decimal", s, s);
+    return std::nullopt;
+  }
   if (!q.unit.empty() && std::string_view("0123456789.+-eE").find(q.unit.front()) != std::string_view::npos) {
     *why = fmt::format("'{}' is not a number; write e.g. 0.5, -3, 1e-4 or 21ms", s);
     return std::nullopt;
@@ -146,7 +150,14 @@ std::optional<double> parse_literal(std::string_view text, DataType t, std::stri
     *why = fmt::format("'{}' is outside the range of {} ({} ... {})", s, type_name(t), type_min(t), type_max(t));
     return std::nullopt;
   }
-  if (t == DataType::REAL) v = static_cast<double>(static_cast<float>(*v));  // the value the converter holds
+  if (t == DataType::REAL) {
+    const double held = static_cast<double>(static_cast<float>(*v));  // the value the converter holds
+    if (held == 0 && *v != 0) {
+      *why = fmt::format("'{}' is too small for a REAL, which would hold it as 0 (the smallest is about 1.4e-45)", s);
+      return std::nullopt;
+    }
+    v = held;
+  }
   return v;
 }
 
@@ -163,8 +174,11 @@ std::optional<std::int64_t> parse_duration_ns(std::string_view text, std::string
   const double whole = std::round(ns);
   // A few units in the last place absorb the unit conversion (0.1ms is 100000.00000000001 ns in
   // double); a real fraction of a nanosecond (1.0000005ms) is refused.
-  if (std::abs(whole) > 9.2e18 ||
-      std::abs(ns - whole) > 8 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(ns))) {
+  if (std::abs(whole) > 9.2e18) {
+    *why = fmt::format("'{}' is longer than the longest time fbchart counts (2^63 ns, about 292 years)", trim(text));
+    return std::nullopt;
+  }
+  if (std::abs(ns - whole) > 8 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(ns))) {
     *why = fmt::format("'{}' is not a whole number of nanoseconds", trim(text));
     return std::nullopt;
   }
