@@ -44,6 +44,30 @@ void Compiler::check_experiment() {
   check(x.torque_dut, "torqueDut");
   check(x.torque_dyno, "torqueDyno");
   check(x.saturated, "saturated");
+  // The tracking figures fit sines to ωr and ωem at the chart's instants: a frequency at or above
+  // their Nyquist frequency is an alias of a slower one, and a window under one period fits nothing.
+  if (x.frequency_hz && !x.speed_emulated.empty())
+    if (const auto s = out_->find_signal(x.speed_emulated))
+      if (const auto w = out_->writer_of(s->slot)) {
+        const auto& g = out_->groups[static_cast<std::size_t>(out_->blocks[w->first].group)];
+        const double ts = static_cast<double>(g.period_ticks * out_->base_clock_ns) * 1e-9;
+        const double nyquist = 0.5 / ts;
+        if (*x.frequency_hz >= nyquist)
+          diags_.error(x.loc, fmt::format("<experiment>: frequency {} Hz is at or above {} Hz, the Nyquist frequency "
+                                          "of the chart's instants (every {}) at which ωr and ωem are fitted: that "
+                                          "sine cannot be told from a slower one; choose a frequency below {} Hz",
+                                          *x.frequency_hz, nyquist, format_duration(g.period_ticks * out_->base_clock_ns),
+                                          nyquist));
+        if (x.duration_ns) {
+          const std::int64_t from = x.detail_from_ns ? *x.detail_from_ns : *x.duration_ns / 2;
+          const double window = static_cast<double>(*x.duration_ns - from) * 1e-9;
+          if (window * *x.frequency_hz < 1)
+            diags_.error(x.loc, fmt::format("<experiment>: frequency {} Hz: the fit window ({} to the end, {} s) holds "
+                                            "less than one period; run longer or start the window earlier "
+                                            "(detailFrom)",
+                                            *x.frequency_hz, format_duration(from), window));
+        }
+      }
   for (const auto& [v, what] : {std::pair{x.duration_ns, "duration"}, std::pair{x.sample_ns, "sample"}})
     if (v && *v % out_->base_clock_ns != 0)
       diags_.error(x.loc, fmt::format("<experiment>: {} {} is not a whole number of base-clock ticks ({})", what,

@@ -138,3 +138,23 @@ TEST_CASE("replay: the per-tick path allocates nothing", "[sim][replay][hotpath]
   }
   CHECK(allocations() == before);
 }
+
+TEST_CASE("experiment: a tracking frequency the chart's instants cannot resolve is an error at the experiment",
+          "[experiment]") {
+  // fig15 fits ωr and ωem at 10 Hz at the DCC chart's 1 ms instants (Nyquist 500 Hz), from 3 s to 4 s.
+  const std::string path = source_dir() + "/charts/experiments/fig15.xml";
+  const std::string text = read_file(path);
+  auto with = [&](const std::string& from, const std::string& to) {
+    std::string t = text;
+    t.replace(t.find(from), from.size(), to);
+    Diagnostics d;
+    compile_xml(t, d, {}, path);
+    return diag_text(d);
+  };
+  CHECK(with("frequency=\"10Hz\"", "frequency=\"499Hz\"").find("error") == std::string::npos);
+  CHECK_THAT(with("frequency=\"10Hz\"", "frequency=\"500Hz\""),
+             Catch::Contains("frequency 500 Hz is at or above 500 Hz, the Nyquist frequency of the chart's instants "
+                             "(every 1 ms)"));
+  CHECK_THAT(with("frequency=\"10Hz\"", "frequency=\"0.5Hz\""),
+             Catch::Contains("the fit window (3 s to the end, 1 s) holds less than one period"));
+}
