@@ -1,5 +1,7 @@
 #include "runtime/io/trace_table.hpp"
 
+#include <cmath>
+
 #include <cctype>
 
 #include <fmt/format.h>
@@ -103,6 +105,12 @@ std::optional<TraceTable> read_trace_csv(const std::string& text, const std::str
       if (!csv_number(fields[k], row.separator, &v))
         return fmt::format("{}:{}:{}: field {} ('{}') '{}' is not a number", path, row.line, row.columns[k], k + 1,
                            k == 0 ? "time" : t.names[k - 1], fields[k]);
+      // Beyond this, a difference of two values (an axis span, an error) overflows a double.
+      if (std::abs(v) > kMaxTraceMagnitude)
+        return fmt::format("{}:{}:{}: field {} ('{}') {} is beyond ±{:g}, more than any signal of a chart reaches "
+                           "and more than a plot or a comparison can take the difference of",
+                           path, row.line, row.columns[k], k + 1, k == 0 ? "time" : t.names[k - 1], fields[k],
+                           kMaxTraceMagnitude);
       if (k == 0) {
         v *= time_factor;
         if (!t.time.empty() && !(v > t.time.back()))

@@ -13,6 +13,10 @@
 
 namespace fbc {
 
+// The largest magnitude a trace file may hold (REAL reaches 3.4e38; LREAL beyond 1e300 is a
+// diverged run, and the difference of two such values is no longer a number).
+inline constexpr double kMaxTraceMagnitude = 1e300;
+
 struct TraceTable {
   std::vector<std::string> names, units;
   std::vector<double> time;                 // s
