@@ -159,6 +159,12 @@ int sweep(const SweepArgs& a, std::ostream& out, std::ostream& err) {
       }
     vary.push_back(std::move(*p));
   }
+  // Counted before any value is checked: checking compiles the chart once per value.
+  const auto count = variant_count(vary, &why);
+  if (!count) {
+    err << "error: " << why << '\n';
+    return kExitInvalid;
+  }
   std::size_t shard_i = 1, shard_n = 1;
   if (!a.shard.empty() && !parse_shard(a.shard, shard_i, shard_n)) {
     err << fmt::format("error: --shard {}: write i/N with 1 <= i <= N, e.g. --shard 2/8\n", a.shard);
@@ -254,11 +260,6 @@ int sweep(const SweepArgs& a, std::ostream& out, std::ostream& err) {
     types = probe->types();
   }
 
-  const auto count = variant_count(vary, &why);
-  if (!count) {
-    err << "error: " << why << '\n';
-    return kExitInvalid;
-  }
   const std::size_t total = *count;
   std::vector<std::size_t> mine;
   for (std::size_t k = shard_i - 1; k < total; k += shard_n) mine.push_back(k);
