@@ -308,11 +308,7 @@ class Loader {
   // A name DCC would take: a letter or '_' first, then letters, digits, '_'.
   void check_identifier(const pugi::xml_node& n, const char* attr, const std::string& name) {
     if (name.empty()) return;
-    const bool ok = (std::isalpha(static_cast<unsigned char>(name[0])) || name[0] == '_') &&
-                    std::all_of(name.begin(), name.end(), [](char c) {
-                      return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
-                    });
-    if (!ok)
+    if (!is_identifier(name))
       diags_.error(at(n, attr), fmt::format("<{}>: '{}' is not a valid name; use letters, digits and '_', "
                                             "starting with a letter",
                                             n.name(), name));

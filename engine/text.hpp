@@ -50,6 +50,9 @@ std::size_t invalid_utf8_at(std::string_view text);
 // A whole file's bytes; nullopt when it cannot be opened or read.
 std::optional<std::string> read_file(const std::string& path);
 
+// A name a chart takes (and IEC 61131-3 as well): a letter or '_' first, then letters, digits, '_'.
+bool is_identifier(std::string_view s);
+
 }  // namespace fbc
 
 template <>

@@ -216,9 +216,10 @@ class Builder {
     return flat;
   }
 
-  // Input `name` of chart c, made on block pin (b, k) if new; where c's instance binds it to an
-  // input of the chart holding it, that input too, and so on up (function_blocks only).
-  int passed_input(int c, const std::string& name, int b, int k, const Source& s) {
+  // Input `name` of chart c, made on block pin (b, k) if new, fed by s from outside. Where c's
+  // instance binds it to an input of the chart holding it (function_blocks only; otherwise
+  // feed_block refuses that case first), that input too, and so on up.
+  int input_iface(int c, const std::string& name, int b, int k, const Source& s) {
     auto& fs = v_.charts[static_cast<std::size_t>(c)].ifaces;
     int i = find_iface(c, name, true);
     if (i >= 0) {
@@ -235,7 +236,7 @@ class Builder {
     const PinBinding* ob = binding(decls_[static_cast<std::size_t>(c)]->inputs, name);
     if (ob && ob->source.kind == PinSource::Kind::Input && parent_of(c) != 0) {
       nf.via = ob->source.text;
-      passed_input(parent_of(c), nf.via, b, k, s);
+      input_iface(parent_of(c), nf.via, b, k, s);
     }
     fs.push_back(std::move(nf));
     return static_cast<int>(fs.size()) - 1;
@@ -260,7 +261,7 @@ class Builder {
           if (o.kind == Source::Kind::Input) {
             f.kind = Feed::Kind::Published;
           } else if (o.kind == Source::Kind::Block && function_blocks_) {
-            f = {Feed::Kind::Iface, c, passed_input(c, name, b, static_cast<int>(k), s)};
+            f = {Feed::Kind::Iface, c, input_iface(c, name, b, static_cast<int>(k), s)};
           } else if (o.kind == Source::Kind::Block)
             error(pbind->loc, fmt::format("'{}.{}' reads a block through two chart interfaces: no known Openness "
                                           "call connects two chart interfaces",
@@ -276,22 +277,7 @@ class Builder {
                                         pb.name, pb.type->pins[k].name, block(s.index).name));
           continue;
         }
-        int i = find_iface(c, name, true);
-        auto& fs = v_.charts[static_cast<std::size_t>(c)].ifaces;
-        if (i < 0) {
-          NestedIface nf;
-          nf.name = name;
-          for (const auto& in : docs_[static_cast<std::size_t>(c)]->inputs)
-            if (in.name == name) nf.type = in.type, nf.unit = in.unit, nf.doc = in.doc;
-          nf.block = b;
-          nf.pin = static_cast<int>(k);
-          nf.from = s;
-          fs.push_back(std::move(nf));
-          i = static_cast<int>(fs.size()) - 1;
-        } else {
-          fs[static_cast<std::size_t>(i)].more.push_back({b, static_cast<int>(k)});
-        }
-        f = {Feed::Kind::Iface, c, i};
+        f = {Feed::Kind::Iface, c, input_iface(c, name, b, static_cast<int>(k), s)};
         continue;
       }
       switch (s.kind) {

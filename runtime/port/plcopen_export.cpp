@@ -48,8 +48,7 @@ std::string fbc_data(const std::string& what, const std::string& attrs) {
 // IEC identifiers are case-insensitive: a name that is a keyword, a type or a standard function
 // in any case is taken, and gets a suffix (the original travels in addData).
 bool reserved(const std::string& name) {
-  std::string u = name;
-  for (auto& c : u) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  const std::string u = iec::upper(name);
   static const std::set<std::string> kWords = {
       "ABS",      "ACOS",      "ACTION",   "ADD",      "AND",     "ANY",      "ARRAY",     "ASIN",    "AT",
       "ATAN",     "BOOL",      "BY",       "BYTE",     "CASE",    "CONFIGURATION", "CONSTANT", "COS", "CTD",
@@ -121,6 +120,21 @@ std::string dcc_type_pou(const BlockType& t) {
                      html_escape(std::string(t.summary)));
 }
 
+// The runtime groups (indices) the blocks of nested chart k run in, its sub-charts' included.
+std::set<int> chart_groups(const PortChart& c, const NestedView& nv, int k) {
+  std::set<int> groups;
+  for (std::size_t b = 0; b < c.blocks.size(); ++b)
+    for (int w = nv.chart_of[b]; w >= 0; w = nv.charts[static_cast<std::size_t>(w)].parent)
+      if (w == k) groups.insert(c.blocks[b].group);
+  return groups;
+}
+
+// Nested chart w, or the chart it is in that sits directly in `at` (w itself when it is `at`).
+int child_toward(const NestedView& nv, int w, int at) {
+  while (w != at && w > 0 && nv.charts[static_cast<std::size_t>(w)].parent != at) w = nv.charts[static_cast<std::size_t>(w)].parent;
+  return w;
+}
+
 // The FBD bodies being written: blocks by key (a flat block index, or -1 - k for the instance of
 // nested chart k), with their connections; inVariables and outVariables beside them.
 struct Conn {
@@ -150,7 +164,7 @@ class Exporter {
     for (const auto& i : c.inputs) global_type_[i.name] = i.type;
     for (const auto& o : c.outputs) global_type_[o.name] = o.type;
     for (const auto& [bp, name] : crossing_) global_type_[name] = pin(bp.first, bp.second).type;
-    for (const auto& [n, t] : global_type_) globals_upper_.insert(upper(safe_name(n)));
+    for (const auto& [n, t] : global_type_) globals_upper_.insert(iec::upper(safe_name(n)));
     for (const auto& b : c.blocks) types_[std::string(b.type->name)] = b.type;
   }
 
@@ -165,10 +179,6 @@ class Exporter {
   }
 
  private:
-  static std::string upper(std::string s) {
-    for (auto& ch : s) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
-    return s;
-  }
   const PinSpec& pin(int block, int p) const {
     return c_.blocks[static_cast<std::size_t>(block)].type->pins[static_cast<std::size_t>(p)];
   }
@@ -181,10 +191,8 @@ class Exporter {
   }
   // A sub-chart's blocks run in one group (or the whole export is flat): that group's index.
   int group_of_chart(int k) const {
-    for (std::size_t b = 0; b < c_.blocks.size(); ++b)
-      for (int w = chart_of(static_cast<int>(b)); w >= 0; w = chart(w).parent)
-        if (w == k) return c_.blocks[b].group;
-    return 0;
+    const auto g = chart_groups(c_, *nv_, k);
+    return g.empty() ? 0 : *g.begin();
   }
   // The output interface of chart w made on (block, pin); -1 if none.
   int output_iface(int w, int block, int p) const {
@@ -209,8 +217,7 @@ class Exporter {
           x = {Conn::Kind::Expr, 0, {}, crossing_.at({s.index, s.pin}), true};
           break;
         }
-        int w = chart_of(s.index);
-        while (w != at && w > 0 && chart(w).parent != at) w = chart(w).parent;
+        const int w = nv_ ? child_toward(*nv_, chart_of(s.index), at) : 0;
         if (w == at) {
           x = {Conn::Kind::Wire, s.index, std::string(pin(s.index, s.pin).name), {}, false};
         } else {
@@ -223,11 +230,10 @@ class Exporter {
     return x;
   }
 
-  std::string instance_name(Body& body, std::set<std::string>& taken, const std::string& name) {
+  static std::string instance_name(std::set<std::string>& taken, const std::string& name) {
     std::string n = safe_name(name);
-    while (taken.count(upper(n))) n += "_";
-    taken.insert(upper(n));
-    (void)body;
+    while (taken.count(iec::upper(n))) n += "_";
+    taken.insert(iec::upper(n));
     return n;
   }
 
@@ -302,7 +308,7 @@ class Exporter {
           else
             outs.push_back(f.name);
         }
-        const std::string inst = instance_name(body, taken, sub.name);
+        const std::string inst = instance_name(taken, sub.name);
         block(body, -1 - it.index, fb_name(it.index), inst, sub.name, ins, outs);
         continue;
       }
@@ -324,7 +330,7 @@ class Exporter {
         ins.push_back({std::string(ps.name), cn});
       }
       const std::string local = nv_ ? nv_->local_name[static_cast<std::size_t>(it.index)] : b.dcc_name;
-      block(body, it.index, fb_type(*b.type), instance_name(body, taken, local), local, ins, outs);
+      block(body, it.index, fb_type(*b.type), instance_name(taken, local), local, ins, outs);
     }
   }
 
@@ -346,8 +352,7 @@ class Exporter {
     statements(body, 0, gi, taken);
     // Outputs of this group's statements that leave it: to another group, or to the interface.
     auto leaving = [&](int block, int p, const std::string& name) {
-      int w = chart_of(block);
-      while (w > 0 && chart(w).parent != 0) w = chart(w).parent;
+      const int w = nv_ ? child_toward(*nv_, chart_of(block), 0) : 0;
       if (w == 0) {
         out_var(body, {Conn::Kind::Wire, block, std::string(pin(block, p).name), {}, false}, name, true);
         return;
@@ -377,7 +382,7 @@ class Exporter {
     std::set<std::string> taken = globals_upper_;
     std::string ins, outs;
     for (const auto& f : sc.ifaces) {
-      taken.insert(upper(safe_name(f.name)));
+      taken.insert(iec::upper(safe_name(f.name)));
       if (f.input) {
         // Unconnected, the input gives what the connector it is made on gives by default.
         const std::string init = iec_literal(pin(f.block, f.pin).init, f.type);
@@ -470,31 +475,24 @@ std::string plcopen_export(const PortChart& c, const ChartDoc* doc, std::string*
     const auto nv = make_nested(c, *doc, d, /*function_blocks=*/true);
     if (nv) {
       // A function block runs in one task: every sub-chart's blocks must share a group.
-      bool one_group = true;
-      for (std::size_t k = 1; k < nv->charts.size() && one_group; ++k) {
-        std::set<int> groups;
-        for (std::size_t b = 0; b < c.blocks.size(); ++b)
-          for (int w = nv->chart_of[b]; w >= 0; w = nv->charts[static_cast<std::size_t>(w)].parent)
-            if (w == static_cast<int>(k)) groups.insert(c.blocks[b].group);
-        one_group = groups.size() == 1;
-      }
-      // A crossing from inside a sub-chart must leave it through its interface.
+      for (std::size_t k = 1; k < nv->charts.size() && why.empty(); ++k)
+        if (chart_groups(c, *nv, static_cast<int>(k)).size() != 1)
+          why = "sub-charts flattened: one of them runs in more than one runtime group";
+      // A signal from inside a sub-chart into another group must leave it through its interface.
       for (const auto& b : c.blocks)
-        for (std::size_t p = 0; p < b.in.size() && one_group; ++p)
-          if (b.type->pins[p].dir == PinDir::In && b.in[p].kind == Source::Kind::Block) {
-            int w = nv->chart_of[static_cast<std::size_t>(b.in[p].index)];
-            while (w > 0 && nv->charts[static_cast<std::size_t>(w)].parent != 0) w = nv->charts[static_cast<std::size_t>(w)].parent;
-            if (w == 0 || c.blocks[static_cast<std::size_t>(b.in[p].index)].group == b.group) continue;
-            bool found = true;
-            if (found) {
-              found = false;
-              for (const auto& f : nv->charts[static_cast<std::size_t>(w)].ifaces)
-                found = found || (!f.input && f.block == b.in[p].index && f.pin == b.in[p].pin);
-            }
-            one_group = found;
-          }
-      if (one_group && nv->charts.size() > 1) return Exporter(c, &*nv).run();
-      if (!one_group) why = "sub-charts flattened: one of them runs in more than one runtime group";
+        for (std::size_t p = 0; p < b.in.size() && why.empty(); ++p) {
+          const Source& s = b.in[p];
+          if (b.type->pins[p].dir != PinDir::In || s.kind != Source::Kind::Block ||
+              c.blocks[static_cast<std::size_t>(s.index)].group == b.group)
+            continue;
+          const int w = child_toward(*nv, nv->chart_of[static_cast<std::size_t>(s.index)], 0);
+          if (w == 0) continue;
+          const auto& f = nv->charts[static_cast<std::size_t>(w)].ifaces;
+          if (std::none_of(f.begin(), f.end(), [&](const NestedIface& i) { return !i.input && i.block == s.index && i.pin == s.pin; }))
+            why = fmt::format("sub-charts flattened: {} leaves its sub-chart into another group through no output of it",
+                              c.blocks[static_cast<std::size_t>(s.index)].name);
+        }
+      if (why.empty() && nv->charts.size() > 1) return Exporter(c, &*nv).run();
     } else {
       why = "sub-charts flattened, as they cannot be rebuilt nested: " +
             (d.all().empty() ? std::string("their run sequence interleaves") : d.all()[0].message);

@@ -347,18 +347,17 @@ bool looks_literal(std::string_view s) {
   const char c = s.front();
   if (std::isdigit(static_cast<unsigned char>(c)) || c == '-' || c == '+' || c == '.') return true;
   if (s.find('#') != std::string_view::npos) return true;
-  std::string u(s);
-  for (auto& ch : u) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+  const std::string u = upper(s);
   return u == "TRUE" || u == "FALSE";
 }
-
-namespace {
 
 std::string upper(std::string_view s) {
   std::string u(s);
   for (auto& ch : u) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
   return u;
 }
+
+namespace {
 
 // T#1h2m3s4ms5us6ns, T#1.5s, T#-5ms: nanoseconds.
 std::optional<double> duration_ns(std::string_view s, std::string* why) {

@@ -70,6 +70,9 @@ struct Literal {
   bool time = false;               // a TIME: `text` is seconds
   bool integer = false;            // a whole number with no type prefix (fits any integer type)
 };
+// IEC names are case-insensitive: they compare in upper case ("In1" is "IN1", "add" is "ADD").
+std::string upper(std::string_view s);
+
 // Whether `text` is written as a literal at all (rather than a variable name).
 bool looks_literal(std::string_view text);
 std::optional<Literal> parse_literal(std::string_view text, std::string* why);

@@ -16,6 +16,7 @@
 #include <tuple>
 
 #include "engine/registry.hpp"
+#include "engine/text.hpp"
 #include "engine/units.hpp"
 #include "runtime/port/document.hpp"
 #include "runtime/port/plcopen.hpp"
@@ -32,15 +33,8 @@ using plc::Pou;
 using plc::Var;
 using plc::VarKind;
 
-std::string upper(std::string s) {
-  for (auto& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return s;
-}
+using iec::upper;
 
-bool identifier(std::string_view s) {
-  return !s.empty() && (std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_') &&
-         std::all_of(s.begin(), s.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
-}
 
 // "PI test" -> "PI_test": a chart name is an identifier.
 std::string as_identifier(std::string s) {
@@ -254,7 +248,7 @@ struct Importer {
   Val resolve_var(Body& b, const std::string& expr, const SourceLoc& at, int reader) {
     Val base = var_value(b, expr, at);
     const auto w = b.write_after.find(expr);
-    if (base.k == Val::K::None || !identifier(expr) || w == b.write_after.end() || w->second <= reader) return base;
+    if (base.k == Val::K::None || !is_identifier(expr) || w == b.write_after.end() || w->second <= reader) return base;
     const Var* v = var_of(b, expr);
     bool time = false;
     const auto t = v ? chart_type(*v, &time) : std::nullopt;
@@ -339,7 +333,7 @@ struct Importer {
       }
       return output_of(b, it->second, out, at, kEndOfCycle);
     }
-    if (!identifier(expr)) {
+    if (!is_identifier(expr)) {
       problem(at, fmt::format("expression '{}': only a variable name or a literal can be mapped, not an "
                               "expression",
                               expr));
@@ -630,7 +624,7 @@ struct Importer {
     auto& x = b.exp[e];
     const std::string t = upper(e->type_name);
     const std::string base = node_base(b, e);
-    if (!identifier(base)) {
+    if (!is_identifier(base)) {
       problem(e->loc, fmt::format("block name '{}' is not an identifier", base));
       x.failed = true;
       return;
@@ -991,7 +985,7 @@ struct Importer {
       subchart_of[fb.name] = nullptr;
       return nullptr;
     }
-    if (!identifier(fb.name)) {
+    if (!is_identifier(fb.name)) {
       problem(fb.loc, fmt::format("function block name '{}' is not an identifier", fb.name));
       return nullptr;
     }
@@ -1073,20 +1067,12 @@ struct Importer {
                                    "equivalent in a chart",
                                    e.tag));
     }
-    for (const auto& v : pou.vars) {
-      bool time = false;
-      if (v.derived) {
-        // Only a call can compute something; an instance never called is an unused declaration.
-        if (!iec::is_standard(upper(v.type)) && !p.pou(v.type) && !b.instance_elem.count(v.name))
-          d.warning(v.loc, fmt::format("variable '{}': function block type '{}' is neither an IEC standard one nor "
-                                       "declared in this file; the body never calls it, so it is left out",
-                                       v.name, v.type));
-        continue;
-      }
-      if (!chart_type(v, &time) && v.kind != VarKind::External) {
-        // Reported when read; a declared, unused variable of another type is harmless.
-      }
-    }
+    // Only a call can compute something; an instance never called is an unused declaration.
+    for (const auto& v : pou.vars)
+      if (v.derived && !iec::is_standard(upper(v.type)) && !p.pou(v.type) && !b.instance_elem.count(v.name))
+        d.warning(v.loc, fmt::format("variable '{}': function block type '{}' is neither an IEC standard one nor "
+                                     "declared in this file; the body never calls it, so it is left out",
+                                     v.name, v.type));
     order_body(b);
   }
 
@@ -1442,7 +1428,7 @@ struct Importer {
       const auto ns = static_cast<std::int64_t>(std::llround(std::stod(lit->text) * 1e9));
       intervals.push_back(ns);
       int number = static_cast<int>(c.groups.size()) + 1;
-      if (t->name.rfind("group", 0) == 0 && identifier(t->name) && std::all_of(t->name.begin() + 5, t->name.end(), ::isdigit) &&
+      if (t->name.rfind("group", 0) == 0 && is_identifier(t->name) && std::all_of(t->name.begin() + 5, t->name.end(), ::isdigit) &&
           t->name.size() > 5)
         number = std::atoi(t->name.c_str() + 5);
       while (taken.count(number)) ++number;
