@@ -87,13 +87,14 @@ int compare(const CompareArgs& a, std::ostream& out, std::ostream& err) {
   if (!tol) return kExitInvalid;
 
   std::string plot_path = a.out_file;
+  std::unique_ptr<OutputSet> set;
   if (!a.out_dir.empty()) {
     std::string why;
-    if (!prepare_output_dir(a.out_dir, {"compare.svg"}, a.force, &why)) {
+    if (!(set = OutputSet::open(a.out_dir, {"compare.svg"}, a.force, &why))) {
       err << "error: " << why << '\n';
       return kExitFailure;
     }
-    plot_path = (std::filesystem::path(a.out_dir) / "compare.svg").string();
+    plot_path = set->path("compare.svg");
   } else if (!plot_path.empty()) {
     std::error_code ec;
     if (!a.force && std::filesystem::exists(plot_path, ec)) {
@@ -126,7 +127,8 @@ int compare(const CompareArgs& a, std::ostream& out, std::ostream& err) {
   if (!plot_path.empty()) {
     const plot::Figure fig = comparison_plot(*c, "a: " + a.a, "b: " + a.b, "compare", a.a + " − " + a.b);
     std::string why;
-    if (!write_file_atomic(plot_path, plot::render_svg(fig), &why)) {
+    const std::string svg = plot::render_svg(fig);
+    if (set ? !set->add("compare.svg", svg, &why) || !set->publish(&why) : !write_file_atomic(plot_path, svg, &why, a.force)) {
       err << "error: " << why << '\n';
       return kExitFailure;
     }

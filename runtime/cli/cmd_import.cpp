@@ -6,7 +6,6 @@
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <iostream>
-#include <random>
 
 #include "engine/compiler.hpp"
 #include "engine/text.hpp"
@@ -63,20 +62,17 @@ int import_chart(const ImportArgs& a, std::ostream& out, std::ostream& err) {
   const port::PlcopenImport r = port::plcopen_import(*text, a.file, opt, d);
   if (!r.files.empty()) {
     // The chart set must check as written, or the import is wrong: check it in a private folder first.
-    std::error_code ec;
-    std::random_device rd;
-    const fs::path tmp = fs::temp_directory_path(ec) / fmt::format("fbchart-import-{:016x}", (std::uint64_t{rd()} << 32) | rd());
-    if (!fs::create_directory(tmp, ec)) {
-      err << fmt::format("error: cannot create a folder to check the import in ({})\n", ec.message());
+    std::string why;
+    const auto tmp = TemporaryFolder::make("fbchart-import", &why);
+    if (!tmp) {
+      err << fmt::format("error: {}, to check the import in\n", why);
       return kExitFailure;
     }
     std::vector<std::string> written;
-    std::string why;
     for (const auto& [name, content] : r.files) {
-      written.push_back((tmp / name).string());
+      written.push_back((fs::path(tmp->path()) / name).string());
       if (!write_file_atomic(written.back(), content, &why)) {
         err << fmt::format("error: {}\n", why);
-        fs::remove_all(tmp, ec);
         return kExitFailure;
       }
     }
@@ -90,7 +86,6 @@ int import_chart(const ImportArgs& a, std::ostream& out, std::ostream& err) {
       else
         d.warning(at, fmt::format("the imported chart: {}", x.message));
     }
-    fs::remove_all(tmp, ec);
   }
   for (const auto& x : d.all()) err << x.str() << '\n';
   if (r.files.empty() || d.has_errors()) {
@@ -107,10 +102,8 @@ int import_chart(const ImportArgs& a, std::ostream& out, std::ostream& err) {
     return kExitOk;
   }
   const fs::path dir = fs::path(a.out).parent_path().empty() ? fs::path(".") : fs::path(a.out).parent_path();
-  std::vector<std::string> names;
-  for (const auto& f : r.files) names.push_back(f.first);
   std::string why;
-  if (!prepare_output_dir(dir.string(), names, a.force, &why) || !write_output_files(dir.string(), r.files, &why)) {
+  if (!write_output_set(dir.string(), r.files, a.force, &why)) {
     err << fmt::format("error: {}\n", why);
     return kExitFailure;
   }

@@ -168,7 +168,8 @@ int linearize_cmd(const LinearizeArgs& a, std::ostream& out, std::ostream& err) 
     }
     freqs = *f;
   }
-  if (!a.out.empty() && !prepare_output_dir(a.out, {"poles.csv", "response.csv"}, a.force, &why)) {
+  std::unique_ptr<OutputSet> set;
+  if (!a.out.empty() && !(set = OutputSet::open(a.out, {"poles.csv", "response.csv"}, a.force, &why))) {
     err << "error: " << why << '\n';
     return kExitFailure;
   }
@@ -239,9 +240,8 @@ int linearize_cmd(const LinearizeArgs& a, std::ostream& out, std::ostream& err) 
     }
   }
   if (!a.out.empty()) {
-    OutputFiles files{{"poles.csv", poles_csv}};
-    if (!resp_csv.empty()) files.emplace_back("response.csv", resp_csv);
-    if (!write_output_files(a.out, files, &why)) {
+    if (!set->add("poles.csv", poles_csv, &why) || (!resp_csv.empty() && !set->add("response.csv", resp_csv, &why)) ||
+        !set->publish(&why)) {
       err << "error: " << why << '\n';
       return kExitFailure;
     }

@@ -56,7 +56,7 @@ int plot_trace(const PlotArgs& a, std::ostream& out, std::ostream& err) {
   std::string head;
   for (const auto& c : table->comments) head += "# " + c + "\n";
   svg.insert(svg.find('\n') + 1, "<!--\n" + head + "-->\n");
-  if (!write_file_atomic(path, svg, &why)) {
+  if (!write_file_atomic(path, svg, &why, a.force)) {
     err << "error: " << why << '\n';
     return kExitFailure;
   }

@@ -123,12 +123,13 @@ int run(const RunArgs& a, std::ostream& out, std::ostream& err) {
   }
   const RunOutputs outputs{c->experiment.has_value(), c->experiment.has_value() || a.plot};
   std::string why;
-  if (!prepare_output_dir(a.out, output_names(outputs), a.force, &why)) {
+  const auto set = OutputSet::open(a.out, run_output_family(), a.force, &why);
+  if (!set) {
     err << "error: " << why << '\n';
     return kExitFailure;
   }
   const RunResult r = simulate(c, *plan);
-  const auto figures = write_run_outputs(*c, r, outputs, a.out, a.chart.set, err);
+  const auto figures = write_run_outputs(*c, r, outputs, *set, a.chart.set, err);
   if (!figures) return kExitFailure;
   std::string groups;
   for (std::size_t g = 0; g < c->groups.size(); ++g)

@@ -263,9 +263,9 @@ int sweep(const SweepArgs& a, std::ostream& out, std::ostream& err) {
   const std::size_t total = *count;
   std::vector<std::size_t> mine;
   for (std::size_t k = shard_i - 1; k < total; k += shard_n) mine.push_back(k);
-  std::vector<std::string> files{kCsv};
-  files.push_back(shard_n > 1 ? kShard : kSvg);
-  if (!prepare_output_dir(a.out, files, a.force, &why)) {
+  // Both shapes of the folder are one family: a sweep into a folder of a sharded one replaces it whole.
+  const auto set = OutputSet::open(a.out, {kCsv, kShard, kSvg}, a.force, &why);
+  if (!set) {
     err << "error: " << why << '\n';
     return kExitFailure;
   }
@@ -418,14 +418,15 @@ int sweep(const SweepArgs& a, std::ostream& out, std::ostream& err) {
   table.header.push_back("complete");
   table.rows = std::move(rows);
 
-  const std::string dir = a.out;
-  std::vector<std::pair<std::string, std::string>> writes{{kCsv, table.csv()}};
+  OutputFiles writes{{kCsv, table.csv()}};
   if (shard_n > 1)
     writes.emplace_back(kShard, fmt::format("fbchart sweep shard\nshard {}/{}\nvariants {}\nparams {}\nchart {}\n",
                                             shard_i, shard_n, total, table.params, base->name));
   else
     writes.emplace_back(kSvg, plot_table(table, base->name));
-  if (!write_output_files(dir, writes, &why)) {
+  bool written = true;
+  for (const auto& [name, content] : writes) written = written && set->add(name, content, &why);
+  if (!written || !set->publish(&why)) {
     err << "error: " << why << '\n';
     return kExitFailure;
   }
@@ -438,8 +439,7 @@ int sweep(const SweepArgs& a, std::ostream& out, std::ostream& err) {
                      mine.size(),
                      shard_n > 1 ? fmt::format(" (shard {}/{} of {})", shard_i, shard_n, total) : std::string(),
                      format_duration(base_plan->duration_ns), jobs,
-                     (fs::path(dir) / kCsv).string() +
-                         (shard_n > 1 ? "" : ", " + (fs::path(dir) / kSvg).string()));
+                     set->path(kCsv) + (shard_n > 1 ? "" : ", " + set->path(kSvg)));
   err << fmt::format("sweep: {:.2f} s wall\n", wall);
   return kExitOk;
 }
@@ -510,11 +510,9 @@ int merge(const MergeArgs& a, std::ostream& out, std::ostream& err) {
     err << "error: " << why << '\n';
     return kExitInvalid;
   }
-  if (!prepare_output_dir(a.out, {kCsv, kSvg}, a.force, &why)) {
-    err << "error: " << why << '\n';
-    return kExitFailure;
-  }
-  if (!write_output_files(a.out, {{kCsv, merged->csv()}, {kSvg, plot_table(*merged, chart_name)}}, &why)) {
+  const auto set = OutputSet::open(a.out, {kCsv, kShard, kSvg}, a.force, &why);
+  if (!set || !set->add(kCsv, merged->csv(), &why) || !set->add(kSvg, plot_table(*merged, chart_name), &why) ||
+      !set->publish(&why)) {
     err << "error: " << why << '\n';
     return kExitFailure;
   }

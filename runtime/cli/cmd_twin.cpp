@@ -48,7 +48,8 @@ int twin(const TwinArgs& a, std::ostream& out, std::ostream& err) {
                                format_seconds(plan_e->sample_ticks * emulated->base_clock_ns) + "s", trace, err);
   if (!plan_r) return kExitInvalid;
   std::string why;
-  if (!prepare_output_dir(a.out, {"twin.csv", "twin_summary.csv", "twin.svg"}, a.force, &why)) {
+  const auto set = OutputSet::open(a.out, {"twin.csv", "twin_summary.csv", "twin.svg"}, a.force, &why);
+  if (!set) {
     err << "error: " << why << '\n';
     return kExitFailure;
   }
@@ -92,8 +93,8 @@ int twin(const TwinArgs& a, std::ostream& out, std::ostream& err) {
                         {}, {}, {}});
   std::string svg = plot::render_svg(fig);
   svg.insert(svg.find('\n') + 1, "<!--\n" + head + "-->\n");
-  if (!write_output_files(a.out, {{"twin.csv", head + csv}, {"twin_summary.csv", head + summary_csv(figs)}, {"twin.svg", svg}},
-                          &why)) {
+  if (!set->add("twin.csv", head + csv, &why) || !set->add("twin_summary.csv", head + summary_csv(figs), &why) ||
+      !set->add("twin.svg", svg, &why) || !set->publish(&why)) {
     err << "error: " << why << '\n';
     return kExitFailure;
   }

@@ -22,7 +22,7 @@ int emit(const std::string& path, const std::string& text, bool force, const std
     return kExitFailure;
   }
   std::string why;
-  if (!write_file_atomic(path, text, &why)) {
+  if (!write_file_atomic(path, text, &why, force)) {
     err << "error: " << why << '\n';
     return kExitFailure;
   }

@@ -10,11 +10,13 @@
 #include "engine/text.hpp"
 #include "runtime/cli/command.hpp"
 #include "runtime/cli/memory_policy.hpp"
+#include "runtime/io/output.hpp"
 #include "runtime/io/version.hpp"
 
 int main(int argc, char** argv) {
   fbc::rerun_with_huge_pages(argv);
   fbc::keep_freed_memory();
+  fbc::remove_temporaries_on_stop();
   CLI::App app{"fbchart: DCC-style function-block charts, checked, compiled and simulated"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string(fbc::version()));

@@ -1,9 +1,17 @@
 #include "runtime/io/output.hpp"
 
+#include <dirent.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <sys/syscall.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cerrno>
-#include <cstdio>
+#include <climits>
 #include <cstring>
 #include <filesystem>
 
@@ -13,52 +21,427 @@ namespace fbc {
 
 namespace fs = std::filesystem;
 
-bool prepare_output_dir(const std::string& dir, const std::vector<std::string>& files, bool force, std::string* why) {
+namespace {
+
+// ---- what a stop by signal removes ------------------------------------------
+// The handler may only use async-signal-safe calls: the paths are kept in
+// fixed arrays, claimed and released with atomics, never allocated.
+
+enum : int { kFree = 0, kClaimed = 1, kFolder = 2, kFile = 3 };
+
+struct Temporary {
+  std::atomic<int> state{kFree};
+  char path[PATH_MAX];
+};
+
+Temporary g_temporaries[64];
+
+int register_temporary(const std::string& path, bool folder) {
+  if (path.size() >= PATH_MAX) return -1;
+  for (int k = 0; k < 64; ++k) {
+    int expected = kFree;
+    if (!g_temporaries[k].state.compare_exchange_strong(expected, kClaimed)) continue;
+    std::memcpy(g_temporaries[k].path, path.c_str(), path.size() + 1);
+    g_temporaries[k].state.store(folder ? kFolder : kFile);
+    return k;
+  }
+  return -1;  // more than 64 at once: not removed on a stop (never the case: a command stages one set)
+}
+
+void unregister_temporary(int k) {
+  if (k >= 0) g_temporaries[k].state.store(kFree);
+}
+
+// A staging folder holds plain files only.
+void remove_folder_on_stop(const char* path) {
+  const int fd = open(path, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+  if (fd < 0) return;
+  alignas(8) char buf[4096];
+  for (;;) {
+    const long n = syscall(SYS_getdents64, fd, buf, sizeof buf);
+    if (n <= 0) break;
+    for (long off = 0; off < n;) {
+      const auto* d = reinterpret_cast<const dirent64*>(buf + off);
+      if (std::strcmp(d->d_name, ".") != 0 && std::strcmp(d->d_name, "..") != 0) unlinkat(fd, d->d_name, 0);
+      off += d->d_reclen;
+    }
+  }
+  close(fd);
+  rmdir(path);
+}
+
+void write_stderr(const char* s) {
+  for (std::size_t n = std::strlen(s); n > 0;) {
+    const ssize_t w = write(2, s, n);
+    if (w <= 0) return;
+    s += w;
+    n -= static_cast<std::size_t>(w);
+  }
+}
+
+extern "C" void on_stop(int sig) {
+  const int saved = errno;
+  for (Temporary& t : g_temporaries) {
+    const int s = t.state.load();
+    if (s == kFolder) remove_folder_on_stop(t.path);
+    if (s == kFile) unlink(t.path);
+  }
+  write_stderr(sig == SIGINT    ? "\nfbchart: stopped by SIGINT"
+               : sig == SIGTERM ? "fbchart: stopped by SIGTERM"
+                                : "fbchart: stopped by SIGHUP");
+  write_stderr("; nothing of this run was published, its temporary files are removed\n");
+  errno = saved;
+  signal(sig, SIG_DFL);
+  raise(sig);
+}
+
+// Holds SIGINT, SIGTERM and SIGHUP back while a set is moved into place, so a
+// stop cannot leave half of one.
+class HoldStops {
+ public:
+  HoldStops() {
+    sigset_t s;
+    sigemptyset(&s);
+    for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&s, sig);
+    pthread_sigmask(SIG_BLOCK, &s, &old_);
+  }
+  ~HoldStops() { pthread_sigmask(SIG_SETMASK, &old_, nullptr); }
+
+ private:
+  sigset_t old_;
+};
+
+// An exclusive lock on a folder between fbchart processes (flock: released when the process ends).
+class FolderLock {
+ public:
+  explicit FolderLock(const std::string& dir) : fd_(open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC)) {
+    if (fd_ >= 0)
+      while (flock(fd_, LOCK_EX) != 0 && errno == EINTR) {
+      }
+  }
+  ~FolderLock() {
+    if (fd_ >= 0) close(fd_);
+  }
+
+ private:
+  int fd_;
+};
+
+mode_t default_mode(mode_t m) {
+  const mode_t mask = umask(0);
+  umask(mask);
+  return m & ~mask;
+}
+
+std::string error_text() { return std::strerror(errno); }
+
+enum class Kind { Absent, Folder, Link, Other, Error };
+
+Kind kind_of(const std::string& path) {
+  struct stat st;
+  if (lstat(path.c_str(), &st) != 0) return errno == ENOENT ? Kind::Absent : Kind::Error;
+  if (S_ISLNK(st.st_mode)) return Kind::Link;
+  return S_ISDIR(st.st_mode) ? Kind::Folder : Kind::Other;
+}
+
+bool exists_no_follow(const std::string& path) {
+  struct stat st;
+  return lstat(path.c_str(), &st) == 0;
+}
+
+// Writes all of `content` to `fd` and closes it; errors name `shown`, the path the user knows.
+bool write_all(int fd, std::string_view content, const std::string& shown, std::string* why) {
+  for (std::size_t done = 0; done < content.size();) {
+    const ssize_t w = write(fd, content.data() + done, content.size() - done);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) {
+      *why = fmt::format("cannot write '{}': {}", shown, w < 0 ? error_text() : "nothing written");
+      close(fd);
+      return false;
+    }
+    done += static_cast<std::size_t>(w);
+  }
+  if (close(fd) != 0) {
+    *why = fmt::format("cannot write '{}': {}", shown, error_text());
+    return false;
+  }
+  return true;
+}
+
+// A new file: never an existing one, never through a link.
+int create_new(const std::string& path) {
+  return open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+}
+
+// renameat2 where the file system has it; otherwise the caller's lock keeps the check and the rename together.
+int rename_no_replace(const std::string& from, const std::string& to) {
+  if (renameat2(AT_FDCWD, from.c_str(), AT_FDCWD, to.c_str(), RENAME_NOREPLACE) == 0) return 0;
+  if (errno != EINVAL && errno != ENOSYS) return -1;
+  if (exists_no_follow(to)) {
+    errno = EEXIST;
+    return -1;
+  }
+  return rename(from.c_str(), to.c_str());
+}
+
+// `dir` with no trailing separator; "." for an empty path.
+std::string normal_dir(const std::string& dir) {
+  std::string d = dir.empty() ? "." : dir;
+  while (d.size() > 1 && d.back() == '/') d.pop_back();
+  return d;
+}
+
+bool same_file(const std::string& a, const std::string& b) {
+  struct stat x, y;
+  return stat(a.c_str(), &x) == 0 && stat(b.c_str(), &y) == 0 && x.st_dev == y.st_dev && x.st_ino == y.st_ino;
+}
+
+}  // namespace
+
+void remove_temporaries_on_stop() {
+  struct sigaction sa {};
+  sa.sa_handler = on_stop;
+  sigemptyset(&sa.sa_mask);
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&sa.sa_mask, sig);
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) {
+    struct sigaction old {};
+    // A stop that the caller chose to ignore (nohup, a background job) stays ignored.
+    if (sigaction(sig, nullptr, &old) == 0 && old.sa_handler == SIG_IGN) continue;
+    sigaction(sig, &sa, nullptr);
+  }
+}
+
+std::unique_ptr<OutputSet> OutputSet::open(const std::string& dir_arg, std::vector<std::string> family, bool force,
+                                           std::string* why) {
+  std::unique_ptr<OutputSet> s(new OutputSet);
+  s->dir_ = normal_dir(dir_arg);
+  s->family_ = std::move(family);
+  s->force_ = force;
+  const std::string& dir = s->dir_;
+  switch (kind_of(dir)) {
+    case Kind::Link:
+      *why = fmt::format("output folder '{}' is a symbolic link; fbchart does not write through links: name the folder "
+                         "it points to",
+                         dir);
+      return nullptr;
+    case Kind::Other:
+      *why = fmt::format("output folder '{}' is a file; name a folder", dir);
+      return nullptr;
+    case Kind::Error:
+      *why = fmt::format("cannot create output folder '{}': {}", dir, error_text());
+      return nullptr;
+    case Kind::Absent: {
+      std::error_code ec;
+      const fs::path parent = fs::path(dir).parent_path();
+      if (!parent.empty()) fs::create_directories(parent, ec);
+      if (ec) {
+        *why = fmt::format("cannot create output folder '{}': {}", dir, ec.message());
+        return nullptr;
+      }
+      break;
+    }
+    case Kind::Folder:
+      if (access(dir.c_str(), W_OK) != 0) {
+        *why = fmt::format("output folder '{}' is not writable", dir);
+        return nullptr;
+      }
+      if (!force)
+        for (const auto& f : s->family_)
+          if (exists_no_follow(s->path(f))) {
+            *why = fmt::format("'{}' already exists; pass --force to overwrite it, or choose another --out", s->path(f));
+            return nullptr;
+          }
+      break;
+  }
+  // The staging folder: beside the target where its parent may be written, else inside it.
+  const fs::path p(dir);
+  const std::string parent = p.has_parent_path() ? p.parent_path().string() : ".";
+  std::string tmpl = (fs::path(parent) / ("." + p.filename().string() + ".fbchart-XXXXXX")).string();
+  if (mkdtemp(tmpl.data())) {
+    s->stage_ = tmpl;
+  } else if (kind_of(dir) == Kind::Folder) {
+    tmpl = (fs::path(dir) / ".fbchart-XXXXXX").string();
+    if (!mkdtemp(tmpl.data())) {
+      *why = fmt::format("cannot create a temporary folder in output folder '{}': {}", dir, error_text());
+      return nullptr;
+    }
+    s->stage_ = tmpl;
+    s->inside_ = true;
+  } else {
+    *why = fmt::format("cannot create output folder '{}': {}", dir, error_text());
+    return nullptr;
+  }
+  s->registration_ = register_temporary(s->stage_, true);
+  return s;
+}
+
+OutputSet::~OutputSet() {
+  if (published_ || stage_.empty()) return;
   std::error_code ec;
-  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
-    *why = fmt::format("output folder '{}' is a file; name a folder", dir);
+  fs::remove_all(stage_, ec);
+  unregister_temporary(registration_);
+}
+
+std::string OutputSet::path(const std::string& name) const { return (fs::path(dir_) / name).string(); }
+
+bool OutputSet::add(const std::string& name, std::string_view content, std::string* why) {
+  const int fd = create_new((fs::path(stage_) / name).string());
+  if (fd < 0) {
+    *why = fmt::format("cannot write '{}': {}", path(name), error_text());
     return false;
   }
-  fs::create_directories(dir, ec);
-  if (ec) {
-    *why = fmt::format("cannot create output folder '{}': {}", dir, ec.message());
+  staged_.push_back(name);
+  return write_all(fd, content, path(name), why);
+}
+
+std::FILE* OutputSet::create(const std::string& name, std::string* why) {
+  const std::string p = (fs::path(stage_) / name).string();
+  const int fd = create_new(p);
+  std::FILE* f = fd < 0 ? nullptr : fdopen(fd, "wb");
+  if (!f) {
+    *why = fmt::format("cannot write '{}': {}", path(name), error_text());
+    if (fd >= 0) close(fd);
+    return nullptr;
+  }
+  staged_.push_back(name);
+  return f;
+}
+
+bool OutputSet::publish(std::string* why) {
+  const HoldStops hold;
+  const fs::path p(dir_);
+  FolderLock lock(p.has_parent_path() ? p.parent_path().string() : ".");
+  const Kind k = kind_of(dir_);
+  if (k == Kind::Link || k == Kind::Other || k == Kind::Error) {
+    *why = fmt::format("output folder '{}' was replaced by {} while this run ran; nothing of it was published", dir_,
+                       k == Kind::Link ? "a symbolic link" : "something that is not a folder");
     return false;
   }
-  if (access(dir.c_str(), W_OK) != 0) {
-    *why = fmt::format("output folder '{}' is not writable", dir);
-    return false;
-  }
-  if (!force)
-    for (const auto& f : files)
-      if (fs::exists(fs::path(dir) / f, ec)) {
-        *why = fmt::format("'{}' already exists; pass --force to overwrite it, or choose another --out",
-                           (fs::path(dir) / f).string());
+  if (!force_)
+    for (const auto& f : family_)
+      if (exists_no_follow(path(f))) {
+        *why = fmt::format("'{}' appeared while this run ran (another run writing there?); nothing of this run was "
+                           "published; pass --force to replace it",
+                           path(f));
         return false;
       }
+  chmod(stage_.c_str(), default_mode(0777));
+  std::error_code ec;
+  if (!inside_ && k == Kind::Absent) {
+    if (rename_no_replace(stage_, dir_) != 0) {
+      *why = fmt::format("cannot publish into '{}': {}", dir_, error_text());
+      return false;
+    }
+    published_ = true;
+    unregister_temporary(registration_);
+    return true;
+  }
+  // The folder exists: swap it whole when nothing in it is the user's.
+  bool only_family = !inside_ && !same_file(dir_, ".");
+  if (only_family)
+    for (const auto& e : fs::directory_iterator(dir_, ec)) {
+      const std::string n = e.path().filename().string();
+      if (std::find(family_.begin(), family_.end(), n) == family_.end()) only_family = false;
+    }
+  if (only_family && !ec) {
+    bool swapped = renameat2(AT_FDCWD, stage_.c_str(), AT_FDCWD, dir_.c_str(), RENAME_EXCHANGE) == 0;
+    if (!swapped && (errno == EINVAL || errno == ENOSYS)) {
+      // No exchange on this file system: for a moment there is no folder, never a mixed one.
+      const std::string old = stage_ + ".old";
+      swapped = rename(dir_.c_str(), old.c_str()) == 0;
+      if (swapped && rename(stage_.c_str(), dir_.c_str()) != 0) {
+        *why = fmt::format("cannot publish into '{}': {}; the previous results are in '{}'", dir_, error_text(), old);
+        return false;
+      }
+      if (swapped) fs::rename(old, stage_, ec);
+    }
+    if (!swapped) {
+      *why = fmt::format("cannot publish into '{}': {}", dir_, error_text());
+      return false;
+    }
+    published_ = true;
+    fs::remove_all(stage_, ec);  // the previous set (links in it are removed, not followed)
+    unregister_temporary(registration_);
+    return true;
+  }
+  // The user's things beside the set: file by file, the old set's leftovers removed after.
+  for (const auto& f : staged_)
+    if (rename((fs::path(stage_) / f).c_str(), path(f).c_str()) != 0) {
+      *why = fmt::format("cannot publish '{}': {}", path(f), error_text());
+      return false;
+    }
+  for (const auto& f : family_)
+    if (std::find(staged_.begin(), staged_.end(), f) == staged_.end() && exists_no_follow(path(f)))
+      fs::remove(path(f), ec);
+  published_ = true;
+  rmdir(stage_.c_str());
+  unregister_temporary(registration_);
   return true;
 }
 
-bool write_file_atomic(const std::string& path, const std::string& content, std::string* why) {
-  const std::string tmp = fmt::format("{}.tmp-{}", path, getpid());
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f) {
-    *why = fmt::format("cannot write '{}': {}", path, std::strerror(errno));
-    return false;
+std::unique_ptr<TemporaryFolder> TemporaryFolder::make(const std::string& prefix, std::string* why) {
+  std::error_code ec;
+  std::string tmpl = (fs::temp_directory_path(ec) / (prefix + "-XXXXXX")).string();
+  if (ec || !mkdtemp(tmpl.data())) {
+    *why = fmt::format("cannot create a temporary folder: {}", ec ? ec.message() : error_text());
+    return nullptr;
   }
-  const bool ok = std::fwrite(content.data(), 1, content.size(), f) == content.size();
-  const bool closed = std::fclose(f) == 0;
-  if (!ok || !closed || std::rename(tmp.c_str(), path.c_str()) != 0) {
-    *why = fmt::format("cannot write '{}': {}", path, std::strerror(errno));
-    std::remove(tmp.c_str());
-    return false;
-  }
-  return true;
+  std::unique_ptr<TemporaryFolder> t(new TemporaryFolder);
+  t->path_ = tmpl;
+  t->registration_ = register_temporary(tmpl, true);
+  return t;
 }
 
-bool write_output_files(const std::string& dir, const OutputFiles& files, std::string* why) {
+TemporaryFolder::~TemporaryFolder() {
+  std::error_code ec;
+  fs::remove_all(path_, ec);
+  unregister_temporary(registration_);
+}
+
+bool write_output_set(const std::string& dir, const OutputFiles& files, bool force, std::string* why) {
+  std::vector<std::string> names;
+  for (const auto& f : files) names.push_back(f.first);
+  auto set = OutputSet::open(dir, names, force, why);
+  if (!set) return false;
   for (const auto& [name, content] : files)
-    if (!write_file_atomic((fs::path(dir) / name).string(), content, why)) return false;
-  return true;
+    if (!set->add(name, content, why)) return false;
+  return set->publish(why);
+}
+
+bool write_file_atomic(const std::string& path, std::string_view content, std::string* why, bool replace) {
+  const Kind k = kind_of(path);
+  if (k == Kind::Folder) {
+    *why = fmt::format("cannot write '{}': it is a folder", path);
+    return false;
+  }
+  if (!replace && k != Kind::Absent) {
+    *why = fmt::format("'{}' already exists; pass --force to overwrite it", path);
+    return false;
+  }
+  const fs::path p(path);
+  std::string tmp = (p.parent_path() / ("." + p.filename().string() + ".fbchart-XXXXXX")).string();
+  const int fd = mkstemp(tmp.data());  // O_EXCL: a link planted under this name is never followed
+  if (fd < 0) {
+    *why = fmt::format("cannot write '{}': {}", path, error_text());
+    return false;
+  }
+  const int reg = register_temporary(tmp, false);
+  fchmod(fd, default_mode(0666));
+  bool ok = write_all(fd, content, path, why);
+  if (ok) {
+    const HoldStops hold;
+    // rename replaces a link at `path` itself, never the file it points to.
+    ok = (replace ? rename(tmp.c_str(), path.c_str()) : rename_no_replace(tmp, path)) == 0;
+    if (!ok)
+      *why = errno == EEXIST ? fmt::format("'{}' appeared while this ran; pass --force to overwrite it", path)
+                             : fmt::format("cannot write '{}': {}", path, error_text());
+    if (!ok) unlink(tmp.c_str());
+    unregister_temporary(reg);
+    return ok;
+  }
+  unlink(tmp.c_str());
+  unregister_temporary(reg);
+  return false;
 }
 
 }  // namespace fbc

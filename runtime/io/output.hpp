@@ -2,26 +2,90 @@
 // tables, plots, provenance and hashes, number formats, target files, block
 // docs. May use engine/ only; every other room of runtime/ may use it.
 //
-// Writing results safely: never a truncated file that looks complete, never
-// over the user's files without --force.
+// Writing results safely (docs/hardening.md, "Outputs"): one command's files
+// are published as one set, all or none; never over the user's files without
+// --force; never through a symbolic link; temporary names are random and
+// created exclusively; a stop by SIGINT, SIGTERM or SIGHUP removes them.
 #pragma once
 
+#include <cstdio>
+#include <memory>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
 namespace fbc {
 
-// Creates `dir` if needed. Fails (with why) when it holds any of `files` and !force.
-bool prepare_output_dir(const std::string& dir, const std::vector<std::string>& files, bool force, std::string* why);
-
-// Writes to a temporary file beside `path`, then renames it into place.
-bool write_file_atomic(const std::string& path, const std::string& content, std::string* why);
+// From main, before any output is opened: on SIGINT, SIGTERM or SIGHUP the
+// temporary files and folders of unpublished outputs are removed, a line says
+// so on stderr, and the process ends by that signal (exit status 128 + n).
+void remove_temporaries_on_stop();
 
 // The files of one result, by name, with their contents.
 using OutputFiles = std::vector<std::pair<std::string, std::string>>;
 
-// Writes each of `files` into `dir` with write_file_atomic; stops at the first that fails.
-bool write_output_files(const std::string& dir, const OutputFiles& files, std::string* why);
+// One command's files in one folder, staged in a private temporary folder and
+// published together. Where the folder is new, or holds nothing but files of
+// this command (its `family`), publishing is one rename of the whole folder:
+// a reader sees the old set or the new one, never a mix. Where it holds other
+// things of the user's (say `--out .`), the files are renamed in one by one
+// (each whole, each with its run's provenance): concurrent runs are kept apart
+// by a lock, but a reader may see a new file beside an old one for that moment.
+class OutputSet {
+ public:
+  // `family`: every name the command may write into `dir`. Fails (with why)
+  // when `dir` is a file or a link, cannot be made or written, or holds one of
+  // `family` and !force. Nothing is created in `dir` itself before publish().
+  static std::unique_ptr<OutputSet> open(const std::string& dir, std::vector<std::string> family, bool force,
+                                         std::string* why);
+  ~OutputSet();  // unpublished: the staged files are removed
+  OutputSet(const OutputSet&) = delete;
+  OutputSet& operator=(const OutputSet&) = delete;
+
+  const std::string& dir() const { return dir_; }
+  std::string path(const std::string& name) const;  // where `name` will be once published
+
+  // Stages a file of the family. A file opened with create() is the caller's to
+  // fclose (checking the result) before publish().
+  bool add(const std::string& name, std::string_view content, std::string* why);
+  std::FILE* create(const std::string& name, std::string* why);
+
+  // Publishes the staged files and removes the family's files not among them.
+  // Under --force the last set published wins whole; without it, a set that
+  // another run published meanwhile is kept and this one is refused.
+  bool publish(std::string* why);
+
+ private:
+  OutputSet() = default;
+  std::string dir_, stage_;
+  std::vector<std::string> family_, staged_;
+  bool force_ = false, inside_ = false, published_ = false;
+  int registration_ = -1;
+};
+
+// A private folder under the system's temporary folder (random name, mode
+// 0700), removed with what it holds when this goes, or on a stop by signal.
+class TemporaryFolder {
+ public:
+  static std::unique_ptr<TemporaryFolder> make(const std::string& prefix, std::string* why);
+  ~TemporaryFolder();
+  TemporaryFolder(const TemporaryFolder&) = delete;
+  TemporaryFolder& operator=(const TemporaryFolder&) = delete;
+  const std::string& path() const { return path_; }
+
+ private:
+  TemporaryFolder() = default;
+  std::string path_;
+  int registration_ = -1;
+};
+
+// Stages and publishes `files` as one set (OutputSet::open, add, publish).
+bool write_output_set(const std::string& dir, const OutputFiles& files, bool force, std::string* why);
+
+// One file, written beside `path` under a random name and renamed into place:
+// never a truncated file, never through a link planted at `path`. Without
+// `replace` an existing `path` is an error, even one that appears meanwhile.
+bool write_file_atomic(const std::string& path, std::string_view content, std::string* why, bool replace = true);
 
 }  // namespace fbc

@@ -155,19 +155,14 @@ RunResult simulate(const std::shared_ptr<const CompiledChart>& c, const RunPlan&
   return r;
 }
 
-std::vector<std::string> output_names(const RunOutputs& o) {
-  std::vector<std::string> n = {"trace.csv"};
-  if (o.summary) n.push_back("summary.csv");
-  if (o.plot) n.push_back("plot.svg");
-  return n;
-}
+std::vector<std::string> run_output_family() { return {"trace.csv", "summary.csv", "plot.svg"}; }
 
 std::string status_line(const RunResult& r) {
   return r.fault ? "status: incomplete: " + *r.fault : "status: complete";
 }
 
 std::optional<std::vector<SummaryFigure>> write_run_outputs(const CompiledChart& c, const RunResult& r,
-                                                            const RunOutputs& o, const std::string& dir,
+                                                            const RunOutputs& o, OutputSet& set,
                                                             const std::vector<std::string>& set_args,
                                                             std::ostream& err) {
   std::vector<std::string> lines = provenance(c, set_args);
@@ -193,7 +188,12 @@ std::optional<std::vector<SummaryFigure>> write_run_outputs(const CompiledChart&
     files.emplace_back("plot.svg", std::move(svg));
   }
   std::string why;
-  if (!write_output_files(dir, files, &why)) {
+  for (const auto& [name, content] : files)
+    if (!set.add(name, content, &why)) {
+      err << "error: " << why << '\n';
+      return std::nullopt;
+    }
+  if (!set.publish(&why)) {
     err << "error: " << why << '\n';
     return std::nullopt;
   }

@@ -23,6 +23,7 @@
 namespace fbc {
 
 class NativeCode;
+class OutputSet;
 
 struct RunPlan {
   std::int64_t duration_ns = 0;
@@ -56,13 +57,15 @@ struct RunOutputs {
   bool summary = false;  // summary.csv (experiments)
   bool plot = false;     // plot.svg
 };
-std::vector<std::string> output_names(const RunOutputs& o);
+// Every file a run may write: a run replaces them all, so no file of an earlier run stays beside its set.
+std::vector<std::string> run_output_family();
 
-// Writes trace.csv and, as asked, summary.csv and plot.svg, each carrying the
-// provenance and the run's status. Returns the summary figures (empty without
-// an experiment), or nullopt after reporting a write error.
+// Stages trace.csv and, as asked, summary.csv and plot.svg, each carrying the
+// provenance and the run's status, and publishes them as one set. Returns the
+// summary figures (empty without an experiment), or nullopt after reporting a
+// write error (nothing published).
 std::optional<std::vector<SummaryFigure>> write_run_outputs(const CompiledChart& c, const RunResult& r,
-                                                            const RunOutputs& o, const std::string& dir,
+                                                            const RunOutputs& o, OutputSet& set,
                                                             const std::vector<std::string>& set_args,
                                                             std::ostream& err);
 

@@ -44,15 +44,7 @@ std::vector<std::string> split(const std::string& s, char sep) {
   return v;
 }
 
-const char* kSmall = R"(<chart name="small" baseClock="250us">
-  <runtimeGroups><group number="1" sampling="1ms"/></runtimeGroups>
-  <parameters><param name="rate" value="2" unit="rad/s"/></parameters>
-  <interface><output name="w" unit="rad/s" from="ramp.Y"/></interface>
-  <blocks>
-    <block type="INT" name="ramp"><pin name="X" param="rate"/><pin name="TI" value="1s"/></block>
-  </blocks>
-</chart>
-)";
+const char* const kSmall = kRampChart;
 
 }  // namespace
 

@@ -64,6 +64,17 @@ struct ShippedChart {
 // All of them, by path; sub-charts with inputs left open are not charts of their own and are left out.
 std::vector<ShippedChart> compilable_shipped_charts();
 
+// A chart of one block: the integral of rate = 2 rad/s, output w; one group at 1 ms on a 250 µs base clock.
+inline constexpr const char* kRampChart = R"(<chart name="small" baseClock="250us">
+  <runtimeGroups><group number="1" sampling="1ms"/></runtimeGroups>
+  <parameters><param name="rate" value="2" unit="rad/s"/></parameters>
+  <interface><output name="w" unit="rad/s" from="ramp.Y"/></interface>
+  <blocks>
+    <block type="INT" name="ramp"><pin name="X" param="rate"/><pin name="TI" value="1s"/></block>
+  </blocks>
+</chart>
+)";
+
 inline std::string source_dir() { return FBCHART_SOURCE_DIR; }
 
 }  // namespace fbc::testing
