@@ -3,6 +3,7 @@
 #include <dlfcn.h>
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -369,13 +370,22 @@ std::uint64_t fnv1a(std::string_view s) {
 }
 
 // Copies file `from` to p by way of a file of its own and a rename: a reader sees all of it or none.
+// The temporary's name is random and created exclusively: a link planted in the cache is never written through.
 bool publish(const std::filesystem::path& p, const std::filesystem::path& from) {
-  std::error_code ec;
-  const auto tmp = p.string() + fmt::format(".{}.tmp", getpid());
-  std::filesystem::copy_file(from, tmp, std::filesystem::copy_options::overwrite_existing, ec);
-  if (!ec) std::filesystem::rename(tmp, p, ec);
-  if (ec) std::filesystem::remove(tmp, ec);
-  return !ec;
+  std::string tmp = (p.parent_path() / ("." + p.filename().string() + ".XXXXXX")).string();
+  const int fd = mkstemp(tmp.data());
+  if (fd < 0) return false;
+  const std::optional<std::string> text = read_file(from.string());
+  const std::string content = text.value_or("");
+  bool ok = text && fchmod(fd, 0644) == 0;
+  for (std::size_t done = 0; ok && done < content.size();) {
+    const ssize_t w = write(fd, content.data() + done, content.size() - done);
+    ok = w > 0 || (w < 0 && errno == EINTR);
+    if (w > 0) done += static_cast<std::size_t>(w);
+  }
+  ok = close(fd) == 0 && ok && rename(tmp.c_str(), p.c_str()) == 0;
+  if (!ok) unlink(tmp.c_str());
+  return ok;
 }
 
 }  // namespace
