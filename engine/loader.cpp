@@ -1,12 +1,17 @@
 #include "engine/loader.hpp"
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <charconv>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <new>
 #include <set>
 #include <span>
 #include <unordered_map>
@@ -25,6 +30,60 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr int kMaxSubchartDepth = 16;
+// A chart file is read whole and parsed in memory (about 3 times its size): a bound that 200 000-block
+// charts (about 25 MB) are far from, and that refuses a sparse or runaway file before a byte is read.
+constexpr std::uintmax_t kMaxChartFileBytes = 256ull << 20;
+
+// Why `path` cannot be read as a chart, in a user's words.
+std::string why_unreadable(const std::string& path) {
+  struct stat st;
+  if (stat(path.c_str(), &st) != 0) {
+    if (errno == ENOENT) return lstat(path.c_str(), &st) == 0 ? "a symbolic link to nothing" : "no such file";
+    if (errno == ELOOP) return "a loop of symbolic links";
+    return std::strerror(errno);
+  }
+  if (S_ISDIR(st.st_mode)) return "a folder, not a file";
+  if (!S_ISREG(st.st_mode)) return "not a regular file (a device, FIFO or socket)";
+  return access(path.c_str(), R_OK) != 0 ? "permission denied" : "not a readable file";
+}
+
+// Where `text` refers to a character that XML does not allow (&#0;, &#x1B;, a surrogate): pugixml
+// would decode it, and a NUL would silently end the value there.
+std::size_t illegal_char_reference_at(std::string_view text, std::string* ref) {
+  for (std::size_t at = text.find("&#"); at != std::string_view::npos; at = text.find("&#", at + 2)) {
+    std::size_t k = at + 2;
+    const bool hex = k < text.size() && text[k] == 'x';
+    if (hex) ++k;
+    std::uint64_t v = 0;
+    const std::size_t digits = k;
+    for (; k < text.size() && std::isxdigit(static_cast<unsigned char>(text[k])); ++k) {
+      if (!hex && !std::isdigit(static_cast<unsigned char>(text[k]))) break;
+      const int d = std::isdigit(static_cast<unsigned char>(text[k])) ? text[k] - '0' : (text[k] | 0x20) - 'a' + 10;
+      v = std::min<std::uint64_t>(v * (hex ? 16 : 10) + static_cast<std::uint64_t>(d), 0x110000);
+    }
+    if (k == digits || k >= text.size() || text[k] != ';') continue;  // not a reference: pugixml's to judge
+    const bool legal = v == 0x9 || v == 0xA || v == 0xD || (v >= 0x20 && v <= 0xD7FF) ||
+                       (v >= 0xE000 && v <= 0xFFFD) || (v >= 0x10000 && v <= 0x10FFFF);
+    if (!legal) {
+      *ref = std::string(text.substr(at, k + 1 - at));
+      return at;
+    }
+  }
+  return std::string_view::npos;
+}
+
+// The encoding a file that is not UTF-8 seems to be in, from its first bytes ("" if none is recognised).
+std::string_view wide_encoding(std::string_view t) {
+  const auto at = [&](std::size_t k) { return k < t.size() ? static_cast<unsigned char>(t[k]) : 0x100u; };
+  if ((at(0) == 0xFF && at(1) == 0xFE && at(2) == 0 && at(3) == 0) ||
+      (at(0) == 0 && at(1) == 0 && at(2) == 0xFE && at(3) == 0xFF) ||
+      (at(0) == '<' && at(1) == 0 && at(2) == 0 && at(3) == 0) || (at(0) == 0 && at(1) == 0 && at(2) == 0 && at(3) == '<'))
+    return "UTF-32";
+  if ((at(0) == 0xFF && at(1) == 0xFE) || (at(0) == 0xFE && at(1) == 0xFF) || (at(0) == '<' && at(1) == 0) ||
+      (at(0) == 0 && at(1) == '<'))
+    return "UTF-16";
+  return "";
+}
 
 // What each element may hold: the chart format's schema, also shipped as docs/chart.xsd.
 struct ElementRule {
@@ -148,10 +207,14 @@ class Loader {
     // A regular file only: a folder cannot be read, /dev/zero has no end, opening a FIFO waits for a writer.
     std::ifstream in;
     if (fs::is_regular_file(path, ec)) in.open(path, std::ios::binary);
+    const SourceLoc here = from.file ? from : SourceLoc{intern_file_name(path), 0, 0};
     if (!in.is_open() || !in) {
-      SourceLoc here = from.file ? from : SourceLoc{intern_file_name(path), 0, 0};
-      diags_.error(here, fmt::format("cannot read chart file '{}': {}", path,
-                                     !fs::exists(path, ec) ? "no such file" : "not a readable file"));
+      diags_.error(here, fmt::format("cannot read chart file '{}': {}", path, why_unreadable(path)));
+      return nullptr;
+    }
+    if (const std::uintmax_t bytes = fs::file_size(path, ec); !ec && bytes > kMaxChartFileBytes) {
+      diags_.error(here, fmt::format("chart file '{}' is {:.1f} MiB; a chart file may have up to {} MiB", path,
+                                     static_cast<double>(bytes) / (1 << 20), kMaxChartFileBytes >> 20));
       return nullptr;
     }
     // Read in one piece at its size (a stream copy grew and copied a 10 MB chart twice).
@@ -179,11 +242,19 @@ class Loader {
     SourceMap map(text, file);
     if (const std::size_t bad = invalid_utf8_at(text); bad != std::string::npos) {
       const auto byte = static_cast<unsigned char>(text[bad]);
-      const bool utf16 = text.size() >= 2 && ((text[0] == '\xFF' && text[1] == '\xFE') || (text[0] == '\xFE' && text[1] == '\xFF'));
-      diags_.error(map.at_offset(static_cast<std::ptrdiff_t>(bad)),
-                   utf16       ? std::string("the file is UTF-16; save it as UTF-8")
+      const std::string_view wide = wide_encoding(text);
+      diags_.error(map.at_offset(wide.empty() ? static_cast<std::ptrdiff_t>(bad) : 0),
+                   !wide.empty() ? fmt::format("the file is {}; save it as UTF-8", wide)
                    : byte == 0 ? std::string("a NUL byte; a chart file is UTF-8 text")
                                : fmt::format("byte 0x{:02X} is not UTF-8; save the file as UTF-8", byte));
+      return nullptr;
+    }
+    std::string ref;
+    if (const std::size_t at = illegal_char_reference_at(text, &ref); at != std::string::npos) {
+      diags_.error(map.at_offset(static_cast<std::ptrdiff_t>(at)),
+                   fmt::format("'{}' refers to a character XML does not allow in a document (a control character or "
+                               "NUL); write the value without it",
+                               ref));
       return nullptr;
     }
     pugi::xml_document doc;
@@ -191,6 +262,7 @@ class Loader {
     const auto res = doc.load_buffer_inplace(text.data(), text.size(),
                                              pugi::parse_default | pugi::parse_declaration | pugi::parse_fragment,
                                              pugi::encoding_utf8);
+    if (res.status == pugi::status_out_of_memory) throw std::bad_alloc();  // not the file's fault: said at the top
     if (!res) {
       diags_.error(map.at_offset(res.offset), fmt::format("malformed XML: {}", res.description()));
       return nullptr;

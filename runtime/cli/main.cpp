@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <iostream>
+#include <new>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -45,6 +46,19 @@ int main(int argc, char** argv) {
     return rc == 0 ? fbc::kExitOk : fbc::kExitInvalid;
   }
   for (auto& [sub, action] : actions)
-    if (sub->parsed()) return action();
+    if (sub->parsed()) {
+      // Out of memory is reported, not an abort: what ran out and what to try.
+      try {
+        return action();
+      } catch (const std::bad_alloc&) {
+        const std::string& name = sub->get_name();
+        const bool runs = name == "run" || name == "sweep" || name == "twin";
+        std::cerr << "error: out of memory in 'fbchart " << name << "'; nothing was published. Try a smaller chart"
+                  << (runs ? ", fewer traced signals (--trace), a sparser trace (--sample) or a shorter --duration"
+                           : "")
+                  << "\n";
+        return fbc::kExitFailure;
+      }
+    }
   return fbc::kExitInvalid;
 }

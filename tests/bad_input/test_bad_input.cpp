@@ -33,10 +33,11 @@ struct Run {
 };
 
 // fbchart `args` in the source folder under timeout(1).
-Run run_guarded(const std::string& args) {
+// `before`: shell commands run first (a ulimit for this run only).
+Run run_guarded(const std::string& args, const std::string& before = "") {
   TempDir tmp;
   const std::string out = tmp.file("stdout"), err = tmp.file("stderr");
-  const std::string cmd = "cd '" + source_dir() + "' && timeout -k 5 " + std::to_string(kTimeoutSeconds) + " '" +
+  const std::string cmd = "cd '" + source_dir() + "' && " + before + "timeout -k 5 " + std::to_string(kTimeoutSeconds) + " '" +
                           std::string(FBCHART_BINARY) + "' " + args + " >'" + out + "' 2>'" + err + "' </dev/null";
   const int status = std::system(cmd.c_str());
   Run r;
@@ -235,6 +236,22 @@ TEST_CASE("bad input: 200 000 blocks in one chart", "[bad_input]") {
   CHECK(first_diagnostic(r) == "ok: chart 'big': 200000 blocks, 1 runtime group(s), base clock 125 µs");
 }
 
+TEST_CASE("bad input: out of memory is reported (exit 1), not an abort", "[bad_input]") {
+#if defined(__SANITIZE_ADDRESS__)
+  WARN("under AddressSanitizer a memory limit (ulimit -v) cannot be set: not run");
+#else
+  TempDir tmp;
+  std::string blocks;
+  for (int k = 0; k < 200'000; ++k) blocks += "<block type=\"ADD\" name=\"b" + std::to_string(k) + "\"/>\n";
+  const std::string path = tmp.write("many.xml", chart_with(blocks));
+  // 60 MB of address space: fbchart starts, the 13 MB chart's parse does not fit.
+  const Run r = run_guarded("check '" + path + "'", "ulimit -v 60000; ");
+  check_no_crash_no_hang(r);
+  CHECK(r.exit_code == 1);
+  CHECK(first_diagnostic(r) == "error: out of memory in 'fbchart check'; nothing was published. Try a smaller chart");
+#endif
+}
+
 // Only the first Diagnostics::kMaxShown errors are shown; the rest are counted.
 void check_capped(const Run& r, const std::string& path, int errors) {
   const auto l = lines_of(r.err);
@@ -332,7 +349,38 @@ TEST_CASE("bad input: a device or a FIFO as a chart is no file to read", "[bad_i
       const Run r = run_guarded("check '" + path + "'");
       check_no_crash_no_hang(r);
       CHECK(r.exit_code == 2);
-      CHECK(first_diagnostic(r) == path + ": error: cannot read chart file '" + path + "': not a readable file");
+      CHECK(first_diagnostic(r) ==
+            path + ": error: cannot read chart file '" + path + "': not a regular file (a device, FIFO or socket)");
     }
   }
+}
+
+TEST_CASE("bad input: links to nothing, a loop of links, a folder: each named as what it is", "[bad_input]") {
+  TempDir tmp;
+  std::filesystem::create_symlink("nothing.xml", tmp.path() / "dangling.xml");
+  std::filesystem::create_symlink("loop_b.xml", tmp.path() / "loop_a.xml");
+  std::filesystem::create_symlink("loop_a.xml", tmp.path() / "loop_b.xml");
+  std::filesystem::create_directory(tmp.path() / "folder.xml");
+  for (const auto& [name, why] : {std::pair{"dangling.xml", "a symbolic link to nothing"},
+                                  std::pair{"loop_a.xml", "a loop of symbolic links"},
+                                  std::pair{"folder.xml", "a folder, not a file"}}) {
+    const std::string path = tmp.file(name);
+    const Run r = run_guarded("check '" + path + "'");
+    check_no_crash_no_hang(r);
+    CHECK(r.exit_code == 2);
+    CHECK(first_diagnostic(r) == path + ": error: cannot read chart file '" + path + "': " + why);
+  }
+}
+
+TEST_CASE("bad input: a chart file over 256 MiB is refused before it is read", "[bad_input]") {
+  TempDir tmp;
+  // Sparse: 300 MiB that take no disk and, were they read, 300 MiB of memory and more to parse.
+  const std::string path = tmp.file("huge.xml");
+  { std::ofstream(path) << "<chart"; }
+  std::filesystem::resize_file(path, 300ull << 20);
+  const Run r = run_guarded("check '" + path + "'");
+  check_no_crash_no_hang(r);
+  CHECK(r.exit_code == 2);
+  CHECK(first_diagnostic(r) ==
+        path + ": error: chart file '" + path + "' is 300.0 MiB; a chart file may have up to 256 MiB");
 }
