@@ -51,7 +51,9 @@ std::vector<PinSpec> motion_outputs(const MotionNames& m) {
 }
 
 PinSpec fault_output() {
-  return out("FAULT", DataType::BOOL, "", "latched until reset: non-finite input, speed clamped at W_MAX, or too stiff");
+  return out("FAULT", DataType::BOOL, "", "latched until reset: a non-finite input, the speed clamped at W_MAX, too stiff to integrate, or a "
+             "parameter outside the model (an inertia under 1e-9 kg·m², a negative damping, stiffness, friction, "
+             "mass or length, W_MAX not positive)");
 }
 
 // The substeps per TA of the last cycle and what they came from: the same inputs give the same

@@ -16,6 +16,20 @@ constexpr double kMinInertia = 1e-9;  // kg·m²: a zero inertia would divide by
 double pos(double v) { return std::isfinite(v) ? std::max(v, 0.0) : 0.0; }
 double inertia(double j) { return std::isfinite(j) ? std::max(j, kMinInertia) : kMinInertia; }
 
+// The same, where the model integrates: a parameter outside the model's domain (a negative or
+// non-finite damping, stiffness or friction; an inertia under 1e-9 kg·m²) is replaced so the state
+// stays finite, and the model flags that it no longer computes what it was given.
+double pos(double v, Guard& g) {
+  if (std::isfinite(v) && v >= 0) [[likely]] return v;
+  g.fault = true;
+  return pos(v);
+}
+double inertia(double j, Guard& g) {
+  if (std::isfinite(j) && j >= kMinInertia) [[likely]] return j;
+  g.fault = true;
+  return inertia(j);
+}
+
 int checked_substeps(int nsub, Guard& g) {
   if (nsub > 0) return nsub;
   g.fault = true;  // too stiff for kMaxSubsteps: integrate anyway, the speed guard catches divergence
@@ -30,7 +44,9 @@ bool guard_speed(double& w, Guard& g) {
     return false;
   }
   // bounded so that ω², energies and rpm stay far inside double range
-  const double lim = std::isfinite(g.w_max) && g.w_max > 0 ? std::min(g.w_max, 1e7) : 1e4;
+  const bool sane_limit = std::isfinite(g.w_max) && g.w_max > 0;
+  if (!sane_limit) g.fault = true;  // no bound given: 1e4 rad/s, and said
+  const double lim = sane_limit ? std::min(g.w_max, 1e7) : 1e4;
   if (std::abs(w) > lim) {
     w = std::copysign(lim, w);
     g.fault = true;
@@ -52,8 +68,8 @@ void RigidShaft::reset(double omega0, double phi0) {
 double RigidShaft::lambda(const RigidParams& p) { return pos(p.b) / inertia(p.j); }
 
 void RigidShaft::advance(const RigidParams& p, double t_net, double ta, int nsub, Guard& g) {
-  RigidParams q{inertia(p.j), pos(p.b), pos(p.tc), 0};
-  q.ts = std::max(pos(p.ts), q.tc);
+  RigidParams q{inertia(p.j, g), pos(p.b, g), pos(p.tc, g), 0};
+  q.ts = std::max(pos(p.ts, g), q.tc);
   const double t = sane(t_net, g.fault);
   const int n = checked_substeps(nsub, g);
   const double h = ta / n;
@@ -129,7 +145,8 @@ double TwoMass::shaft_torque(const TwoMassParams& p) const {
 }
 
 void TwoMass::advance(const TwoMassParams& p, double t_m, double t_l, double ta, int nsub, Guard& g) {
-  const double j1 = inertia(p.j1), j2 = inertia(p.j2), b1 = pos(p.b1), b2 = pos(p.b2), k = pos(p.k), d = pos(p.d);
+  const double j1 = inertia(p.j1, g), j2 = inertia(p.j2, g), b1 = pos(p.b1, g), b2 = pos(p.b2, g), k = pos(p.k, g),
+               d = pos(p.d, g);
   const double tm = sane(t_m, g.fault), tl = sane(t_l, g.fault);
   const int n = checked_substeps(nsub, g);
   const double h = ta / n;
@@ -166,7 +183,7 @@ double Pendulum::energy(const PendulumParams& p) const {
 }
 
 void Pendulum::advance(const PendulumParams& p, double t_net, double ta, int nsub, Guard& g) {
-  const double j = inertia(p.inertia()), b = pos(p.b), mgl = pos(p.m) * p.g * pos(p.l);
+  const double j = inertia(p.inertia(), g), b = pos(p.b, g), mgl = pos(p.m, g) * sane(p.g, g.fault) * pos(p.l, g);
   const double t = sane(t_net, g.fault);
   const int n = checked_substeps(nsub, g);
   const double h = ta / n;

@@ -135,8 +135,12 @@ int run(const RunArgs& a, std::ostream& out, std::ostream& err) {
   for (std::size_t g = 0; g < c->groups.size(); ++g)
     groups += fmt::format("{}{} {}x", g ? ", " : "", group_label(c->groups[g]), r.runs[g]);
   const std::string path = (std::filesystem::path(a.out) / "trace.csv").string();
-  out << fmt::format("ran '{}' for {}: {} ticks of {}; {}; traced {} signal(s) x {} rows to {}\n", c->name,
-                     format_duration(plan->duration_ns), plan->ticks, format_duration(c->base_clock_ns), groups,
+  const std::string ran = r.ticks < plan->ticks ? fmt::format("{} of {} (stopped by a fault)",
+                                                               format_duration(r.ticks * c->base_clock_ns),
+                                                               format_duration(plan->duration_ns))
+                                                 : format_duration(plan->duration_ns);
+  out << fmt::format("ran '{}' for {}: {} ticks of {}; {}; traced {} signal(s) x {} rows to {}\n", c->name, ran,
+                     r.ticks, format_duration(c->base_clock_ns), groups,
                      plan->signals.size(), r.trace.rows(), path);
   for (const auto& in : *inputs)
     out << fmt::format("inputs from {} ({} samples, {} ... {} s): {}\n", in->path(), in->samples(),

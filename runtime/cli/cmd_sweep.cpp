@@ -343,10 +343,7 @@ int sweep(const SweepArgs& a, std::ostream& out, std::ostream& err) {
       for (std::size_t p = 0; p < varied.size(); ++p)
         if (!varied[p].structural) ctx.set_param(*c->find_param(varied[p].name), varied[p].values[idx[p]].value);
       ctx.reset();
-      // As fbchart run: a trace (for the experiment summary) and the fault watch at each trace sample.
-      // As fbchart run: the summary's figures every tick (beside the real load), the fault watch at each
-      // trace sample.
-      const std::int64_t sample = plan->sample_ticks;
+      // As fbchart run: the summary's figures and the fault watch every tick (beside the real load).
       std::optional<ExperimentMeter> meter;
       std::optional<Context> real_ctx;
       if (experiment) {
@@ -362,7 +359,7 @@ int sweep(const SweepArgs& a, std::ostream& out, std::ostream& err) {
           if (real_ctx) real_ctx->step();
           meter->after_step(ctx, real_ctx ? &*real_ctx : nullptr, t);
         }
-        if (t % sample == 0) fault = monitor.check(ctx);
+        fault = monitor.check(ctx);
       }
       std::vector<std::string>& row = rows[j];
       row.push_back(std::to_string(k));

@@ -9,11 +9,17 @@
 namespace fbc {
 
 FaultMonitor::FaultMonitor(const CompiledChart& c) : chart_(c) {
-  // By convention a plant model's BOOL output FAULT latches when it diverges (docs/plant.md).
   for (const auto& b : c.blocks) {
-    if (!b.type->plant) continue;
-    const int k = b.type->pin_index("FAULT");
-    if (k >= 0 && b.type->pins[static_cast<std::size_t>(k)].type == DataType::BOOL) fault_flags_.push_back(c.pin_slot(b, k));
+    if (b.type->dcc_standard) continue;
+    for (std::size_t k = 0; k < b.type->pins.size(); ++k) {
+      const PinSpec& p = b.type->pins[k];
+      if (p.dir != PinDir::Out) continue;
+      const Slot s = c.pin_slot(b, static_cast<int>(k));
+      // By convention a plant model's BOOL output FAULT latches when it diverges (docs/plant.md).
+      if (b.type->plant && p.name == "FAULT" && p.type == DataType::BOOL) flags_.push_back(s);
+      if (p.type == DataType::REAL) reals_.push_back(s.index);
+      if (p.type == DataType::LREAL) lreals_.push_back(s.index);
+    }
   }
 }
 
@@ -27,23 +33,22 @@ std::string FaultMonitor::describe(Slot s) const {
   return fmt::format("signal {}#{}", type_name(s.type), s.index);
 }
 
-std::optional<std::string> FaultMonitor::check(const Context& ctx) const {
+std::string FaultMonitor::report(const Context& ctx) const {
   const SignalArrays& a = ctx.arrays();
-  const CompiledChart& c = chart_;
-  const std::string at = format_seconds((ctx.tick() - 1) * c.base_clock_ns);
+  const std::string at = format_seconds((ctx.tick() - 1) * chart_.base_clock_ns);
   const auto bad = [](double v) { return std::isnan(v) ? "NaN" : v > 0 ? "+INF" : "-INF"; };
-  for (std::uint32_t k = 0; k < c.slot_counts[static_cast<int>(DataType::REAL)]; ++k)
+  for (const std::uint32_t k : reals_)
     if (!std::isfinite(a.r[k]))
       return fmt::format("numeric fault at t = {} s: {} is {}", at, describe({DataType::REAL, k}), bad(a.r[k]));
-  for (std::uint32_t k = 0; k < c.slot_counts[static_cast<int>(DataType::LREAL)]; ++k)
+  for (const std::uint32_t k : lreals_)
     if (!std::isfinite(a.lr[k]))
       return fmt::format("numeric fault at t = {} s: {} is {}", at, describe({DataType::LREAL, k}), bad(a.lr[k]));
-  for (const Slot& s : fault_flags_)
+  for (const Slot& s : flags_)
     if (a.b[s.index])
-      return fmt::format("numeric fault at t = {} s: {} is set: the plant model diverged or left its range (see "
-                         "docs/plant.md)",
+      return fmt::format("numeric fault at t = {} s: {} is set: the plant model diverged, left its range or was "
+                         "given a parameter outside it (see docs/plant.md)",
                          at, describe(s));
-  return std::nullopt;
+  return {};
 }
 
 }  // namespace fbc

@@ -146,10 +146,10 @@ RunResult simulate(const std::shared_ptr<const CompiledChart>& c, const RunPlan&
       if (real) real->step();
       meter->after_step(ctx, real ? &*real : nullptr, k);
     }
-    // Checked at every trace sample: cheap, and a fault is caught within one sample.
-    if (k % plan.sample_ticks == 0)
-      if ((r.fault = monitor.check(ctx))) break;
+    // At every tick, so a fault is reported at the tick it happened in (a few slots: FaultMonitor).
+    if ((r.fault = monitor.check(ctx))) break;
   }
+  r.ticks = ctx.tick();
   for (std::size_t g = 0; g < c->groups.size(); ++g) r.runs.push_back(ctx.runs(g));
   if (meter) r.figures = meter->figures();
   return r;

@@ -48,6 +48,7 @@ struct RunResult {
   std::vector<std::uint64_t> runs;   // executions per group
   std::vector<SummaryFigure> figures;  // an experiment's, at the base clock (ExperimentMeter)
   std::vector<std::string> inputs;   // the recordings replayed, as provenance lines ("inputs: ...")
+  std::int64_t ticks = 0;            // base-clock ticks executed (fewer than planned after a fault)
 };
 
 RunResult simulate(const std::shared_ptr<const CompiledChart>& c, const RunPlan& plan);

@@ -6,6 +6,7 @@
 
 #include "blocks/drive/mechanics.hpp"
 #include "blocks/drive/numerics.hpp"
+#include "engine/registry.hpp"
 #include "tests/drive/measure.hpp"
 #include "tests/support/block_harness.hpp"
 
@@ -275,4 +276,32 @@ TEST_CASE("a DUT swinging the pendulum: the drive's work equals the pendulum's e
   INFO("work " << work << " J, energy gain " << gain << " J, relative difference " << (gain / work - 1));
   CHECK(std::abs(gain) > 0.1);  // the pendulum really swings
   CHECK(gain == Approx(work).epsilon(1e-8));
+}
+
+TEST_CASE("plant models flag a parameter outside the model, and stay finite", "[drive][mech]") {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  struct Case {
+    const char* type;
+    const char* pin;
+    double value;
+  };
+  for (const Case& c : {Case{"MECH_RIGID", "J", 0}, Case{"MECH_RIGID", "J", -0.01}, Case{"MECH_RIGID", "J", 1e-12},
+                        Case{"MECH_RIGID", "B", -0.01}, Case{"MECH_RIGID", "T_C", -1}, Case{"MECH_RIGID", "T_S", nan},
+                        Case{"MECH_RIGID", "W_MAX", 0}, Case{"LOAD_FLYWHEEL", "J_EM", nan},
+                        Case{"LOAD_FLYWHEEL", "B_EM", -1}, Case{"LOAD_PENDULUM", "M", -1.5},
+                        Case{"LOAD_PENDULUM", "L", -0.2}, Case{"LOAD_PENDULUM", "G", nan},
+                        Case{"LOAD_PENDULUM", "B_EM", -0.01}, Case{"MECH_2MASS", "J2", 0},
+                        Case{"MECH_2MASS", "K", -1000}, Case{"MECH_2MASS", "D", -0.05},
+                        Case{"MECH_2MASS", "B1", nan}}) {
+    CAPTURE(c.type, c.pin, c.value);
+    BlockHarness nominal(c.type, kTa), b(c.type, kTa);
+    for (BlockHarness* h : {&nominal, &b}) h->set("T_M", 1.0);
+    b.set(c.pin, c.value);
+    nominal.step(100);
+    b.step(100);
+    CHECK(nominal.get("FAULT") == 0);
+    CHECK(b.get("FAULT") == 1);
+    for (const char* out : {"OMEGA", "OMEGA1", "OMEGA2"})
+      if (fbc::BlockRegistry::global().find(c.type)->pin_index(out) >= 0) CHECK(std::isfinite(b.get(out)));
+  }
 }
