@@ -195,7 +195,7 @@ int linearize_cmd(const LinearizeArgs& a, std::ostream& out, std::ostream& err) 
   out << fmt::format("poles: z (per {}), s = ln(z)/T [1/s], and the state with the largest share\n",
                      format_duration(m->period_ticks * c->base_clock_ns));
   std::string poles_csv;
-  for (const auto& line : provenance(*c, a.chart.set)) poles_csv += "# " + line + '\n';
+  poles_csv += comment_head(provenance(*c, a.chart.set));
   poles_csv += "z_real,z_imag,abs_z,s_real [1/s],s_imag [rad/s],dominant_state\n";
   for (const Pole& p : ps) {
     poles_csv += fmt::format("{},{},{},{},{},{}\n", p.z.real(), p.z.imag(), std::abs(p.z), p.s.real(), p.s.imag(),
@@ -219,7 +219,7 @@ int linearize_cmd(const LinearizeArgs& a, std::ostream& out, std::ostream& err) 
     std::string head = fmt::format("  {:>9} {:>11} {:>11} {:>9}", "f [Hz]", "ω [rad/s]", "|H|", "∠H [°]");
     if (f1) head += fmt::format(" {:>11} {:>9} {:>9} {:>8}", "|F1|", "∠F1 [°]", "Δ|.| [%]", "Δ∠ [°]");
     out << head << '\n';
-    for (const auto& line : provenance(*c, a.chart.set)) resp_csv += "# " + line + '\n';
+    resp_csv += comment_head(provenance(*c, a.chart.set));
     resp_csv += "f [Hz],omega [rad/s],abs_H,arg_H [deg]";
     if (f1) resp_csv += ",abs_F1,arg_F1 [deg]";
     resp_csv += '\n';

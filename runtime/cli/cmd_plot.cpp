@@ -10,6 +10,7 @@
 #include "runtime/sim/experiment_report.hpp"
 #include "runtime/io/output.hpp"
 #include "runtime/io/plot.hpp"
+#include "runtime/io/provenance.hpp"
 #include "runtime/io/trace_table.hpp"
 
 namespace fbc {
@@ -52,10 +53,7 @@ int plot_trace(const PlotArgs& a, std::ostream& out, std::ostream& err) {
   const std::string subtitle = fmt::format("{}{}", a.trace, status.rfind("incomplete", 0) == 0 ? " · INCOMPLETE: " + status : "");
   const plot::Figure fig = roles.empty() ? trace_plot(*table, title, subtitle)
                                          : experiment_plot(parse_roles_line(roles), *table, title, subtitle);
-  std::string svg = plot::render_svg(fig);
-  std::string head;
-  for (const auto& c : table->comments) head += "# " + c + "\n";
-  svg.insert(svg.find('\n') + 1, "<!--\n" + head + "-->\n");
+  const std::string svg = with_metadata(plot::render_svg(fig), comment_head(table->comments));
   if (!write_file_atomic(path, svg, &why, a.force)) {
     err << "error: " << why << '\n';
     return kExitFailure;

@@ -76,9 +76,9 @@ int twin(const TwinArgs& a, std::ostream& out, std::ostream& err) {
                    "max |DUT torque on the dynamometer − on the real load|"},
         std::tuple{"load_torque_error_rms", "torque_difference_rms", "RMS of that difference"}})
     if (const SummaryFigure* f = find_figure(re.figures, from)) figs.push_back({name, f->value, f->unit, doc});
-  std::string head;
-  for (const auto& l : provenance(*emulated, a.chart.set)) head += "# " + l + "\n";
-  for (const auto& l : provenance(*real, {})) head += "# real " + l + "\n";
+  std::vector<std::string> lines = provenance(*emulated, a.chart.set);
+  for (const auto& l : provenance(*real, {})) lines.push_back("real " + l);
+  const std::string head = comment_head(lines);
   const std::vector<double> time(te.time.begin(), te.time.begin() + static_cast<std::ptrdiff_t>(n));
   plot::Figure fig;
   fig.title = fmt::format("{}: emulated against real", emulated->name);
@@ -91,8 +91,7 @@ int twin(const TwinArgs& a, std::ostream& out, std::ostream& err) {
                         {{"dynamometer", time, {me.begin(), me.begin() + static_cast<std::ptrdiff_t>(n)}, "#1f5fb4"},
                          {"real load", time, {mr.begin(), mr.begin() + static_cast<std::ptrdiff_t>(n)}, "#2ca02c", true}},
                         {}, {}, {}});
-  std::string svg = plot::render_svg(fig);
-  svg.insert(svg.find('\n') + 1, "<!--\n" + head + "-->\n");
+  const std::string svg = with_metadata(plot::render_svg(fig), head);
   if (!set->add("twin.csv", head + csv, &why) || !set->add("twin_summary.csv", head + summary_csv(figs), &why) ||
       !set->add("twin.svg", svg, &why) || !set->publish(&why)) {
     err << "error: " << why << '\n';

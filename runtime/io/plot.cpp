@@ -12,17 +12,6 @@ namespace {
 
 constexpr int kLeft = 78, kRight = 170, kTop = 34, kBottom = 44;  // margins around each panel's plot area
 
-std::string escape(std::string_view s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '&') out += "&amp;";
-    else if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '"') out += "&quot;";
-    else out += c;
-  }
-  return out;
-}
 
 std::string label_of(double v, double step) {
   const int decimals = step >= 1 ? 0 : static_cast<int>(std::ceil(-std::log10(step) - 1e-9));
@@ -73,6 +62,20 @@ std::vector<std::pair<double, double>> decimate(const Series& s, double x0, doub
 
 }  // namespace
 
+std::string xml_text(std::string_view s) {
+  std::string out;
+  for (const char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '&') out += "&amp;";
+    else if (c == '<') out += "&lt;";
+    else if (c == '>') out += "&gt;";
+    else if (c == '"') out += "&quot;";
+    else if ((u < 0x20 && c != '\n' && c != '\t') || u == 0x7F) out += fmt::format("\\x{:02X}", u);
+    else out += c;
+  }
+  return out;
+}
+
 std::vector<double> nice_ticks(double lo, double hi, int n) {
   if (!(hi > lo)) return {lo};
   const double raw = (hi - lo) / std::max(1, n);
@@ -97,8 +100,8 @@ std::string render_svg(const Figure& f) {
       "font-family=\"DejaVu Sans, Arial, sans-serif\" font-size=\"12\">\n"
       "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
       "<text x=\"{}\" y=\"22\" font-size=\"16\" font-weight=\"bold\">{}</text>\n",
-      f.width, height, f.width, height, kLeft, escape(f.title));
-  if (!f.subtitle.empty()) out += fmt::format("<text x=\"{}\" y=\"42\" fill=\"#555\">{}</text>\n", kLeft, escape(f.subtitle));
+      f.width, height, f.width, height, kLeft, xml_text(f.title));
+  if (!f.subtitle.empty()) out += fmt::format("<text x=\"{}\" y=\"42\" fill=\"#555\">{}</text>\n", kLeft, xml_text(f.subtitle));
 
   for (std::size_t p = 0; p < f.panels.size(); ++p) {
     const Panel& panel = f.panels[p];
@@ -122,7 +125,7 @@ std::string render_svg(const Figure& f) {
     auto Y = [&](double y) { return top + h - (y - yr.lo) / (yr.hi - yr.lo) * h; };
 
     out += fmt::format("<g>\n<text x=\"{}\" y=\"{:.1f}\" font-weight=\"bold\">{}</text>\n", kLeft, top - 8,
-                       escape(panel.title));
+                       xml_text(panel.title));
     out += fmt::format("<clipPath id=\"clip{}\"><rect x=\"{}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\"/></clipPath>\n",
                        p, kLeft, top, w, h);
     for (const auto& [b0, b1] : panel.bands) {
@@ -145,9 +148,9 @@ std::string render_svg(const Figure& f) {
     out += fmt::format("<rect x=\"{}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" fill=\"none\" stroke=\"#444\"/>\n",
                        kLeft, top, w, h);
     out += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">{}</text>\n", kLeft + w / 2,
-                       top + h + 34, escape(f.x_label));
+                       top + h + 34, xml_text(f.x_label));
     out += fmt::format("<text transform=\"translate({},{:.1f}) rotate(-90)\" text-anchor=\"middle\">{}</text>\n",
-                       18, top + h / 2, escape(panel.y_label));
+                       18, top + h / 2, xml_text(panel.y_label));
     // data
     for (const auto& s : panel.series) {
       const auto pts = decimate(s, xr.lo, xr.hi, static_cast<int>(w));
@@ -163,13 +166,13 @@ std::string render_svg(const Figure& f) {
       out += fmt::format("<line x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{2:.1f}\" y2=\"{1:.1f}\" stroke=\"{3}\" "
                          "stroke-width=\"2\"{4}/><text x=\"{5:.1f}\" y=\"{6:.1f}\">{7}</text>\n",
                          kLeft + w + 12, ly, kLeft + w + 40, s.color, s.dashed ? " stroke-dasharray=\"6,4\"" : "",
-                         kLeft + w + 46, ly + 4, escape(s.label));
+                         kLeft + w + 46, ly + 4, xml_text(s.label));
       ly += 18;
     }
     if (!panel.bands.empty() && !panel.band_label.empty())
       out += fmt::format("<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"28\" height=\"10\" fill=\"#f4c7c3\"/>"
                          "<text x=\"{:.1f}\" y=\"{:.1f}\">{}</text>\n",
-                         kLeft + w + 12, ly - 5, kLeft + w + 46, ly + 4, escape(panel.band_label));
+                         kLeft + w + 12, ly - 5, kLeft + w + 46, ly + 4, xml_text(panel.band_label));
     out += "</g>\n";
   }
   out += "</svg>\n";

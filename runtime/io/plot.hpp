@@ -37,6 +37,10 @@ struct Figure {
 
 std::string render_svg(const Figure& f);
 
+// `s` as XML text or attribute value: & < > " escaped; a control character,
+// which XML does not allow, as \xNN (newline and tab kept).
+std::string xml_text(std::string_view s);
+
 // Round axis steps (1, 2, 5 · 10^n) covering [lo, hi] with about n ticks.
 std::vector<double> nice_ticks(double lo, double hi, int n);
 

@@ -4,6 +4,7 @@
 
 #include "engine/text.hpp"
 #include "runtime/io/format.hpp"
+#include "runtime/io/plot.hpp"
 #include "runtime/io/sha256.hpp"
 #include "runtime/io/version.hpp"
 
@@ -27,6 +28,31 @@ std::vector<std::string> provenance(const CompiledChart& c, const std::vector<st
                      prm.unit.empty() ? "" : "[" + prm.unit + "]");
   lines.push_back(p);
   return lines;
+}
+
+std::string comment_safe(std::string_view line) {
+  std::string s;
+  s.reserve(line.size());
+  for (const char ch : line) {
+    const auto u = static_cast<unsigned char>(ch);
+    if (u >= 0x20 && u != 0x7F) s += ch;
+    else if (ch == '\n') s += "\\n";
+    else if (ch == '\r') s += "\\r";
+    else if (ch == '\t') s += "\\t";
+    else s += fmt::format("\\x{:02X}", u);
+  }
+  return s;
+}
+
+std::string comment_head(const std::vector<std::string>& lines) {
+  std::string s;
+  for (const auto& l : lines) s += "# " + comment_safe(l) + "\n";
+  return s;
+}
+
+std::string with_metadata(std::string svg, const std::string& head) {
+  svg.insert(svg.find('\n') + 1, "<metadata>\n" + plot::xml_text(head) + "</metadata>\n");
+  return svg;
 }
 
 }  // namespace fbc

@@ -22,12 +22,6 @@ namespace {
 constexpr std::int64_t kMaxTicks = 20'000'000'000;  // a run longer than this is surely a typo
 constexpr double kMaxTraceBytes = 4e9;              // a quarter of this machine class's memory
 
-std::string header(const std::vector<std::string>& lines) {
-  std::string s;
-  for (const auto& l : lines) s += "# " + l + "\n";
-  return s;
-}
-
 }  // namespace
 
 std::optional<RunPlan> plan_run(const CompiledChart& c, const std::string& duration, const std::string& sample,
@@ -169,7 +163,7 @@ std::optional<std::vector<SummaryFigure>> write_run_outputs(const CompiledChart&
   lines.insert(lines.end(), r.inputs.begin(), r.inputs.end());
   if (c.experiment) lines.push_back("roles: " + roles_line(*c.experiment));
   lines.push_back(status_line(r));
-  const std::string head = header(lines);
+  const std::string head = comment_head(lines);
   OutputFiles files{{"trace.csv", head + r.trace.csv(c.base_clock_ns)}};
   std::vector<SummaryFigure> figures;
   const TraceTable table = to_table(r.trace, c.base_clock_ns);
@@ -183,9 +177,7 @@ std::optional<std::vector<SummaryFigure>> write_run_outputs(const CompiledChart&
                                              r.fault ? " · INCOMPLETE: " + *r.fault : "");
     const plot::Figure fig = c.experiment ? experiment_plot(*c.experiment, table, title, subtitle)
                                           : trace_plot(table, title, subtitle);
-    std::string svg = plot::render_svg(fig);
-    svg.insert(svg.find('\n') + 1, "<!--\n" + head + "-->\n");
-    files.emplace_back("plot.svg", std::move(svg));
+    files.emplace_back("plot.svg", with_metadata(plot::render_svg(fig), head));
   }
   std::string why;
   for (const auto& [name, content] : files)
