@@ -100,7 +100,7 @@ bool parse_shard(const std::string& s, std::size_t& i, std::size_t& n) {
     const std::string a = s.substr(0, slash), b = s.substr(slash + 1);
     i = std::stoul(a, &u1);
     n = std::stoul(b, &u2);
-    return u1 == a.size() && u2 == b.size() && n >= 1 && i >= 1 && i <= n;
+    return u1 == a.size() && u2 == b.size() && n >= 1 && i >= 1 && i <= n && n <= kMaxVariants;
   } catch (const std::exception&) {
     return false;
   }
@@ -473,6 +473,11 @@ int merge(const MergeArgs& a, std::ostream& out, std::ostream& err) {
       err << fmt::format("error: {}: no shard of a sweep here ({} is missing or unreadable)\n", dir, meta_path);
       return kExitInvalid;
     }
+    // Read from a file: trusted only within the bounds a sweep can have.
+    if (k > kMaxVariants) {
+      err << fmt::format("error: {}: {} says {} variants; a sweep has at most {}\n", dir, meta_path, k, kMaxVariants);
+      return kExitInvalid;
+    }
     if (tables.empty()) {
       shard_n = n, total = k, params = p;
       seen.assign(n, false);
@@ -493,6 +498,13 @@ int merge(const MergeArgs& a, std::ostream& out, std::ostream& err) {
     if (!csv_in) why = "cannot read " + csv_path;
     if (!t) {
       err << "error: " << why << '\n';
+      return kExitInvalid;
+    }
+    // Shard i of n holds variants i-1, i-1+n, ... below the total: exactly so many rows.
+    const std::size_t holds = i - 1 < k ? (k - (i - 1) + n - 1) / n : 0;
+    if (t->rows.size() != holds) {
+      err << fmt::format("error: {}: {} rows; shard {} of a sweep of {} variants holds {}\n", csv_path, t->rows.size(),
+                         shard, k, holds);
       return kExitInvalid;
     }
     tables.push_back(std::move(*t));

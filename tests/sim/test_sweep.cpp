@@ -1,6 +1,7 @@
 // fbchart sweep: variants, figures against hand computation, results
 // independent of the job count, shards merged into the single run's table.
 #include <catch2/catch.hpp>
+#include <fstream>
 
 #include <cmath>
 #include <regex>
@@ -232,6 +233,34 @@ TEST_CASE("sweep: the table is the same whatever the job count, and merged shard
                   dir.file("m2") + "'");
   CHECK(m.exit_code == 2);
   CHECK_THAT(m.err, Catch::Contains("shard 3/4 is missing"));
+
+  // shard.txt is read from a file: its counts are checked against the bounds and the rows there are.
+  const std::string meta = read_file(dir.file("s2/shard.txt"));
+  const auto doctored = [&](const std::string& from, const std::string& to) {
+    std::string t = meta;
+    t.replace(t.find(from), from.size(), to);
+    std::ofstream(dir.file("s2/shard.txt"), std::ios::trunc) << t;
+    return run_fbchart("sweep-merge" + shards + " --out '" + dir.file("m3") + "'");
+  };
+  m = doctored("variants 6", "variants 1000000000000000");
+  CHECK(m.exit_code == 2);
+  CHECK_THAT(m.err, Catch::Contains("says 1000000000000000 variants; a sweep has at most 10000000"));
+  m = doctored("shard 2/4", "shard 2/1000000000000000");
+  CHECK(m.exit_code == 2);
+  CHECK_THAT(m.err, Catch::Contains("no shard of a sweep here"));
+  m = doctored("variants 6", "variants 9");  // the same in every shard would still not match the rows
+  CHECK(m.exit_code == 2);
+  CHECK_THAT(m.err, Catch::Contains("of a different sweep"));
+  std::ofstream(dir.file("s2/shard.txt"), std::ios::trunc) << meta;
+  for (int i = 1; i <= 4; ++i) {  // all four claim 9 variants: shard 1/4 would hold 0, 4, 8
+    const std::string f = dir.file("s" + std::to_string(i) + "/shard.txt");
+    std::string t = read_file(f);
+    t.replace(t.find("variants 6"), 10, "variants 9");
+    std::ofstream(f, std::ios::trunc) << t;
+  }
+  m = run_fbchart("sweep-merge" + shards + " --out '" + dir.file("m4") + "'");
+  CHECK(m.exit_code == 2);
+  CHECK_THAT(m.err, Catch::Contains("sweep.csv: 2 rows; shard 1/4 of a sweep of 9 variants holds 3"));
 }
 
 TEST_CASE("sweep: bad arguments are errors before anything runs", "[sweep][cli]") {
