@@ -128,8 +128,17 @@ int run(const RunArgs& a, std::ostream& out, std::ostream& err) {
     err << "error: " << why << '\n';
     return kExitFailure;
   }
+  if (!trace_fits(*plan, *set, &why)) {
+    err << "error: " << why << '\n';
+    return kExitInvalid;
+  }
+  const auto trace = TraceRecording::start(*set, *c, *plan, &why);
+  if (!trace) {
+    err << "error: " << why << '\n';
+    return kExitFailure;
+  }
   const RunResult r = simulate(c, *plan);
-  const auto figures = write_run_outputs(*c, r, outputs, *set, a.chart.set, err);
+  const auto figures = write_run_outputs(*c, r, outputs, *set, *trace, a.chart.set, err);
   if (!figures) return kExitFailure;
   std::string groups;
   for (std::size_t g = 0; g < c->groups.size(); ++g)

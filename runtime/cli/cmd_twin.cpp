@@ -48,6 +48,10 @@ int twin(const TwinArgs& a, std::ostream& out, std::ostream& err) {
                                format_seconds(plan_e->sample_ticks * emulated->base_clock_ns) + "s", trace, err);
   if (!plan_r) return kExitInvalid;
   std::string why;
+  if (!trace_fits_in_memory(*plan_e, &why) || !trace_fits_in_memory(*plan_r, &why)) {
+    err << "error: " << why << '\n';
+    return kExitInvalid;
+  }
   const auto set = OutputSet::open(a.out, {"twin.csv", "twin_summary.csv", "twin.svg"}, a.force, &why);
   if (!set) {
     err << "error: " << why << '\n';

@@ -1,34 +1,53 @@
 #include "runtime/io/format.hpp"
 
+#include <iterator>
+
 #include <fmt/format.h>
 
 #include "engine/units.hpp"
 
 namespace fbc {
 
-std::string format_seconds(std::int64_t ns) {
+void append_seconds(std::string& out, std::int64_t ns) {
   const bool neg = ns < 0;
   const std::uint64_t a = neg ? static_cast<std::uint64_t>(-ns) : static_cast<std::uint64_t>(ns);
-  std::string s = fmt::format("{}{}", neg ? "-" : "", a / 1'000'000'000);
+  fmt::format_to(std::back_inserter(out), "{}{}", neg ? "-" : "", a / 1'000'000'000);
   std::uint64_t frac = a % 1'000'000'000;
-  if (frac == 0) return s;
-  std::string f = fmt::format("{:09d}", frac);
-  while (f.back() == '0') f.pop_back();
-  return s + "." + f;
+  if (frac == 0) return;
+  char f[10];
+  int digits = 9;
+  for (int k = 8; k >= 0; --k, frac /= 10) f[k] = static_cast<char>('0' + frac % 10);
+  while (f[digits - 1] == '0') --digits;
+  out += '.';
+  out.append(f, static_cast<std::size_t>(digits));
 }
 
-std::string format_value(double v, DataType t) {
+void append_value(std::string& out, double v, DataType t) {
   switch (t) {
     case DataType::BOOL:
     case DataType::INT:
     case DataType::DINT:
-      return fmt::format("{}", static_cast<std::int64_t>(v));
+      fmt::format_to(std::back_inserter(out), "{}", static_cast<std::int64_t>(v));
+      return;
     case DataType::REAL:
-      return fmt::format("{}", static_cast<float>(v));
+      fmt::format_to(std::back_inserter(out), "{}", static_cast<float>(v));
+      return;
     case DataType::LREAL:
-      return fmt::format("{}", v);
+      fmt::format_to(std::back_inserter(out), "{}", v);
+      return;
   }
-  return {};
+}
+
+std::string format_seconds(std::int64_t ns) {
+  std::string s;
+  append_seconds(s, ns);
+  return s;
+}
+
+std::string format_value(double v, DataType t) {
+  std::string s;
+  append_value(s, v, t);
+  return s;
 }
 
 std::string group_label(const CompiledGroup& g) {

@@ -15,6 +15,10 @@ std::string format_seconds(std::int64_t ns);
 // A value as the converter holds it: REAL with float precision, integers as integers.
 std::string format_value(double v, DataType t);
 
+// The same, appended to `out` without a string of their own (a trace's rows).
+void append_seconds(std::string& out, std::int64_t ns);
+void append_value(std::string& out, double v, DataType t);
+
 // "group 2 (4 ms)"
 std::string group_label(const CompiledGroup& g);
 

@@ -169,8 +169,8 @@ bool write_all(int fd, std::string_view content, const std::string& shown, std::
 }
 
 // A new file: never an existing one, never through a link.
-int create_new(const std::string& path) {
-  return open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+int create_new(const std::string& path, int access = O_WRONLY) {
+  return open(path.c_str(), access | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
 }
 
 // renameat2 where the file system has it; otherwise the caller's lock keeps the check and the rename together.
@@ -307,7 +307,22 @@ std::FILE* OutputSet::create(const std::string& name, std::string* why) {
   return f;
 }
 
+std::string OutputSet::staging_path(const std::string& name) const { return (fs::path(stage_) / name).string(); }
+
+std::FILE* OutputSet::scratch(const std::string& name, std::string* why) {
+  const int fd = create_new(staging_path(name), O_RDWR);
+  std::FILE* f = fd < 0 ? nullptr : fdopen(fd, "w+b");
+  if (!f) {
+    *why = fmt::format("cannot write a working file beside '{}': {}", dir_, error_text());
+    if (fd >= 0) close(fd);
+    return nullptr;
+  }
+  scratch_.push_back(name);
+  return f;
+}
+
 bool OutputSet::publish(std::string* why) {
+  for (const auto& f : scratch_) unlink(staging_path(f).c_str());
   const HoldStops hold;
   const fs::path p(dir_);
   FolderLock lock(p.has_parent_path() ? p.parent_path().string() : ".");

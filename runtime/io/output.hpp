@@ -50,6 +50,9 @@ class OutputSet {
   // fclose (checking the result) before publish().
   bool add(const std::string& name, std::string_view content, std::string* why);
   std::FILE* create(const std::string& name, std::string* why);
+  // A working file in the staging folder that is never published (removed by publish()).
+  std::FILE* scratch(const std::string& name, std::string* why);
+  std::string staging_path(const std::string& name) const;
 
   // Publishes the staged files and removes the family's files not among them.
   // Under --force the last set published wins whole; without it, a set that
@@ -59,7 +62,7 @@ class OutputSet {
  private:
   OutputSet() = default;
   std::string dir_, stage_;
-  std::vector<std::string> family_, staged_;
+  std::vector<std::string> family_, staged_, scratch_;
   bool force_ = false, inside_ = false, published_ = false;
   int registration_ = -1;
 };

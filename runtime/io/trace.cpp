@@ -1,19 +1,38 @@
 #include "runtime/io/trace.hpp"
 
-#include "runtime/io/format.hpp"
+#include <iterator>
 
 #include <fmt/format.h>
+
+#include "runtime/io/format.hpp"
 
 namespace fbc {
 
 Trace::Trace(std::vector<SignalInfo> signals, std::int64_t sample_ticks, std::size_t max_rows)
-    : signals_(std::move(signals)), sample_ticks_(sample_ticks), max_rows_(max_rows) {
+    : Trace(std::move(signals), sample_ticks, max_rows, {}, max_rows) {}
+
+Trace::Trace(std::vector<SignalInfo> signals, std::int64_t sample_ticks, std::size_t max_rows,
+             std::vector<TraceSink*> sinks, std::size_t chunk_rows)
+    : signals_(std::move(signals)),
+      sample_ticks_(sample_ticks),
+      max_rows_(max_rows),
+      chunk_(sinks.empty() ? max_rows : std::max<std::size_t>(1, std::min(chunk_rows, max_rows))),
+      sinks_(std::move(sinks)) {
   for (const SignalInfo& s : signals_) slots_.push_back(s.slot);
-  ticks_.reserve(max_rows_);
-  values_.reserve(max_rows_ * signals_.size());
+  ticks_.resize(chunk_);
+  values_.resize(chunk_ * signals_.size());
 }
 
-std::string Trace::csv(std::int64_t base_clock_ns) const {
+void Trace::flush() {
+  for (TraceSink* s : sinks_) s->take(ticks_.data(), values_.data(), held_);
+  held_ = 0;
+}
+
+void Trace::finish() {
+  if (!sinks_.empty() && held_ > 0) flush();
+}
+
+std::string Trace::csv_header() const {
   std::string out = "time [s]";
   for (const SignalInfo& s : signals_) {
     out += ',';
@@ -21,15 +40,26 @@ std::string Trace::csv(std::int64_t base_clock_ns) const {
     if (!s.unit.empty()) out += fmt::format(" [{}]", s.unit);
   }
   out += '\n';
-  for (std::size_t r = 0; r < rows_; ++r) {
-    out += format_seconds(ticks_[r] * base_clock_ns);
-    for (std::size_t c = 0; c < signals_.size(); ++c) {
+  return out;
+}
+
+std::string Trace::csv(std::int64_t base_clock_ns) const {
+  std::string out = csv_header();
+  append_csv_rows(out, signals_, base_clock_ns, ticks_.data(), values_.data(), held_);
+  return out;
+}
+
+void append_csv_rows(std::string& out, const std::vector<SignalInfo>& signals, std::int64_t base_clock_ns,
+                     const std::int64_t* ticks, const double* values, std::size_t n) {
+  const std::size_t w = signals.size();
+  for (std::size_t r = 0; r < n; ++r) {
+    append_seconds(out, ticks[r] * base_clock_ns);
+    for (std::size_t c = 0; c < w; ++c) {
       out += ',';
-      out += format_value(value(r, c), signals_[c].slot.type);
+      append_value(out, values[r * w + c], signals[c].slot.type);
     }
     out += '\n';
   }
-  return out;
 }
 
 }  // namespace fbc

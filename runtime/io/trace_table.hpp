@@ -21,6 +21,9 @@ struct TraceTable {
   std::vector<std::string> names, units;
   std::vector<double> time;                 // s
   std::vector<std::vector<double>> columns;  // one per name
+  // Set when each column has times of its own (a plot's bounded copy of a long run); `time` is then empty.
+  std::vector<std::vector<double>> column_time;
+  double sample_period_s = 0;  // the trace's sampling time, where `time` cannot say it
   std::vector<std::string> comments;        // the CSV's '#' lines, without the '# '
   // Where it was read from, for messages (empty when made from a Trace):
   int header_line = 0;
@@ -30,7 +33,10 @@ struct TraceTable {
   int find(std::string_view name) const;  // column index or -1
   // Column `name` converted to `unit` (e.g. rad/s to rpm); empty when the name is empty or not traced.
   std::vector<double> column_in(const std::string& name, std::string_view unit) const;
-  double sample_s() const { return time.size() > 1 ? time[1] - time[0] : 0; }
+  const std::vector<double>& time_of(std::size_t column) const {
+    return column_time.empty() ? time : column_time[column];
+  }
+  double sample_s() const { return sample_period_s > 0 ? sample_period_s : time.size() > 1 ? time[1] - time[0] : 0; }
 };
 
 TraceTable to_table(const Trace& t, std::int64_t base_clock_ns);

@@ -224,7 +224,7 @@ plot::Figure experiment_plot(const ExperimentSpec& x, const TraceTable& t, const
                     bool dashed) -> std::optional<plot::Series> {
     auto v = t.column_in(name, unit);
     if (v.empty()) return std::nullopt;
-    return plot::Series{label, t.time, std::move(v), color, dashed};
+    return plot::Series{label, t.time_of(static_cast<std::size_t>(t.find(name))), std::move(v), color, dashed};
   };
   plot::Panel speed{"Speed", "speed [rpm]", {}, {}, {}, {}};
   if (auto s = series(x.speed_ref, "rpm", "reference", kGray, true)) speed.series.push_back(*s);
@@ -235,13 +235,14 @@ plot::Figure experiment_plot(const ExperimentSpec& x, const TraceTable& t, const
   if (auto s = series(x.torque_dyno, "N·m", "dynamometer", kRed, false)) torque.series.push_back(*s);
   if (const int c = x.saturated.empty() ? -1 : t.find(x.saturated); c >= 0) {
     const auto& v = t.columns[static_cast<std::size_t>(c)];
+    const auto& time = t.time_of(static_cast<std::size_t>(c));
     const double dt = t.sample_s();
     for (std::size_t k = 0; k < v.size(); ++k) {
       if (v[k] == 0) continue;
-      if (!torque.bands.empty() && std::abs(torque.bands.back().second - t.time[k]) < dt * 1.5)
-        torque.bands.back().second = t.time[k] + dt;
+      if (!torque.bands.empty() && std::abs(torque.bands.back().second - time[k]) < dt * 1.5)
+        torque.bands.back().second = time[k] + dt;
       else
-        torque.bands.emplace_back(t.time[k], t.time[k] + dt);
+        torque.bands.emplace_back(time[k], time[k] + dt);
     }
     torque.band_label = "dyno at limit";
   }
@@ -269,7 +270,7 @@ plot::Figure trace_plot(const TraceTable& t, const std::string& title, const std
     auto [it, fresh] = panel_of.emplace(unit, fig.panels.size());
     if (fresh) fig.panels.push_back({unit.empty() ? "Signals" : unit, unit.empty() ? "value" : "[" + unit + "]", {}, {}, {}, {}});
     auto& p = fig.panels[it->second];
-    p.series.push_back({t.names[c], t.time, t.columns[c], kColors[p.series.size() % 7], false});
+    p.series.push_back({t.names[c], t.time_of(c), t.columns[c], kColors[p.series.size() % 7], false});
   }
   return fig;
 }

@@ -1,6 +1,11 @@
 #include "runtime/sim/simulation.hpp"
 
+#include <sys/statvfs.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <ostream>
 
@@ -20,7 +25,7 @@ namespace fbc {
 namespace {
 
 constexpr std::int64_t kMaxTicks = 20'000'000'000;  // a run longer than this is surely a typo
-constexpr double kMaxTraceBytes = 4e9;              // a quarter of this machine class's memory
+constexpr double kMaxTraceFileBytes = 100e9;        // a trace.csv beyond this is surely not wanted
 
 }  // namespace
 
@@ -98,15 +103,6 @@ std::optional<RunPlan> plan_run(const CompiledChart& c, const std::string& durat
     bad = true;
   }
   if (bad) return std::nullopt;
-  // The trace is held in memory, reserved up front (the cyclic path allocates nothing): bound it.
-  const double rows = static_cast<double>((p.ticks + p.sample_ticks - 1) / p.sample_ticks);
-  const double bytes = rows * static_cast<double>(p.signals.size() + 1) * 8;
-  if (bytes > kMaxTraceBytes) {
-    err << fmt::format("error: the trace would take {:.1f} GB ({:.0f} rows x {} signals); trace fewer signals, "
-                       "sample less often (--sample) or run shorter (--duration)\n",
-                       bytes / 1e9, rows, p.signals.size());
-    return std::nullopt;
-  }
   return p;
 }
 
@@ -115,7 +111,7 @@ RunResult simulate(const std::shared_ptr<const CompiledChart>& c, const RunPlan&
   if (plan.native) ctx.use_native(plan.native);
   FaultMonitor monitor(*c);
   RunResult r{Trace(plan.signals, plan.sample_ticks,
-                    static_cast<std::size_t>((plan.ticks + plan.sample_ticks - 1) / plan.sample_ticks)),
+                    static_cast<std::size_t>((plan.ticks + plan.sample_ticks - 1) / plan.sample_ticks), plan.sinks),
               std::nullopt,
               {},
               {},
@@ -143,10 +139,99 @@ RunResult simulate(const std::shared_ptr<const CompiledChart>& c, const RunPlan&
     // At every tick, so a fault is reported at the tick it happened in (a few slots: FaultMonitor).
     if ((r.fault = monitor.check(ctx))) break;
   }
+  r.trace.finish();
   r.ticks = ctx.tick();
   for (std::size_t g = 0; g < c->groups.size(); ++g) r.runs.push_back(ctx.runs(g));
   if (meter) r.figures = meter->figures();
   return r;
+}
+
+double trace_file_bytes(const RunPlan& p) {
+  // Typical printed widths: "12.345678" seconds, a float's shortest form, a double's, an integer.
+  double row = 12;
+  for (const SignalInfo& s : p.signals)
+    row += 1 + (s.slot.type == DataType::LREAL ? 19 : s.slot.type == DataType::REAL ? 11 : s.slot.type == DataType::BOOL ? 1 : 6);
+  return row * static_cast<double>((p.ticks + p.sample_ticks - 1) / p.sample_ticks);
+}
+
+bool trace_fits(const RunPlan& p, const OutputSet& set, std::string* why) {
+  const double bytes = trace_file_bytes(p);
+  const double rows = static_cast<double>((p.ticks + p.sample_ticks - 1) / p.sample_ticks);
+  struct statvfs fs {};
+  // Written twice at the end (the rows, then trace.csv), so twice the room.
+  const double free = statvfs(set.staging_path("").c_str(), &fs) == 0
+                          ? static_cast<double>(fs.f_bavail) * static_cast<double>(fs.f_frsize)
+                          : 1e300;
+  if (bytes <= kMaxTraceFileBytes && 2 * bytes <= free) return true;
+  *why = fmt::format("the trace would take about {:.1f} GB on disk ({:.0f} rows x {} signal(s)); {}: trace fewer "
+                     "signals, sample less often (--sample) or run shorter (--duration)",
+                     bytes / 1e9, rows, p.signals.size(),
+                     bytes > kMaxTraceFileBytes ? fmt::format("more than {:.0f} GB is surely not wanted", kMaxTraceFileBytes / 1e9)
+                                                : fmt::format("the file system of '{}' has {:.1f} GB free, and it is "
+                                                              "written twice",
+                                                              set.dir(), free / 1e9));
+  return false;
+}
+
+bool trace_fits_in_memory(const RunPlan& p, std::string* why) {
+  const double rows = static_cast<double>((p.ticks + p.sample_ticks - 1) / p.sample_ticks);
+  // The rows (8 bytes a value, 8 a tick), their table, their CSV text and the plot's series: about 4 times.
+  const double bytes = 4 * rows * static_cast<double>(p.signals.size() + 1) * 8;
+  if (bytes <= 4e9) return true;
+  *why = fmt::format("the trace would take about {:.1f} GB of memory ({:.0f} rows x {} signal(s)); sample less often "
+                     "(--sample) or run shorter (--duration)",
+                     bytes / 1e9, rows, p.signals.size());
+  return false;
+}
+
+TraceRecording::TraceRecording(std::FILE* rows, const CompiledChart& c, const RunPlan& plan)
+    : rows_(rows),
+      columns_(Trace(plan.signals, 1, 0).csv_header()),
+      csv_(rows, plan.signals, c.base_clock_ns),
+      plot_(plan.signals, c.base_clock_ns, plan.sample_ticks,
+            static_cast<std::size_t>((plan.ticks + plan.sample_ticks - 1) / plan.sample_ticks),
+            c.experiment && c.experiment->detail_from_ns && c.experiment->detail_to_ns
+                ? std::optional{std::pair{*c.experiment->detail_from_ns / c.base_clock_ns,
+                                          *c.experiment->detail_to_ns / c.base_clock_ns}}
+                : std::nullopt) {}
+
+TraceRecording::~TraceRecording() {
+  if (rows_) std::fclose(rows_);
+}
+
+std::unique_ptr<TraceRecording> TraceRecording::start(OutputSet& set, const CompiledChart& c, RunPlan& plan,
+                                                      std::string* why) {
+  std::FILE* rows = set.scratch("trace.rows", why);
+  if (!rows) return nullptr;
+  std::unique_ptr<TraceRecording> t(new TraceRecording(rows, c, plan));
+  plan.sinks = {&t->csv_, &t->plot_};
+  return t;
+}
+
+bool TraceRecording::write(OutputSet& set, const std::string& head, std::string* why) {
+  const auto failed = [&](int e) {
+    *why = fmt::format("cannot write '{}': {}", set.path("trace.csv"), std::strerror(e));
+    return false;
+  };
+  if (!csv_.ok()) return failed(csv_.error());
+  if (std::fflush(rows_) != 0 || std::fseek(rows_, 0, SEEK_SET) != 0) return failed(errno);
+  std::FILE* out = set.create("trace.csv", why);
+  if (!out) return false;
+  bool ok = std::fwrite(head.data(), 1, head.size(), out) == head.size() &&
+            std::fwrite(columns_.data(), 1, columns_.size(), out) == columns_.size();
+  std::vector<char> buf(1 << 20);
+  for (std::size_t n; ok && (n = std::fread(buf.data(), 1, buf.size(), rows_)) > 0;)
+    ok = std::fwrite(buf.data(), 1, n, out) == n;
+  int e = ok && std::ferror(rows_) ? EIO : errno;
+  ok = ok && !std::ferror(rows_);
+  if (std::fclose(out) != 0 && ok) {
+    ok = false;
+    e = errno;
+  }
+  std::fclose(rows_);
+  rows_ = nullptr;
+  unlink(set.staging_path("trace.rows").c_str());  // its disk back before the rest is written
+  return ok || failed(e ? e : EIO);
 }
 
 std::vector<std::string> run_output_family() { return {"trace.csv", "summary.csv", "plot.svg"}; }
@@ -156,7 +241,7 @@ std::string status_line(const RunResult& r) {
 }
 
 std::optional<std::vector<SummaryFigure>> write_run_outputs(const CompiledChart& c, const RunResult& r,
-                                                            const RunOutputs& o, OutputSet& set,
+                                                            const RunOutputs& o, OutputSet& set, TraceRecording& trace,
                                                             const std::vector<std::string>& set_args,
                                                             std::ostream& err) {
   std::vector<std::string> lines = provenance(c, set_args);
@@ -164,14 +249,19 @@ std::optional<std::vector<SummaryFigure>> write_run_outputs(const CompiledChart&
   if (c.experiment) lines.push_back("roles: " + roles_line(*c.experiment));
   lines.push_back(status_line(r));
   const std::string head = comment_head(lines);
-  OutputFiles files{{"trace.csv", head + r.trace.csv(c.base_clock_ns)}};
+  std::string why;
+  if (!trace.write(set, head, &why)) {
+    err << "error: " << why << '\n';
+    return std::nullopt;
+  }
+  OutputFiles files;
   std::vector<SummaryFigure> figures;
-  const TraceTable table = to_table(r.trace, c.base_clock_ns);
   if (o.summary && c.experiment) {
     figures = r.figures;
     files.emplace_back("summary.csv", head + summary_csv(figures));
   }
   if (o.plot) {
+    const TraceTable table = trace.plot_table();
     const std::string title = c.experiment && !c.experiment->doc.empty() ? c.name + ": " + c.experiment->doc : c.name;
     const std::string subtitle = fmt::format("{} · fbchart {}{}", c.path, lines[0].substr(8),
                                              r.fault ? " · INCOMPLETE: " + *r.fault : "");
@@ -179,7 +269,6 @@ std::optional<std::vector<SummaryFigure>> write_run_outputs(const CompiledChart&
                                           : trace_plot(table, title, subtitle);
     files.emplace_back("plot.svg", with_metadata(plot::render_svg(fig), head));
   }
-  std::string why;
   for (const auto& [name, content] : files)
     if (!set.add(name, content, &why)) {
       err << "error: " << why << '\n';

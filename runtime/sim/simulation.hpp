@@ -18,6 +18,7 @@
 #include "runtime/sim/experiment_report.hpp"
 #include "runtime/sim/replay.hpp"
 #include "runtime/io/trace.hpp"
+#include "runtime/io/trace_stream.hpp"
 #include "runtime/io/trace_table.hpp"
 
 namespace fbc {
@@ -34,6 +35,7 @@ struct RunPlan {
   // The experiment's real chart (the same DUT on its real load), run in step for the load figures.
   std::shared_ptr<const CompiledChart> real;
   std::vector<std::shared_ptr<const Replay>> inputs;  // recordings driving interface inputs, each before every tick
+  std::vector<TraceSink*> sinks;  // set: the trace's rows go to them as the run goes (TraceRecording), none kept
 };
 
 // Empty strings/lists take the experiment's values, then the defaults (1 s; the
@@ -53,6 +55,39 @@ struct RunResult {
 
 RunResult simulate(const std::shared_ptr<const CompiledChart>& c, const RunPlan& plan);
 
+// Whether the trace of `p` fits on the file system of `set` (written twice at
+// the end) and under 100 GB; says why not.
+bool trace_fits(const RunPlan& p, const OutputSet& set, std::string* why);
+
+// Whether a trace of `p` kept in memory (twin) fits in 4 GB, counted with the
+// copies its outputs make (the table, the CSV text, the plot): says why not.
+bool trace_fits_in_memory(const RunPlan& p, std::string* why);
+
+// A run's trace on its way to disk: its rows are written as CSV into the output
+// set's staging folder as they are taken, and a bounded copy is kept for the
+// plot (TracePlotCopy), so a run's memory does not grow with its duration.
+class TraceRecording {
+ public:
+  // Makes `plan` stream its trace here.
+  static std::unique_ptr<TraceRecording> start(OutputSet& set, const CompiledChart& c, RunPlan& plan,
+                                               std::string* why);
+  ~TraceRecording();
+  TraceRecording(const TraceRecording&) = delete;
+  TraceRecording& operator=(const TraceRecording&) = delete;
+
+  // trace.csv into the set: `head`, the column names, then the rows written while the run ran.
+  bool write(OutputSet& set, const std::string& head, std::string* why);
+  TraceTable plot_table() const { return plot_.table(); }
+  bool plot_enveloped() const { return plot_.enveloped(); }
+
+ private:
+  TraceRecording(std::FILE* rows, const CompiledChart& c, const RunPlan& plan);
+  std::FILE* rows_;
+  std::string columns_;  // the CSV's header line
+  TraceCsvWriter csv_;
+  TracePlotCopy plot_;
+};
+
 // The files a run writes into its output folder.
 struct RunOutputs {
   bool summary = false;  // summary.csv (experiments)
@@ -66,7 +101,7 @@ std::vector<std::string> run_output_family();
 // summary figures (empty without an experiment), or nullopt after reporting a
 // write error (nothing published).
 std::optional<std::vector<SummaryFigure>> write_run_outputs(const CompiledChart& c, const RunResult& r,
-                                                            const RunOutputs& o, OutputSet& set,
+                                                            const RunOutputs& o, OutputSet& set, TraceRecording& trace,
                                                             const std::vector<std::string>& set_args,
                                                             std::ostream& err);
 

@@ -232,7 +232,9 @@ TEST_CASE("run: bad arguments are reported with what would be right", "[cli]") {
   CHECK_THAT(r.err, Catch::Contains("not a whole number of base-clock ticks (250 µs)"));
   r = run_fbchart("run '" + chart + "' --duration 2000000s --sample 250us --out '" + out + "'");
   CHECK(r.exit_code == 2);
-  CHECK_THAT(r.err, Catch::Contains("error: the trace would take 128.0 GB (8000000000 rows x 1 signals)"));
+  // 8e9 rows of about 24 bytes: over the 100 GB a trace may take.
+  CHECK_THAT(r.err, Catch::Contains("error: the trace would take about 192.0 GB on disk (8000000000 rows x 1 signal(s)); "
+                                    "more than 100 GB is surely not wanted"));
   r = run_fbchart("run");
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Catch::Contains("chart is required"));

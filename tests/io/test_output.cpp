@@ -1,5 +1,6 @@
 // Output sets: all or none, no mix of two runs, nothing through a link, no
 // temporary left by a failure or a stop (issue 16).
+#include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/mount.h>
@@ -242,12 +243,12 @@ TEST_CASE("fbchart run: SIGTERM, SIGINT and SIGHUP stop it cleanly: nothing publ
   }
 }
 
-TEST_CASE("fbchart run: a full disk fails the run with the reason and publishes nothing", "[output][cli]") {
+TEST_CASE("fbchart run: a full disk: refused before the run, or failing it, and nothing published", "[output][cli]") {
   TempDir tmp;
   const fs::path disk = tmp.path() / "disk";
   fs::create_directory(disk);
-  if (geteuid() != 0 || mount("tmpfs", disk.c_str(), "tmpfs", 0, "size=256k") != 0) {
-    WARN("a small tmpfs cannot be mounted here (needs root): the full-disk case is not run");
+  if (geteuid() != 0 || mount("tmpfs", disk.c_str(), "tmpfs", 0, "size=64m") != 0) {
+    WARN("a small tmpfs cannot be mounted here (needs root): the full-disk cases are not run");
     return;
   }
   struct Unmount {
@@ -255,9 +256,34 @@ TEST_CASE("fbchart run: a full disk fails the run with the reason and publishes 
     ~Unmount() { umount(at.c_str()); }
   } unmount{disk.string()};
   const std::string chart = tmp.write("ramp.xml", kRampChart);
-  // 100 000 rows (at the group's 1 ms) of about 20 bytes: 2 MB, more than the 256 kB there is.
-  const auto r = run_fbchart("run '" + chart + "' --duration 100s --out '" + (disk / "out").string() + "'");
-  CHECK(r.exit_code == 1);
-  CHECK(r.err.find("No space left on device") != std::string::npos);
+  const std::string out = (disk / "out").string();
+
+  // 4e6 rows (at the group's 1 ms) of about 24 bytes: more than the 64 MB there are, said before the run.
+  auto r = run_fbchart("run '" + chart + "' --duration 4000s --out '" + out + "'");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("error: the trace would take about 0.1 GB on disk (4000000 rows x 1 signal(s)); the file system of '" +
+                   out + "' has 0.1 GB free") != std::string::npos);
   CHECK(listing(disk).empty());
+
+  // It fits when the run starts; then the disk fills up while it runs.
+  const pid_t pid =
+      spawn_fbchart({"run", chart, "--duration", "20000s", "--sample", "1s", "--out", out}, tmp.file("err"));
+  REQUIRE(wait_for_staging(disk, "out", pid));
+  {
+    const int fd = open((disk / "filler").c_str(), O_WRONLY | O_CREAT, 0600);
+    REQUIRE(fd >= 0);
+    std::vector<char> block(1 << 20, 'x');
+    while (write(fd, block.data(), block.size()) > 0) {
+    }
+    for (std::size_t n = 4096; n > 0; n /= 2)
+      while (write(fd, block.data(), n) > 0) {
+      }
+    close(fd);
+  }
+  int status = 0;
+  REQUIRE(waitpid(pid, &status, 0) == pid);
+  CHECK(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 1);
+  CHECK(read_file(tmp.file("err")).find("No space left on device") != std::string::npos);
+  CHECK(listing(disk) == "filler ");
 }
