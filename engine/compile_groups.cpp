@@ -64,6 +64,8 @@ bool Compiler::check_clock_and_groups() {
   std::stable_sort(out_->groups.begin(), out_->groups.end(), [](const auto& a, const auto& b) {
     return a.sampling_ns != b.sampling_ns ? a.sampling_ns < b.sampling_ns : a.number < b.number;
   });
+  group_index_.clear();
+  for (std::size_t k = 0; k < out_->groups.size(); ++k) group_index_.emplace(out_->groups[k].number, static_cast<int>(k));
   return ok;
 }
 
@@ -111,9 +113,8 @@ std::optional<std::int64_t> Compiler::sampling_from_param(const GroupDecl& g) {
 }
 
 int Compiler::group_index(int number) const {
-  for (std::size_t k = 0; k < out_->groups.size(); ++k)
-    if (out_->groups[k].number == number) return static_cast<int>(k);
-  return -1;
+  const auto it = group_index_.find(number);
+  return it == group_index_.end() ? -1 : it->second;
 }
 
 std::string Compiler::groups_list() const {

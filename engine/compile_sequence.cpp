@@ -20,16 +20,37 @@
 
 namespace fbc::compile_detail {
 
+const std::vector<std::size_t>& Compiler::items_of(Scope& sc, int group) {
+  static const std::vector<std::size_t> kNone;
+  auto it = items_by_group_.find(&sc);
+  if (it == items_by_group_.end()) {
+    std::unordered_map<int, std::vector<std::size_t>> by;
+    for (std::size_t k = 0; k < sc.order.size(); ++k) {
+      const auto& item = sc.order[k];
+      if (std::holds_alternative<int>(item)) {
+        by[flat_[static_cast<std::size_t>(std::get<int>(item))].group_number].push_back(k);
+        continue;
+      }
+      Scope& sub = *std::get<Scope*>(item);
+      items_of(sub, 0);  // makes the sub-chart's index
+      for (const auto& [g, items] : items_by_group_.at(&sub)) by[g].push_back(k);
+    }
+    it = items_by_group_.emplace(&sc, std::move(by)).first;
+  }
+  const auto g = it->second.find(group);
+  return g == it->second.end() ? kNone : g->second;
+}
+
 std::vector<int> Compiler::local_sequence(Scope& sc, int group) {
   // A unit is a block, or a sub-chart's whole sequence: its blocks are members[first, second).
   std::vector<int> members;
   std::vector<std::pair<std::size_t, std::size_t>> units;
   std::vector<const BlockDecl*> explicit_at;
-  for (const auto& item : sc.order) {
+  for (const std::size_t k : items_of(sc, group)) {
+    const auto& item = sc.order[k];
     if (std::holds_alternative<int>(item)) {
       const int id = std::get<int>(item);
       const FlatBlock& fb = flat_[static_cast<std::size_t>(id)];
-      if (fb.group_number != group) continue;
       units.emplace_back(members.size(), members.size() + 1);
       members.push_back(id);
       explicit_at.push_back(fb.decl->seq ? fb.decl : nullptr);

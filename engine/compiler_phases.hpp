@@ -15,6 +15,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <variant>
 #include <vector>
 
@@ -87,7 +88,9 @@ class Compiler {
   // sampling="Ts": the value of parameter Ts (or its --set override), in whole ns.
   std::optional<std::int64_t> sampling_from_param(const GroupDecl& g);
 
+  // Index in out_->groups of group `number`, or -1 (a map made once the groups are sorted).
   int group_index(int number) const;
+  std::unordered_map<int, int> group_index_;
 
   std::string groups_list() const;
 
@@ -156,6 +159,10 @@ class Compiler {
 
   // ---- run sequence --------------------------------------------------------
   std::vector<int> local_sequence(Scope& sc, int group);
+  // The items of sc.order with a block of `group` (a sub-chart's, at any depth): made once per
+  // scope, so each group's sequence costs its own blocks, not the chart's (100 000 groups).
+  const std::vector<std::size_t>& items_of(Scope& sc, int group);
+  std::unordered_map<const Scope*, std::unordered_map<int, std::vector<std::size_t>>> items_by_group_;
 
   // Calls fn(v, k, u) for every input pin k of block v that reads an output of
   // block u in the same group. Inputs of plant models don't count: a plant

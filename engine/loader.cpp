@@ -562,12 +562,13 @@ class Loader {
     }
     if (!num) return;
     g.number = *num;
-    for (const auto& o : c.groups)
-      if (o.number == g.number) {
-        diags_.error(g.loc, fmt::format("<group>: runtime group {} is defined twice (first at {})", g.number,
-                                        o.loc.str()));
-        return;
-      }
+    // A map per chart, not a scan of the groups read so far: 100 000 groups took a minute.
+    const auto [first, fresh] = group_numbers_[&c].emplace(g.number, c.groups.size());
+    if (!fresh) {
+      diags_.error(g.loc, fmt::format("<group>: runtime group {} is defined twice (first at {})", g.number,
+                                      c.groups[first->second].loc.str()));
+      return;
+    }
     c.groups.push_back(g);
   }
 
@@ -841,6 +842,7 @@ class Loader {
   int depth_ = 0;
   std::vector<std::string> stack_;
   std::map<std::string, std::shared_ptr<ChartDoc>> cache_;
+  std::unordered_map<const ChartDoc*, std::unordered_map<int, std::size_t>> group_numbers_;  // per chart: number -> index
 };
 
 }  // namespace

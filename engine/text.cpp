@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 #include <numeric>
+#include <optional>
 
 namespace fbc {
 
@@ -27,15 +28,50 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
   return row[b.size()];
 }
 
+namespace {
+
+// Whether edit_distance(a, b) <= limit, and then the distance: only cells within `limit` of the
+// diagonal can be, and a row past the limit ends it (a hint over a million signal names).
+std::optional<std::size_t> distance_within(std::string_view a, std::string_view b, std::size_t limit,
+                                           std::vector<std::size_t>& row) {
+  if ((a.size() > b.size() ? a.size() - b.size() : b.size() - a.size()) > limit) return std::nullopt;
+  constexpr std::size_t kFar = static_cast<std::size_t>(-1) / 2;
+  row.assign(b.size() + 1, kFar);
+  for (std::size_t j = 0; j <= std::min(b.size(), limit); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    const std::size_t lo = i > limit ? i - limit : 1, hi = std::min(b.size(), i + limit);
+    std::size_t diag = row[lo - 1];
+    row[lo - 1] = lo == 1 && i <= limit ? i : kFar;
+    std::size_t best = row[lo - 1];
+    for (std::size_t j = lo; j <= hi; ++j) {
+      const std::size_t up = row[j];
+      const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
+                        std::tolower(static_cast<unsigned char>(b[j - 1]));
+      row[j] = std::min({up + 1, row[j - 1] + 1, diag + (same ? 0 : 1)});
+      diag = up;
+      best = std::min(best, row[j]);
+    }
+    if (hi < b.size()) row[hi + 1] = kFar;
+    if (best > limit) return std::nullopt;
+  }
+  return row[b.size()] <= limit ? std::optional(row[b.size()]) : std::nullopt;
+}
+
+}  // namespace
+
+std::optional<std::size_t> edit_distance_within(std::string_view a, std::string_view b, std::size_t limit) {
+  std::vector<std::size_t> row;
+  return distance_within(a, b, limit, row);
+}
+
 std::vector<std::string> nearest_names(std::string_view name, const std::vector<std::string_view>& candidates,
                                        std::size_t n) {
   std::vector<std::pair<std::size_t, std::string_view>> scored;
   // Short names allow one edit, longer ones about one in three.
   const std::size_t limit = std::max<std::size_t>(1, (name.size() + 1) / 3);
-  for (auto c : candidates) {
-    const std::size_t d = edit_distance(name, c);
-    if (d <= limit) scored.emplace_back(d, c);
-  }
+  std::vector<std::size_t> row;
+  for (auto c : candidates)
+    if (const auto d = distance_within(name, c, limit, row)) scored.emplace_back(*d, c);
   std::stable_sort(scored.begin(), scored.end(), [](auto& x, auto& y) { return x.first < y.first; });
   // Only the closest: "did you mean 'Y'" beats a list with every name two edits away.
   std::vector<std::string> out;

@@ -29,6 +29,8 @@ class Subject {
 };
 
 std::size_t edit_distance(std::string_view a, std::string_view b);  // case-insensitive Levenshtein
+// edit_distance(a, b) when it is at most `limit`, else nullopt: O(limit · |a|), for hints over many names.
+std::optional<std::size_t> edit_distance_within(std::string_view a, std::string_view b, std::size_t limit);
 
 // Up to n of the candidates closest to name (all at the same, smallest distance); none when nothing is close.
 std::vector<std::string> nearest_names(std::string_view name, const std::vector<std::string_view>& candidates,

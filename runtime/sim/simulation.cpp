@@ -85,7 +85,8 @@ std::optional<RunPlan> plan_run(const CompiledChart& c, const std::string& durat
     return std::nullopt;
   }
   std::vector<std::string> all_names;  // only when a name is wrong
-  std::vector<std::string_view> all;
+  std::vector<std::string_view> all, near;
+  std::size_t hinted = 0;
   bool bad = false;
   for (const auto& n : names) {
     if (auto sg = c.find_signal(n)) {
@@ -97,7 +98,15 @@ std::optional<RunPlan> plan_run(const CompiledChart& c, const std::string& durat
       all_names = c.signal_names();
       all.assign(all_names.begin(), all_names.end());
     }
-    const std::string hint = did_you_mean(n, all);
+    // A hint costs a pass over every signal name: the block's own pins where it names a block
+    // ("b7.YY"), the first 10 wrong names only.
+    near.clear();
+    if (const auto dot = n.rfind('.'); dot != std::string::npos)
+      for (const std::string_view name : all)
+        if (name.size() > dot && name.compare(0, dot + 1, std::string_view(n).substr(0, dot + 1)) == 0)
+          near.push_back(name);
+    std::string hint = near.empty() ? std::string() : did_you_mean(n, near);
+    if (hint.empty() && hinted++ < 10) hint = did_you_mean(n, all);
     err << fmt::format("error: --trace {}: no such signal in chart '{}'; {}\n", n, c.name,
                        hint.empty() ? "signals are named block.PIN, an interface input/output, or a parameter" : hint);
     bad = true;

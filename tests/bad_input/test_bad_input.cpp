@@ -289,6 +289,48 @@ TEST_CASE("bad input: 100 000 unknown attributes on one element", "[bad_input]")
   check_capped(r, path, 100'000);
 }
 
+TEST_CASE("bad input: 100 000 runtime groups, one block in each; then each group defined twice", "[bad_input]") {
+  // Each group's run sequence once cost a pass over the whole chart, and each <group> a scan of those
+  // before it: 35 s to check (docs/hardening.md, "Limits").
+  TempDir tmp;
+  std::string groups, blocks;
+  for (int k = 1; k <= 100'000; ++k) {
+    groups += "<group number=\"" + std::to_string(k) + "\" sampling=\"1ms\"/>\n";
+    blocks += "<block type=\"ADD\" name=\"b" + std::to_string(k) + "\" group=\"" + std::to_string(k) + "\"/>\n";
+  }
+  const auto chart = [&](const std::string& g) {
+    return "<chart name=\"groups\" baseClock=\"125us\">\n<runtimeGroups>\n" + g + "</runtimeGroups>\n<blocks>\n" +
+           blocks + "</blocks>\n</chart>\n";
+  };
+  const std::string path = tmp.write("groups.xml", chart(groups));
+  Run r = run_guarded("check '" + path + "'");
+  check_no_crash_no_hang(r);
+  CHECK(r.exit_code == 0);
+  CHECK(first_diagnostic(r) == "ok: chart 'groups': 100000 blocks, 100000 runtime group(s), base clock 125 µs");
+  const std::string twice = tmp.write("twice.xml", chart(groups + groups));
+  r = run_guarded("check '" + twice + "'");
+  check_no_crash_no_hang(r);
+  CHECK(r.exit_code == 2);
+  CHECK(first_diagnostic(r) ==
+        twice + ":100003:1: error: <group>: runtime group 1 is defined twice (first at " + twice + ":3:1)");
+  check_capped(r, twice, 100'000);
+}
+
+TEST_CASE("bad input: 50 unknown --trace names on a 200 000-block chart, each with its hint", "[bad_input]") {
+  TempDir tmp;
+  std::string blocks;
+  for (int k = 0; k < 200'000; ++k) blocks += "<block type=\"ADD\" name=\"b" + std::to_string(k) + "\"/>\n";
+  const std::string path = tmp.write("many.xml", chart_with(blocks));
+  std::string names = "b7.Y";
+  for (int k = 0; k < 50; ++k) names += ",b" + std::to_string(k * 3999) + ".YY";
+  const Run r = run_guarded("run '" + path + "' --duration 1ms --trace " + names + " --out '" + tmp.file("out") + "'");
+  check_no_crash_no_hang(r);
+  CHECK(r.exit_code == 2);
+  const auto l = lines_of(r.err);
+  REQUIRE(l.size() == 50);
+  CHECK(l[1] == "error: --trace b3999.YY: no such signal in chart 'big'; did you mean 'b3999.Y'?");
+}
+
 TEST_CASE("bad input: 200 000 blocks each reading the next (feedback warnings), --strict", "[bad_input]") {
   TempDir tmp;
   std::string blocks;

@@ -38,3 +38,29 @@ TEST_CASE("invalid_utf8_at: valid multi-byte characters anywhere; a sequence cut
       }
   CHECK(invalid_utf8_at("") == std::string::npos);
 }
+
+TEST_CASE("edit_distance_within: the full distance where it is within the limit, else nothing", "[text]") {
+  // Random strings over a small alphabet (many near misses), every limit 0 ... 5, against the full
+  // dynamic programme.
+  std::uint64_t x = 88172645463325252ull;
+  const auto next = [&] { return x ^= x << 13, x ^= x >> 7, x ^= x << 17; };
+  const auto word = [&] {
+    std::string s(next() % 12, 'a');
+    for (char& c : s) c = "abcAB."[next() % 6];
+    return s;
+  };
+  for (int k = 0; k < 20'000; ++k) {
+    const std::string a = word(), b = word();
+    const std::size_t d = fbc::edit_distance(a, b);
+    for (std::size_t limit = 0; limit <= 5; ++limit) {
+      CAPTURE(a, b, limit);
+      const auto w = fbc::edit_distance_within(a, b, limit);
+      if (d <= limit) {
+        REQUIRE(w);
+        CHECK(*w == d);
+      } else {
+        CHECK(!w);
+      }
+    }
+  }
+}
