@@ -243,6 +243,29 @@ TEST_CASE("fbchart run: SIGTERM, SIGINT and SIGHUP stop it cleanly: nothing publ
   }
 }
 
+TEST_CASE("fbchart run: a stop the caller ignores (nohup) stays ignored", "[output][cli]") {
+  TempDir tmp;
+  const std::string chart = tmp.write("ramp.xml", kRampChart);
+  const fs::path out = tmp.path() / "out";
+  // The child inherits SIGHUP ignored, as under nohup.
+  struct sigaction ignore {}, old {};
+  ignore.sa_handler = SIG_IGN;
+  sigaction(SIGHUP, &ignore, &old);
+  const pid_t pid = spawn_fbchart({"run", chart, "--duration", "100000s", "--sample", "100s", "--out", out.string()},
+                                  tmp.file("err"));
+  sigaction(SIGHUP, &old, nullptr);
+  REQUIRE(wait_for_staging(tmp.path(), "out", pid));
+  REQUIRE(kill(pid, SIGHUP) == 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  int status = 0;
+  CHECK(waitpid(pid, &status, WNOHANG) == 0);  // still running
+  REQUIRE(kill(pid, SIGTERM) == 0);
+  REQUIRE(waitpid(pid, &status, 0) == pid);
+  CHECK(WIFSIGNALED(status));
+  CHECK(WTERMSIG(status) == SIGTERM);
+  CHECK(listing(tmp.path()) == "err ramp.xml ");
+}
+
 TEST_CASE("fbchart run: a full disk: refused before the run, or failing it, and nothing published", "[output][cli]") {
   TempDir tmp;
   const fs::path disk = tmp.path() / "disk";
