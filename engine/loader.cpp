@@ -185,11 +185,11 @@ class SourceMap {
 
 class Loader {
  public:
-  explicit Loader(Diagnostics& d) : diags_(d) {}
+  explicit Loader(Diagnostics& d, ChartFiles files = {}) : diags_(d), files_(std::move(files)) {}
 
   std::shared_ptr<ChartDoc> load_file(const std::string& path, const SourceLoc& from, int depth) {
     std::error_code ec;
-    const fs::path canonical = fs::weakly_canonical(fs::path(path), ec);
+    const fs::path canonical = files_ ? fs::path(path).lexically_normal() : fs::weakly_canonical(fs::path(path), ec);
     const std::string key = ec ? path : canonical.string();
     if (std::find(stack_.begin(), stack_.end(), key) != stack_.end()) {
       std::string chain;
@@ -203,6 +203,19 @@ class Loader {
       return nullptr;
     }
     if (auto it = cache_.find(key); it != cache_.end()) return it->second;
+    if (files_) {
+      std::optional<std::string> given = files_(key);
+      if (!given) {
+        diags_.error(from.file ? from : SourceLoc{intern_file_name(path), 0, 0},
+                     fmt::format("cannot read chart file '{}': no such file", path));
+        return nullptr;
+      }
+      stack_.push_back(key);
+      auto chart = load_text(*given, path, depth);
+      stack_.pop_back();
+      cache_[key] = chart;
+      return chart;
+    }
 
     // A regular file only: a folder cannot be read, /dev/zero has no end, opening a FIFO waits for a writer.
     std::ifstream in;
@@ -300,7 +313,7 @@ class Loader {
 
   std::shared_ptr<ChartDoc> load_root_text(std::string& text, const std::string& path) {
     std::error_code ec;
-    const fs::path canonical = fs::weakly_canonical(fs::path(path), ec);
+    const fs::path canonical = files_ ? fs::path(path).lexically_normal() : fs::weakly_canonical(fs::path(path), ec);
     stack_.push_back(ec ? path : canonical.string());
     return load_text(text, path, 0);
   }
@@ -843,6 +856,7 @@ class Loader {
   std::vector<std::string> stack_;
   std::map<std::string, std::shared_ptr<ChartDoc>> cache_;
   std::unordered_map<const ChartDoc*, std::unordered_map<int, std::size_t>> group_numbers_;  // per chart: number -> index
+  ChartFiles files_;  // set: sub-chart files come from here, not the disk
 };
 
 }  // namespace
@@ -854,6 +868,13 @@ std::shared_ptr<const ChartDoc> load_chart_file(const std::string& path, Diagnos
 
 std::shared_ptr<const ChartDoc> load_chart_text(std::string_view xml, const std::string& path, Diagnostics& diags) {
   Loader l(diags);
+  std::string text(xml);
+  return l.load_root_text(text, path);
+}
+
+std::shared_ptr<const ChartDoc> load_chart_text(std::string_view xml, const std::string& path, Diagnostics& diags,
+                                                ChartFiles files) {
+  Loader l(diags, std::move(files));
   std::string text(xml);
   return l.load_root_text(text, path);
 }

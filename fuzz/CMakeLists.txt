@@ -27,7 +27,11 @@ file(GLOB_RECURSE BLOCK_SOURCES CONFIGURE_DEPENDS ${ROOT}/blocks/*.cpp)
 add_library(fuzz_engine OBJECT ${ENGINE_SOURCES} ${BLOCK_SOURCES})
 target_include_directories(fuzz_engine PUBLIC ${ROOT})
 target_compile_definitions(fuzz_engine PUBLIC FBCHART_VERSION="fuzz")
-target_link_libraries(fuzz_engine PUBLIC fmt::fmt pugixml::pugixml Eigen3::Eigen)
+target_link_libraries(fuzz_engine PUBLIC fmt::fmt pugixml::pugixml Eigen3::Eigen ${CMAKE_DL_LIBS})
+# engine/native.cpp builds charts with a compiler at run time; the targets never call it, but it
+# must compile: the same definitions as the main build's.
+set_property(SOURCE ${ROOT}/engine/native.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  FBCHART_NATIVE_CXX="${CMAKE_CXX_COMPILER}" FBCHART_NATIVE_FLAGS="-O2" FBCHART_SOURCE_DIR="${ROOT}")
 
 add_executable(chart_fuzzer chart_fuzzer.cpp)
 target_link_libraries(chart_fuzzer PRIVATE fuzz_engine)

@@ -3,14 +3,11 @@
 // Input: one selector byte, then the chart text. 'S' loads the text as a
 // sub-chart file (sub.xml) of a fixed wrapper chart, which wires its inputs
 // and sets a parameter; anything else loads it as the top chart (sub.xml then
-// does not exist). Whatever the
+// does not exist; no file is read from or written to the disk). Whatever the
 // text, load + compile must return (a chart or errors), never crash or hang.
-#include <unistd.h>
-
 #include <cstdint>
 #include <cstdlib>
-#include <filesystem>
-#include <fstream>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -33,15 +30,6 @@ const char* kWrapper = R"(<chart name="wrapper" baseClock="125us">
 </chart>
 )";
 
-const std::filesystem::path& folder() {
-  static const std::filesystem::path dir = [] {
-    auto d = std::filesystem::temp_directory_path() / ("fbchart-fuzz-" + std::to_string(getpid()));
-    std::filesystem::create_directories(d);
-    return d;
-  }();
-  return dir;
-}
-
 void compile_doc(const std::shared_ptr<const fbc::ChartDoc>& doc, fbc::Diagnostics& d) {
   if (!doc) return;
   fbc::CompileOptions o;
@@ -58,13 +46,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (size == 0) return 0;
   const std::string_view text(reinterpret_cast<const char*>(data) + 1, size - 1);
   fbc::Diagnostics d;
-  if (data[0] == 'S') {
-    std::ofstream(folder() / "sub.xml", std::ios::binary | std::ios::trunc) << text;
-    compile_doc(fbc::load_chart_text(kWrapper, (folder() / "top.xml").string(), d), d);
-  } else {
-    std::filesystem::remove(folder() / "sub.xml");  // a file="sub.xml" finds none: each input stands alone
-    compile_doc(fbc::load_chart_text(text, (folder() / "fuzz.xml").string(), d), d);
-  }
+  // Files from memory, not the disk: writing sub.xml and removing it for each input cost more than
+  // loading it (docs/hardening.md, "Fuzzing").
+  const bool sub = data[0] == 'S';
+  const fbc::ChartFiles files = [&](const std::string& path) -> std::optional<std::string> {
+    if (sub && path == "/fuzz/sub.xml") return std::string(text);
+    return std::nullopt;  // every other file="..." finds none: each input stands alone
+  };
+  if (sub)
+    compile_doc(fbc::load_chart_text(kWrapper, "/fuzz/top.xml", d, files), d);
+  else
+    compile_doc(fbc::load_chart_text(text, "/fuzz/fuzz.xml", d, files), d);
   for (const auto& x : d.all()) (void)x.str();
   return 0;
 }

@@ -8,6 +8,7 @@
 #include <fmt/ranges.h>
 
 #include "engine/context.hpp"
+#include "engine/loader.hpp"
 #include "tests/support/chart_fixture.hpp"
 
 using namespace fbc;
@@ -254,4 +255,45 @@ TEST_CASE("the signal table is sorted by name and holds every connector, paramet
     CHECK(s->name == n);
   }
   CHECK(c->find_signal("a.integ.Y")->slot == c->find_signal("a_w")->slot);
+}
+
+TEST_CASE("sub-chart files from memory: read through ChartFiles, a missing one said so", "[subchart]") {
+  const std::string top = R"(<chart name="top" baseClock="1ms">
+  <runtimeGroups><group number="1" sampling="1ms"/></runtimeGroups>
+  <blocks>
+    <block type="ADD" name="src" group="1"><pin name="X1" value="2"/></block>
+    <subchart name="s" file="lib/gain.xml" group="1"><pin name="u" from="src.Y"/></subchart>
+  </blocks>
+</chart>
+)";
+  const std::string gain = R"(<chart name="gain" baseClock="1ms">
+  <interface><input name="u"/><output name="y" from="m.Y"/></interface>
+  <blocks><block type="MUL" name="m"><pin name="X1" input="u"/><pin name="X2" value="3"/></block></blocks>
+</chart>
+)";
+  std::vector<std::string> asked;
+  const fbc::ChartFiles files = [&](const std::string& path) -> std::optional<std::string> {
+    asked.push_back(path);
+    if (path == "/mem/lib/gain.xml") return gain;
+    return std::nullopt;
+  };
+  fbc::Diagnostics d;
+  const auto doc = fbc::load_chart_text(top, "/mem/top.xml", d, files);
+  INFO(fbc::testing::diag_text(d));
+  REQUIRE(doc);
+  CHECK(asked == std::vector<std::string>{"/mem/lib/gain.xml"});
+  const auto c = fbc::compile(*doc, {}, d);
+  INFO(fbc::testing::diag_text(d));
+  REQUIRE(c);
+  fbc::Context ctx(c);
+  ctx.step();
+  CHECK(ctx.read(c->find_signal("s.m.Y")->slot) == 6.0);
+
+  std::string other = top;
+  other.replace(other.find("lib/gain.xml"), 12, "lib/none.xml");
+  fbc::Diagnostics d2;
+  CHECK(!fbc::load_chart_text(other, "/mem/top.xml", d2, files));
+  INFO(fbc::testing::diag_text(d2));
+  CHECK(fbc::testing::diag_text(d2).find("/mem/top.xml:5:24: error: cannot read chart file '/mem/lib/none.xml': no such file") !=
+        std::string::npos);
 }
