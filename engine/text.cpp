@@ -83,7 +83,10 @@ std::vector<std::string> nearest_names(std::string_view name, const std::vector<
 void append_comma_list(std::string_view s, std::vector<std::string>& out) {
   for (std::size_t start = 0; start < s.size();) {
     const std::size_t comma = std::min(s.find(',', start), s.size());
-    if (comma > start) out.emplace_back(s.substr(start, comma - start));
+    std::string_view item = s.substr(start, comma - start);  // "n_r, n_em": the spaces are no part of a name
+    while (!item.empty() && std::isspace(static_cast<unsigned char>(item.front()))) item.remove_prefix(1);
+    while (!item.empty() && std::isspace(static_cast<unsigned char>(item.back()))) item.remove_suffix(1);
+    if (!item.empty()) out.emplace_back(item);
     start = comma + 1;
   }
 }

@@ -39,7 +39,8 @@ std::vector<std::string> nearest_names(std::string_view name, const std::vector<
 // "did you mean 'X'?" / "did you mean one of 'X', 'Y'?", or "" when nothing is close.
 std::string did_you_mean(std::string_view name, const std::vector<std::string_view>& candidates);
 
-// "a,b,,c" -> a, b, c appended to out: the name lists of --trace, --vary and trace="...".
+// "a, b,,c " -> a, b, c appended to out (spaces around an item dropped): the name lists of --trace,
+// --vary and trace="...".
 void append_comma_list(std::string_view s, std::vector<std::string>& out);
 // Every item of every argument, as append_comma_list splits them.
 std::vector<std::string> comma_list(const std::vector<std::string>& args);

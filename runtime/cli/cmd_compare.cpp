@@ -68,7 +68,7 @@ int compare(const CompareArgs& a, std::ostream& out, std::ostream& err) {
     const auto text = read_file(path);
     if (!text) {
       err << fmt::format("error: cannot read trace '{}'\n", path);
-      return kExitFailure;
+      return kExitInvalid;
     }
     std::string why;
     tables[k] = read_trace_csv(*text, path, &why);

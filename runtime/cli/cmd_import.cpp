@@ -54,7 +54,7 @@ int import_chart(const ImportArgs& a, std::ostream& out, std::ostream& err) {
   const auto text = read_file(a.file);
   if (!text) {
     err << fmt::format("error: cannot read '{}'\n", a.file);
-    return kExitFailure;
+    return kExitInvalid;
   }
   port::PlcopenImportOptions opt = a.opt;
   if (!a.out.empty()) opt.chart_file = fs::path(a.out).filename().string();

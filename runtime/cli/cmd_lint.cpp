@@ -39,7 +39,7 @@ int lint(const LintArgs& a, std::ostream& out, std::ostream& err) {
   if (!parse_bico(a.bico, o.bico, err)) return kExitInvalid;
   if (!std::ifstream(a.chart)) {
     err << fmt::format("error: cannot read '{}'\n", a.chart);
-    return kExitFailure;
+    return kExitInvalid;
   }
   Diagnostics d;
   const auto doc = load_chart_file(a.chart, d);

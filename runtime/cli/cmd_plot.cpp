@@ -27,7 +27,7 @@ int plot_trace(const PlotArgs& a, std::ostream& out, std::ostream& err) {
   const auto text = read_file(a.trace);
   if (!text) {
     err << fmt::format("error: cannot read trace '{}'\n", a.trace);
-    return kExitFailure;
+    return kExitInvalid;
   }
   std::string why;
   const auto table = read_trace_csv(*text, a.trace, &why);

@@ -266,7 +266,8 @@ const CommandRegistration reg{
        cmd.add_flag("--markdown", a->markdown, "the experiments' table as Markdown");
        cmd.add_option("--docs", a->docs,
                       "Markdown files whose '<!-- fbchart ARGS -->' regions are rewritten with what fbchart ARGS "
-                      "prints now");
+                      "prints now")
+           ->type_name("FILE ...");
        cmd.add_flag("--check", a->check, "with --docs: rewrite nothing; exit 1 when a file is stale");
        return [a] {
          if (!a->docs.empty() == !a->paths.empty()) {

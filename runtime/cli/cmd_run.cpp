@@ -65,9 +65,8 @@ std::optional<std::vector<std::shared_ptr<const Replay>>> load_inputs(const Comp
   std::vector<std::shared_ptr<const Replay>> v;
   bool bad = false;
   for (const std::string& path : a.inputs) {
-    bool io = false;
+    bool io = false;  // a recording that cannot be read is a wrong argument as any other (exit 2)
     auto r = load_replay(c, path, o, err, &io);
-    if (io) *code = kExitFailure;
     if (!r) {
       bad = true;
       continue;

@@ -2,6 +2,7 @@
 // commands register themselves (runtime/cmd_*.cpp).
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cctype>
 #include <iostream>
 #include <new>
 #include <string>
@@ -19,13 +20,35 @@ int main(int argc, char** argv) {
   fbc::keep_freed_memory();
   fbc::remove_temporaries_on_stop();
   CLI::App app{"fbchart: DCC-style function-block charts, checked, compiled and simulated"};
+  app.name("fbchart");  // "Usage: fbchart run ...", not the path it was started by
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string(fbc::version()));
+  app.set_version_flag("-V,--version", std::string(fbc::version()));
 
   std::vector<std::pair<CLI::App*, fbc::CommandAction>> actions;
   for (const fbc::Command* c : fbc::commands()) {
     CLI::App* sub = app.add_subcommand(std::string(c->name), std::string(c->help));
     actions.emplace_back(sub, c->setup(*sub));
+    // A list option takes one value each time it is given (--set a=1 --set b=2), so it never swallows
+    // the chart after it (fbchart run --set Ts=2ms chart.xml).
+    for (CLI::Option* o : sub->get_options())
+      if (!o->get_lnames().empty() && o->get_items_expected_max() > 1 && !o->get_type_name().ends_with("...")) {
+        o->expected(1);
+        o->allow_extra_args(false);
+        o->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+      }
+  }
+  // fbchart help [CMD]: the same as fbchart [CMD] --help.
+  if (argc >= 2 && std::string_view(argv[1]) == "help") {
+    if (argc == 2) {
+      std::cout << app.help();
+      return fbc::kExitOk;
+    }
+    for (auto& [sub, action] : actions)
+      if (sub->get_name() == argv[2]) {
+        std::cout << sub->help("fbchart");
+        return fbc::kExitOk;
+      }
+    argv[1] = argv[2];  // named as an unknown command below
   }
   // An unknown command is named, with the nearest one (CLI11 would only say a subcommand is required).
   if (argc >= 2 && argv[1][0] != '-') {
@@ -39,11 +62,59 @@ int main(int argc, char** argv) {
       return fbc::kExitInvalid;
     }
   }
+  // An unknown option is named with the nearest of its command's (CLI11 would list it as not expected).
+  if (argc >= 2 && argv[1][0] != '-')
+    for (auto& [sub, action] : actions) {
+      if (sub->get_name() != argv[1]) continue;
+      std::vector<std::string> known = {"--help", "-h"};
+      std::vector<const CLI::Option*> takes_value;  // per name in known: the option, where it needs a value
+      takes_value.resize(2, nullptr);
+      for (const CLI::Option* o : sub->get_options()) {
+        for (const auto& n : o->get_lnames()) known.push_back("--" + n), takes_value.push_back(o);
+        for (const auto& n : o->get_snames()) known.push_back("-" + n), takes_value.push_back(o);
+      }
+      const auto index_of = [&](std::string_view n) {
+        return static_cast<std::size_t>(std::find(known.begin(), known.end(), n) - known.begin());
+      };
+      for (int k = 2; k < argc; ++k) {
+        const std::string_view a = argv[k];
+        if (a == "--") break;
+        // A value that starts with a minus sign (--duration -1s) is the option before it's to judge.
+        if (a.size() < 2 || a[0] != '-' || std::isdigit(static_cast<unsigned char>(a[1])) || a[1] == '.') continue;
+        const std::string_view name = a.substr(0, a.find('='));
+        if (const std::size_t i = index_of(name); i < known.size()) {
+          // "--trace --out x": the value is missing, not "x" unexpected.
+          const CLI::Option* o = takes_value[i];
+          if (o && o->get_items_expected_min() > 0 && name.size() == a.size() && k + 1 < argc &&
+              index_of(std::string_view(argv[k + 1]).substr(0, std::string_view(argv[k + 1]).find('='))) < known.size()) {
+            std::cerr << "error: fbchart " << sub->get_name() << ": " << name << " needs a value before " << argv[k + 1]
+                      << " (fbchart help " << sub->get_name() << ")\n";
+            return fbc::kExitInvalid;
+          }
+          continue;
+        }
+        const std::vector<std::string_view> options(known.begin(), known.end());
+        const std::string hint = fbc::did_you_mean(name, options);
+        std::cerr << "error: fbchart " << sub->get_name() << ": no option '" << name << "'"
+                  << (hint.empty() ? "" : "; " + hint) << " (fbchart help " << sub->get_name() << ")\n";
+        return fbc::kExitInvalid;
+      }
+    }
   try {
     app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    const int rc = app.exit(e);
-    return rc == 0 ? fbc::kExitOk : fbc::kExitInvalid;
+    // As every other error: one line starting "error: ", and where to read more.
+    std::string command;
+    for (auto& [sub, action] : actions)
+      if (sub->parsed()) command = " " + sub->get_name();
+    std::cerr << "error: fbchart" << command << ": " << e.what() << " (fbchart help" << command << ")\n";
+    return fbc::kExitInvalid;
   }
   for (auto& [sub, action] : actions)
     if (sub->parsed()) {

@@ -187,9 +187,9 @@ TEST_CASE("run --inputs: each error with file:line:column and exit code", "[cli]
     CHECK(r.exit_code == 2);
     CHECK_THAT(r.err, Catch::Contains("error: input 'u' is in two recordings: "));
   }
-  SECTION("a file that cannot be read: an I/O failure") {
+  SECTION("a file that cannot be read: a wrong input, exit 2 as for every command") {
     const auto r = run_fbchart("run " + inner + " --inputs " + q(dir.file("none.csv")) + " --out " + q(dir.file("o")));
-    CHECK(r.exit_code == 1);
+    CHECK(r.exit_code == 2);
     CHECK_THAT(r.err, Catch::Contains("error: cannot read recording"));
   }
 }

@@ -103,7 +103,7 @@ TEST_CASE("lint --dcc: shipped charts either pass or report only findings with a
     }
 }
 
-TEST_CASE("lint --dcc CLI: exit 0 clean, 2 with findings, 1 unreadable, --warn-only", "[port]") {
+TEST_CASE("lint --dcc CLI: exit 0 clean, 2 with findings, 2 unreadable, --warn-only", "[port]") {
   TempDir dir;
   const std::string bad = dir.write("bad.xml", kBad);
   auto r = run_fbchart("lint --dcc charts/deml/deml.xml");
@@ -115,7 +115,7 @@ TEST_CASE("lint --dcc CLI: exit 0 clean, 2 with findings, 1 unreadable, --warn-o
   CHECK_THAT(r.out, Catch::EndsWith("DCC finding(s)\n"));
   CHECK(run_fbchart("lint --dcc --warn-only " + bad).exit_code == 0);
   r = run_fbchart("lint --dcc " + dir.file("missing.xml"));
-  CHECK(r.exit_code == 1);
+  CHECK(r.exit_code == 2);  // a chart that cannot be read: a wrong input, as for every command
   CHECK_THAT(r.err, Catch::Contains("cannot read"));
   r = run_fbchart("lint --dcc --basic-clock 125us --hw-times 1 " + bad);
   CHECK_THAT(r.out, !Catch::Contains("1.125 ms is neither"));
