@@ -25,6 +25,7 @@ namespace fbc {
 namespace {
 
 constexpr std::int64_t kMaxTicks = 20'000'000'000;  // a run longer than this is surely a typo
+constexpr std::int64_t kDefaultMaxRows = 1'000'000;  // rows of a trace nobody asked a sampling time for
 constexpr double kMaxTraceFileBytes = 100e9;        // a trace.csv beyond this is surely not wanted
 
 }  // namespace
@@ -70,6 +71,17 @@ std::optional<RunPlan> plan_run(const CompiledChart& c, const std::string& durat
     s = x->sample_ns;
   }
   if (s) p.sample_ticks = *s / base;
+  // Unasked, a trace never explodes: at most a million rows, at a whole multiple of the fastest
+  // group's time (a 25 µs group over 100 s would give 4 million rows, 150 MB).
+  if (!s && (p.ticks + p.sample_ticks - 1) / p.sample_ticks > kDefaultMaxRows) {
+    const std::int64_t fastest = p.sample_ticks;
+    const std::int64_t rows = (p.ticks + fastest - 1) / fastest;
+    p.sample_ticks = fastest * ((rows + kDefaultMaxRows - 1) / kDefaultMaxRows);
+    err << fmt::format("note: tracing every {} ({} rows); the fastest group's {} would give {} rows: --sample to "
+                       "choose\n",
+                       format_duration(p.sample_ticks * base), (p.ticks + p.sample_ticks - 1) / p.sample_ticks,
+                       format_duration(fastest * base), rows);
+  }
 
   std::vector<std::string> names = comma_list(trace);
   if (names.empty() && x) {

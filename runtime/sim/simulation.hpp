@@ -39,8 +39,9 @@ struct RunPlan {
 };
 
 // Empty strings/lists take the experiment's values, then the defaults (1 s; the
-// fastest group's sampling time; the roles and the experiment's trace, else the
-// chart's outputs). Reports bad values to err and returns nullopt.
+// fastest group's sampling time, or a whole multiple of it that keeps the trace
+// within a million rows, with a note on err; the roles and the experiment's
+// trace, else the chart's outputs). Reports bad values to err and returns nullopt.
 std::optional<RunPlan> plan_run(const CompiledChart& c, const std::string& duration, const std::string& sample,
                                 const std::vector<std::string>& trace, std::ostream& err);
 

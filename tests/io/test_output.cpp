@@ -282,7 +282,7 @@ TEST_CASE("fbchart run: a full disk: refused before the run, or failing it, and 
   const std::string out = (disk / "out").string();
 
   // 4e6 rows (at the group's 1 ms) of about 24 bytes: more than the 64 MB there are, said before the run.
-  auto r = run_fbchart("run '" + chart + "' --duration 4000s --out '" + out + "'");
+  auto r = run_fbchart("run '" + chart + "' --duration 4000s --sample 1ms --out '" + out + "'");
   CHECK(r.exit_code == 2);
   CHECK(r.err.find("error: the trace would take about 0.1 GB on disk (4000000 rows x 1 signal(s)); the file system of '" +
                    out + "' has 0.1 GB free") != std::string::npos);

@@ -101,7 +101,7 @@ TEST_CASE("fbchart run: 5 million rows in a few MB, the plot over all of them", 
   const std::string path = tmp.write("ramp.xml", chart);
   // 60 MB of address space: the rows alone would take 80 MB in memory, their CSV text 90 MB.
   const auto r = run_command("ulimit -v 60000; '" + std::string(FBCHART_BINARY) + "' run '" + path +
-                             "' --duration 5000s --plot --out '" + tmp.file("out") + "'");
+                             "' --duration 5000s --sample 1ms --plot --out '" + tmp.file("out") + "'");
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   CHECK(r.out.find("traced 1 signal(s) x 5000000 rows") != std::string::npos);
@@ -115,4 +115,18 @@ TEST_CASE("fbchart run: 5 million rows in a few MB, the plot over all of them", 
   CHECK(svg.find(">10000<") != std::string::npos);  // the y axis reaches the ramp's end
   CHECK(svg.size() < 200'000);
 #endif
+}
+
+TEST_CASE("fbchart run: unasked, a trace keeps within a million rows, and says so", "[trace][cli]") {
+  TempDir tmp;
+  const std::string path = tmp.write("ramp.xml", kRampChart);  // one group at 1 ms
+  auto r = run_fbchart("run '" + path + "' --duration 2500s --out '" + tmp.file("a") + "'");
+  REQUIRE(r.exit_code == 0);
+  // 2.5 million rows at 1 ms: every 3 ms instead, the smallest whole multiple within a million.
+  CHECK(r.err == "note: tracing every 3 ms (833334 rows); the fastest group's 1 ms would give 2500000 rows: --sample to "
+                 "choose\n");
+  CHECK(r.out.find("traced 1 signal(s) x 833334 rows") != std::string::npos);
+  r = run_fbchart("run '" + path + "' --duration 1000s --out '" + tmp.file("b") + "'");
+  CHECK(r.err.empty());  // a million rows exactly: the fastest group's time
+  CHECK(r.out.find("x 1000000 rows") != std::string::npos);
 }
