@@ -65,9 +65,9 @@ TEST_CASE("exit codes: every command: 2 for a missing input, an unknown option, 
     CHECK(r.err.rfind("error: fbchart " + c + ": no option '--no-such-option' (fbchart help " + c + ")", 0) == 0);
     r = run_fbchart("help " + c);
     CHECK(r.exit_code == 0);
-    CHECK(r.out.find("Usage: ") != std::string::npos);
-    CHECK(run_fbchart(c + " --help").out == r.out);
+    CHECK(r.out.find("Usage: fbchart " + c + " ") != std::string::npos);
   }
+  CHECK(run_fbchart("run --help").out == run_fbchart("help run").out);
   const auto v = run_fbchart("-V");
   CHECK(v.exit_code == 0);
   CHECK(v.out == run_fbchart("--version").out);

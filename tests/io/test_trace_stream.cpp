@@ -119,7 +119,9 @@ TEST_CASE("fbchart run: 5 million rows in a few MB, the plot over all of them", 
 
 TEST_CASE("fbchart run: unasked, a trace keeps within a million rows, and says so", "[trace][cli]") {
   TempDir tmp;
-  const std::string path = tmp.write("ramp.xml", kRampChart);  // one group at 1 ms
+  std::string chart = kRampChart;  // one group at 1 ms, on a 1 ms base clock: a tick a row
+  chart.replace(chart.find("baseClock=\"250us\""), 17, "baseClock=\"1ms\"");
+  const std::string path = tmp.write("ramp.xml", chart);
   auto r = run_fbchart("run '" + path + "' --duration 2500s --out '" + tmp.file("a") + "'");
   REQUIRE(r.exit_code == 0);
   // 2.5 million rows at 1 ms: every 3 ms instead, the smallest whole multiple within a million.
