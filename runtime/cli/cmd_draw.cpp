@@ -35,7 +35,7 @@ int draw(const DrawArgs& a, std::ostream& out, std::ostream& err) {
 const CommandRegistration reg{{"draw", "draw a chart as an SVG block diagram", 72, [](CLI::App& cmd) {
                                  auto a = std::make_shared<DrawArgs>();
                                  add_chart_options(cmd, a->chart);
-                                 cmd.add_option("-o,--output", a->out, "SVG file (default: standard output)");
+                                 cmd.add_option("-o,--out,--output", a->out, "SVG file (default: standard output)");
                                  cmd.add_flag("--force", a->force, "overwrite the output file");
                                  return [a] { return draw(*a, std::cout, std::cerr); };
                                }}};

@@ -126,7 +126,7 @@ const CommandRegistration reg{
                       "port-sheet (Markdown or HTML), openness (C#), plcopen (TC6 XML 2.01); openness-reader (C#, "
                       "no chart: reads DCC charts into chart files)")
            ->required();
-       cmd.add_option("-o,--output", a->out, "output file (default: standard output)");
+       cmd.add_option("-o,--out,--output", a->out, "output file (default: standard output)");
        cmd.add_option("--format", a->format, "port sheet: md or html (default: from the -o extension)");
        add_bico_option(cmd, a->bico);
        cmd.add_option("--subchart", a->subchart,

@@ -117,7 +117,7 @@ const CommandRegistration reg{
        auto a = std::make_shared<ImportArgs>();
        cmd.add_option("format", a->from, "plcopen");
        cmd.add_option("file", a->file, "the PLCopen file to read (TC6 XML 2.01, or CODESYS's 2.00)");
-       cmd.add_option("-o,--output", a->out,
+       cmd.add_option("-o,--out,--output", a->out,
                       "chart file to write; function blocks become sub-chart files beside it (default: standard output)");
        cmd.add_option("--program", a->opt.program, "import this program only (needed when no task names one)");
        cmd.add_option("--sampling", a->opt.sampling, "cycle time of a program no task runs (default 10ms)");

@@ -268,7 +268,7 @@ const CommandRegistration reg{
        cmd.add_option("--marginal-tol", a->marginal_tol,
                       "a pole within this of |z| = 1 is marginal (exit code 3), not stable or unstable")
            ->capture_default_str();
-       cmd.add_option("--out", a->out, "also write poles.csv and response.csv into this folder");
+       cmd.add_option("-o,--out", a->out, "also write poles.csv and response.csv into this folder");
        cmd.add_flag("--force", a->force, "overwrite those files in --out");
        return [a] { return linearize_cmd(*a, std::cout, std::cerr); };
      }}};

@@ -174,7 +174,7 @@ const CommandRegistration reg{
        cmd.add_option("--sample", a->sample,
                       "trace sampling time (default: the experiment's, or the fastest runtime group's)");
        cmd.add_flag("--plot", a->plot, "also plot the trace (experiments always are): plot.svg");
-       cmd.add_option("--out", a->out, "output folder")->capture_default_str();
+       cmd.add_option("-o,--out", a->out, "output folder")->capture_default_str();
        cmd.add_flag("--force", a->force, "overwrite existing results in the output folder");
        cmd.add_option("--inputs", a->inputs,
                       "drive the chart's interface inputs from a recorded trace (CSV: a time column and one column "

@@ -544,7 +544,7 @@ const CommandRegistration reg{
                       "a figure KIND:SIGNAL or KIND:A-B; KIND: max min mean rms final maxabs time");
        cmd.add_option("--jobs", a->jobs, "variants run in parallel (default: all cores)");
        cmd.add_option("--shard", a->shard, "run only shard i of N: the variants k with k % N == i-1");
-       cmd.add_option("--out", a->out, "output folder")->capture_default_str();
+       cmd.add_option("-o,--out", a->out, "output folder")->capture_default_str();
        cmd.add_flag("--force", a->force, "overwrite existing results in the output folder");
        cmd.add_flag("--native", a->native,
                     "run the variants on native code (fbchart run --native), one build per distinct chart");
@@ -556,7 +556,7 @@ const CommandRegistration merge_reg{
      [](CLI::App& cmd) {
        auto a = std::make_shared<MergeArgs>();
        cmd.add_option("shards", a->shards, "shard output folders")->required();
-       cmd.add_option("--out", a->out, "output folder")->capture_default_str();
+       cmd.add_option("-o,--out", a->out, "output folder")->capture_default_str();
        cmd.add_flag("--force", a->force, "overwrite existing results in the output folder");
        return [a] { return merge(*a, std::cout, std::cerr); };
      }}};

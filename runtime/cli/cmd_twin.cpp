@@ -111,7 +111,7 @@ const CommandRegistration reg{{"twin", "run an experiment against the same DUT o
                                [](CLI::App& cmd) {
                                  auto a = std::make_shared<TwinArgs>();
                                  add_chart_options(cmd, a->chart);
-                                 cmd.add_option("--out", a->out, "output folder")->capture_default_str();
+                                 cmd.add_option("-o,--out", a->out, "output folder")->capture_default_str();
                                  cmd.add_flag("--force", a->force, "overwrite existing results");
                                  return [a] { return twin(*a, std::cout, std::cerr); };
                                }}};

@@ -92,3 +92,17 @@ TEST_CASE("exit codes: options before the chart, a mistyped one named, comma lis
   CHECK(r.exit_code == 2);
   CHECK(r.err.rfind("error: 'nosuch' is not an fbchart command;", 0) == 0);
 }
+
+TEST_CASE("the output option is -o/--out on every command that writes", "[cli][exit]") {
+  for (const char* c : {"run", "twin", "sweep", "sweep-merge", "linearize", "plot", "draw", "export", "import"}) {
+    CAPTURE(c);
+    CHECK(run_fbchart(std::string("help ") + c).out.find("  -o,--out") != std::string::npos);
+  }
+  for (const char* c : {"draw", "export", "import"})  // their old spelling kept
+    CHECK(run_fbchart(std::string("help ") + c).out.find("-o,--out,--output") != std::string::npos);
+  TempDir tmp;
+  const std::string chart = tmp.write("ramp.xml", kRampChart);
+  const auto r = run_fbchart("run '" + chart + "' --duration 10ms -o '" + tmp.file("o") + "'");
+  CHECK(r.exit_code == 0);
+  CHECK(read_file(tmp.file("o/trace.csv")).find("time [s],w [rad/s]\n") != std::string::npos);
+}
