@@ -294,32 +294,25 @@ bool OutputSet::add(const std::string& name, std::string_view content, std::stri
   return write_all(fd, content, path(name), why);
 }
 
-std::FILE* OutputSet::create(const std::string& name, std::string* why) {
-  const std::string p = (fs::path(stage_) / name).string();
-  const int fd = create_new(p);
-  std::FILE* f = fd < 0 ? nullptr : fdopen(fd, "wb");
-  if (!f) {
-    *why = fmt::format("cannot write '{}': {}", path(name), error_text());
-    if (fd >= 0) close(fd);
-    return nullptr;
-  }
-  staged_.push_back(name);
-  return f;
-}
-
 std::string OutputSet::staging_path(const std::string& name) const { return (fs::path(stage_) / name).string(); }
 
-std::FILE* OutputSet::scratch(const std::string& name, std::string* why) {
-  const int fd = create_new(staging_path(name), O_RDWR);
-  std::FILE* f = fd < 0 ? nullptr : fdopen(fd, "w+b");
+// A new file in the staging folder as a stream, listed as staged or as scratch; null with why.
+std::FILE* OutputSet::open_new(const std::string& name, bool scratch, std::string* why) {
+  const int fd = create_new(staging_path(name), scratch ? O_RDWR : O_WRONLY);
+  std::FILE* f = fd < 0 ? nullptr : fdopen(fd, scratch ? "w+b" : "wb");
   if (!f) {
-    *why = fmt::format("cannot write a working file beside '{}': {}", dir_, error_text());
+    *why = scratch ? fmt::format("cannot write a working file beside '{}': {}", dir_, error_text())
+                   : fmt::format("cannot write '{}': {}", path(name), error_text());
     if (fd >= 0) close(fd);
     return nullptr;
   }
-  scratch_.push_back(name);
+  (scratch ? scratch_ : staged_).push_back(name);
   return f;
 }
+
+std::FILE* OutputSet::create(const std::string& name, std::string* why) { return open_new(name, false, why); }
+
+std::FILE* OutputSet::scratch(const std::string& name, std::string* why) { return open_new(name, true, why); }
 
 bool OutputSet::publish(std::string* why) {
   for (const auto& f : scratch_) unlink(staging_path(f).c_str());

@@ -61,6 +61,7 @@ class OutputSet {
 
  private:
   OutputSet() = default;
+  std::FILE* open_new(const std::string& name, bool scratch, std::string* why);
   std::string dir_, stage_;
   std::vector<std::string> family_, staged_, scratch_;
   bool force_ = false, inside_ = false, published_ = false;
