@@ -28,6 +28,9 @@ constexpr std::int64_t kMaxTicks = 20'000'000'000;  // a run longer than this is
 constexpr std::int64_t kDefaultMaxRows = 1'000'000;  // rows of a trace nobody asked a sampling time for
 constexpr double kMaxTraceFileBytes = 100e9;        // a trace.csv beyond this is surely not wanted
 
+// The rows a trace of `p` takes: one every sample_ticks, from tick 0.
+std::int64_t trace_rows(const RunPlan& p) { return (p.ticks + p.sample_ticks - 1) / p.sample_ticks; }
+
 }  // namespace
 
 std::optional<RunPlan> plan_run(const CompiledChart& c, const std::string& duration, const std::string& sample,
@@ -73,13 +76,13 @@ std::optional<RunPlan> plan_run(const CompiledChart& c, const std::string& durat
   if (s) p.sample_ticks = *s / base;
   // Unasked, a trace never explodes: at most a million rows, at a whole multiple of the fastest
   // group's time (a 25 µs group over 100 s would give 4 million rows, 150 MB).
-  if (!s && (p.ticks + p.sample_ticks - 1) / p.sample_ticks > kDefaultMaxRows) {
+  if (!s && trace_rows(p) > kDefaultMaxRows) {
     const std::int64_t fastest = p.sample_ticks;
-    const std::int64_t rows = (p.ticks + fastest - 1) / fastest;
+    const std::int64_t rows = trace_rows(p);
     p.sample_ticks = fastest * ((rows + kDefaultMaxRows - 1) / kDefaultMaxRows);
     err << fmt::format("note: tracing every {} ({} rows); the fastest group's {} would give {} rows: --sample to "
                        "choose\n",
-                       format_duration(p.sample_ticks * base), (p.ticks + p.sample_ticks - 1) / p.sample_ticks,
+                       format_duration(p.sample_ticks * base), trace_rows(p),
                        format_duration(fastest * base), rows);
   }
 
@@ -132,7 +135,7 @@ RunResult simulate(const std::shared_ptr<const CompiledChart>& c, const RunPlan&
   if (plan.native) ctx.use_native(plan.native);
   FaultMonitor monitor(*c);
   RunResult r{Trace(plan.signals, plan.sample_ticks,
-                    static_cast<std::size_t>((plan.ticks + plan.sample_ticks - 1) / plan.sample_ticks), plan.sinks),
+                    static_cast<std::size_t>(trace_rows(plan)), plan.sinks),
               std::nullopt,
               {},
               {},
@@ -172,12 +175,12 @@ double trace_file_bytes(const RunPlan& p) {
   double row = 12;
   for (const SignalInfo& s : p.signals)
     row += 1 + (s.slot.type == DataType::LREAL ? 19 : s.slot.type == DataType::REAL ? 11 : s.slot.type == DataType::BOOL ? 1 : 6);
-  return row * static_cast<double>((p.ticks + p.sample_ticks - 1) / p.sample_ticks);
+  return row * static_cast<double>(trace_rows(p));
 }
 
 bool trace_fits(const RunPlan& p, const OutputSet& set, std::string* why) {
   const double bytes = trace_file_bytes(p);
-  const double rows = static_cast<double>((p.ticks + p.sample_ticks - 1) / p.sample_ticks);
+  const double rows = static_cast<double>(trace_rows(p));
   struct statvfs fs {};
   // Written twice at the end (the rows, then trace.csv), so twice the room.
   const double free = statvfs(set.staging_path("").c_str(), &fs) == 0
@@ -195,7 +198,7 @@ bool trace_fits(const RunPlan& p, const OutputSet& set, std::string* why) {
 }
 
 bool trace_fits_in_memory(const RunPlan& p, std::string* why) {
-  const double rows = static_cast<double>((p.ticks + p.sample_ticks - 1) / p.sample_ticks);
+  const double rows = static_cast<double>(trace_rows(p));
   // The rows (8 bytes a value, 8 a tick), their table, their CSV text and the plot's series: about 4 times.
   const double bytes = 4 * rows * static_cast<double>(p.signals.size() + 1) * 8;
   if (bytes <= 4e9) return true;
@@ -210,7 +213,7 @@ TraceRecording::TraceRecording(std::FILE* rows, const CompiledChart& c, const Ru
       columns_(Trace(plan.signals, 1, 0).csv_header()),
       csv_(rows, plan.signals, c.base_clock_ns),
       plot_(plan.signals, c.base_clock_ns, plan.sample_ticks,
-            static_cast<std::size_t>((plan.ticks + plan.sample_ticks - 1) / plan.sample_ticks),
+            static_cast<std::size_t>(trace_rows(plan)),
             c.experiment && c.experiment->detail_from_ns && c.experiment->detail_to_ns
                 ? std::optional{std::pair{*c.experiment->detail_from_ns / c.base_clock_ns,
                                           *c.experiment->detail_to_ns / c.base_clock_ns}}
