@@ -22,9 +22,11 @@
 #include "engine/units.hpp"
 #include "runtime/cli/chart_args.hpp"
 #include "runtime/cli/command.hpp"
+#include "runtime/cli/progress.hpp"
 #include "runtime/io/output.hpp"
 #include "runtime/sim/experiment_report.hpp"
 #include "runtime/io/plot.hpp"
+#include "runtime/io/provenance.hpp"
 #include "runtime/sim/fault_monitor.hpp"
 #include "runtime/sim/simulation.hpp"
 #include "runtime/sim/sweep.hpp"
@@ -37,7 +39,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kCsv = "sweep.csv", kSvg = "sweep.svg", kShard = "shard.txt";
+const std::string kCsv = "sweep.csv", kSvg = "sweep.svg", kShard = "shard.txt", kPartial = "sweep.partial.csv";
+// The line that marks the journal as unfinished ("partial:", not part of the sweep's identity).
+constexpr const char* kPartialNote = "partial: the rows of the variants finished so far; the same command with --resume "
+                                     "completes the sweep";
 
 struct SweepArgs {
   ChartArgs chart;
@@ -50,7 +55,26 @@ struct SweepArgs {
   std::string out = "out/sweep";
   bool force = false;
   bool native = false;
+  bool resume = false;     // continue the interrupted sweep in `out`
+  bool quiet = false;      // no progress, no table: the result line and warnings only
+  double progress_s = 5;   // between progress lines when stderr is not a terminal
 };
+
+// A sweep traces nothing: its plan's sample is the base clock, which plan_run
+// takes as it is (unasked, it would choose one to keep a trace small, and say so).
+std::string untraced(const CompiledChart& c) { return fmt::format("{}ns", c.base_clock_ns); }
+
+// The table on the terminal up to a screenful; the rest is in the file.
+void print_table(const SweepTable& t, const std::string& path, std::ostream& out) {
+  const std::size_t room = std::max<std::size_t>(screen_lines(), 8) - 4;  // less the command, the header, the result and the next prompt
+  if (t.rows.size() <= room) {
+    out << t.aligned();
+    return;
+  }
+  SweepTable first{t.header, t.params, {t.rows.begin(), t.rows.begin() + static_cast<std::ptrdiff_t>(room - 1)}, {}};
+  out << first.aligned();
+  out << fmt::format("... {} more row(s), all {} in {}\n", t.rows.size() - first.rows.size(), t.rows.size(), path);
+}
 
 constexpr const char* kColors[] = {"#1f5fb4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2",
                                    "#17becf"};
@@ -116,27 +140,6 @@ struct Varied {
   DataType type = DataType::REAL;
   bool structural = false;
   std::vector<ParamValue> values;
-};
-
-class ProgressBar {
- public:
-  ProgressBar(std::size_t total, std::ostream& err) : total_(total), err_(err), on_(isatty(STDERR_FILENO) != 0) {}
-  void show(std::size_t done) {
-    if (!on_) return;
-    constexpr std::size_t kWidth = 40;
-    const std::size_t fill = total_ ? done * kWidth / total_ : kWidth;
-    err_ << fmt::format("\r[{}{}] {}/{} variants", std::string(fill, '#'), std::string(kWidth - fill, '.'), done, total_)
-         << std::flush;
-  }
-  bool on() const { return on_; }
-  void finish() {
-    if (on_) err_ << '\n';
-  }
-
- private:
-  std::size_t total_;
-  std::ostream& err_;
-  bool on_;
 };
 
 int sweep(const SweepArgs& a, std::ostream& out, std::ostream& err) {
@@ -239,7 +242,7 @@ int sweep(const SweepArgs& a, std::ostream& out, std::ostream& err) {
   for (const auto& m : specs)
     for (const std::string* n : {&m.a, &m.b})
       if (!n->empty()) watched.push_back(*n);
-  const auto base_plan = plan_run(*base, a.duration, "", watched, err);
+  const auto base_plan = plan_run(*base, a.duration, untraced(*base), watched, err);
   if (!base_plan) return kExitInvalid;
   const std::int64_t ticks = base_plan->ticks;
   bool real_ok = true;
@@ -263,12 +266,95 @@ int sweep(const SweepArgs& a, std::ostream& out, std::ostream& err) {
   const std::size_t total = *count;
   std::vector<std::size_t> mine;
   for (std::size_t k = shard_i - 1; k < total; k += shard_n) mine.push_back(k);
+
+  SweepTable table;
+  table.params = varied.size();
+  table.header.push_back("variant");
+  for (const auto& v : varied) table.header.push_back(v.unit.empty() ? v.name : fmt::format("{} [{}]", v.name, v.unit));
+  for (std::size_t m = 0; m < columns.size(); ++m)
+    table.header.push_back(units[m].empty() ? columns[m] : fmt::format("{} [{}]", columns[m], units[m]));
+  table.header.push_back("complete");
+
+  // The sweep's identity heads its tables; a shard's says which shard it is.
+  SweepShape shape;
+  shape.vary = a.vary;
+  shape.duration = format_duration(base_plan->duration_ns);
+  if (experiment) shape.figures = {"the experiment's summary"};
+  for (const auto& m : specs) shape.figures.push_back(m.label());
+  if (a.chart.dataflow) shape.options.push_back("--dataflow");
+  if (a.chart.strict) shape.options.push_back("--strict");
+  const std::vector<std::string> identity = sweep_identity(provenance(*base, a.chart.set), shape);
+  table.comments = identity;
+  if (shard_n > 1) table.comments.push_back(fmt::format("shard: {}/{} of {} variants", shard_i, shard_n, total));
+  const std::string head = comment_head(table.comments);
+  const std::string header_line = csv_line(table.header);
+
+  // Finished rows go to the journal as they come, in variant order: a stop keeps them, --resume continues.
+  const fs::path partial_path = fs::path(a.out) / kPartial;
+  std::error_code ec;
+  const bool partial_exists = fs::is_symlink(partial_path, ec) || fs::exists(partial_path, ec);
+  if (a.resume && !partial_exists) {
+    err << fmt::format("error: --resume: no interrupted sweep in '{}' (no {}){}\n", a.out, kPartial,
+                       fs::exists(fs::path(a.out) / kCsv, ec) ? "; its sweep.csv is a finished one" : "");
+    return kExitInvalid;
+  }
+  if (partial_exists && !a.resume && !a.force) {
+    err << fmt::format("error: '{}' holds an interrupted sweep; pass --resume to continue it, or --force to start "
+                       "anew\n",
+                       partial_path.string());
+    return kExitInvalid;
+  }
   // Both shapes of the folder are one family: a sweep into a folder of a sharded one replaces it whole.
-  const auto set = OutputSet::open(a.out, {kCsv, kShard, kSvg}, a.force, &why);
+  const auto set = OutputSet::open(a.out, {kCsv, kShard, kSvg, kPartial}, a.force || a.resume, &why);
   if (!set) {
     err << "error: " << why << '\n';
     return kExitFailure;
   }
+  std::unique_ptr<Journal> journal;
+  std::size_t resumed = 0;  // rows of mine the journal holds
+  std::vector<std::vector<std::string>> rows(mine.size());
+  if (a.resume) {
+    std::string text;
+    journal = Journal::resume(partial_path.string(), &text, &why);
+    if (!journal) {
+      err << "error: --resume: " << why << '\n';
+      return kExitFailure;
+    }
+    auto done = parse_sweep_csv(text, table.params, partial_path.string(), &why);
+    if (!done) {
+      err << "error: --resume: " << why << '\n';
+      return kExitInvalid;
+    }
+    std::erase_if(done->comments, [](const std::string& c) { return c.starts_with("partial:"); });
+    std::string diff = identity_difference(done->comments, partial_path.string(), table.comments, "this sweep");
+    if (diff.empty() && done->header != table.header) diff = "its columns differ from this sweep's";
+    if (!diff.empty()) {
+      err << fmt::format("error: --resume: {} is of another sweep: {}; run the command that started it, or pass "
+                         "--force instead of --resume to start this one anew\n",
+                         partial_path.string(), diff);
+      return kExitInvalid;
+    }
+    for (auto& r : done->rows) {
+      if (resumed == mine.size() || r.size() != table.header.size() || r[0] != std::to_string(mine[resumed])) {
+        err << fmt::format("error: --resume: {}: row {} is not variant {} of this sweep's; the file was changed "
+                           "(--force starts the sweep anew)\n",
+                           partial_path.string(), resumed + 1, resumed < mine.size() ? mine[resumed] : total);
+        return kExitInvalid;
+      }
+      rows[resumed++] = std::move(r);
+    }
+  } else {
+    journal = Journal::start(partial_path.string(),
+                             head + "# " + kPartialNote + "\n" + header_line, a.force, &why);
+    if (!journal) {
+      err << "error: " << why << '\n';
+      return kExitFailure;
+    }
+  }
+  set->keep_in_place(kPartial);
+  set_stop_note(fmt::format("the variants finished are kept in {}; the same command with --resume continues the "
+                            "sweep",
+                            partial_path.string()));
 
   // One compiled chart per combination of structural values; the others are set on a context.
   std::mutex charts_mutex;
@@ -306,11 +392,23 @@ int sweep(const SweepArgs& a, std::ostream& out, std::ostream& err) {
     return code;
   };
 
-  std::vector<std::vector<std::string>> rows(mine.size());
   std::vector<std::string> failures(mine.size());
+  std::vector<char> finished(mine.size(), 0);
   std::vector<std::pair<std::size_t, std::string>> notes;  // variants stopped by a numeric fault
-  std::atomic<std::size_t> next{0}, done{0};
+  std::mutex journal_mutex;
+  std::size_t journaled = resumed;  // rows 0 .. journaled-1 of mine are in the journal
+  std::string journal_error;
+  std::atomic<std::size_t> next{resumed}, done{resumed};
   std::atomic<bool> failed{false};
+  // Row j is finished: it and every finished row after it that was waiting go to the journal, in order.
+  auto finish_row = [&](std::size_t j) {
+    std::lock_guard lock(journal_mutex);
+    finished[j] = 1;
+    std::string lines;
+    for (; journaled < mine.size() && finished[journaled]; ++journaled)
+      lines += csv_line(rows[journaled]);
+    if (!lines.empty() && journal_error.empty() && !journal->append(lines, &journal_error)) failed = true;
+  };
   auto worker = [&] {
     for (std::size_t j; (j = next++) < mine.size() && !failed;) {
       const std::size_t k = mine[j];
@@ -324,7 +422,7 @@ int sweep(const SweepArgs& a, std::ostream& out, std::ostream& err) {
         break;
       }
       std::ostringstream plan_err;
-      const auto plan = plan_run(*c, a.duration, "", watched, plan_err);
+      const auto plan = plan_run(*c, a.duration, untraced(*c), watched, plan_err);
       if (!plan) {
         failures[j] = fmt::format("variant {}: {}", k, plan_err.str());
         failed = true;
@@ -380,64 +478,67 @@ int sweep(const SweepArgs& a, std::ostream& out, std::ostream& err) {
         std::lock_guard lock(charts_mutex);
         notes.push_back({k, *fault});
       }
+      finish_row(j);
       ++done;
     }
   };
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  const std::size_t jobs = std::min<std::size_t>(a.jobs ? a.jobs : cores, std::max<std::size_t>(mine.size(), 1));
+  const std::size_t jobs =
+      std::min<std::size_t>(a.jobs ? a.jobs : cores, std::max<std::size_t>(mine.size() - resumed, 1));
   const auto t0 = std::chrono::steady_clock::now();
   {
-    ProgressBar bar(mine.size(), err);
+    Progress progress(mine.size(), resumed, "variants", a.progress_s, a.quiet, err);
     std::vector<std::thread> pool;
     for (std::size_t t = 0; t < jobs; ++t) pool.emplace_back(worker);
-    while (bar.on() && done < mine.size() && !failed) {
-      bar.show(done);
+    while (done < mine.size() && !failed) {
+      progress.update(done);
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
     for (auto& t : pool) t.join();
-    bar.show(done);
-    bar.finish();
+    progress.finish(done);
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const std::string kept = fmt::format("; the {} variant(s) finished before are kept in {} (--resume continues)",
+                                       journaled, partial_path.string());
+  if (!journal_error.empty()) {
+    err << "error: " << journal_error << kept << '\n';
+    return kExitFailure;
+  }
   for (const auto& f : failures)
     if (!f.empty()) {
-      err << "error: " << f;
-      if (f.back() != '\n') err << '\n';
+      err << "error: " << (f.back() == '\n' ? f.substr(0, f.size() - 1) : f) << kept << '\n';
       return kExitInvalid;
     }
-
-  SweepTable table;
-  table.params = varied.size();
-  table.header.push_back("variant");
-  for (const auto& v : varied) table.header.push_back(v.unit.empty() ? v.name : fmt::format("{} [{}]", v.name, v.unit));
-  for (std::size_t m = 0; m < columns.size(); ++m)
-    table.header.push_back(units[m].empty() ? columns[m] : fmt::format("{} [{}]", columns[m], units[m]));
-  table.header.push_back("complete");
   table.rows = std::move(rows);
 
-  OutputFiles writes{{kCsv, table.csv()}};
+  OutputFiles writes{{kCsv, head + table.csv()}};
   if (shard_n > 1)
-    writes.emplace_back(kShard, fmt::format("fbchart sweep shard\nshard {}/{}\nvariants {}\nparams {}\nchart {}\n",
-                                            shard_i, shard_n, total, table.params, base->name));
+    writes.emplace_back(kShard, fmt::format("fbchart sweep shard\nshard {}/{}\nvariants {}\nparams {}\nchart {}\n"
+                                            "identity {}\n",
+                                            shard_i, shard_n, total, table.params, base->name,
+                                            identity_key(identity)));
   else
-    writes.emplace_back(kSvg, plot_table(table, base->name));
+    writes.emplace_back(kSvg, with_metadata(plot_table(table, base->name), head));
   bool written = true;
   for (const auto& [name, content] : writes) written = written && set->add(name, content, &why);
   if (!written || !set->publish(&why)) {
-    err << "error: " << why << '\n';
+    err << "error: " << why << kept << '\n';
     return kExitFailure;
   }
   std::sort(notes.begin(), notes.end());
   for (const auto& [k, why_stopped] : notes)
     err << fmt::format("warning: variant {} stopped early: {}; its row has complete = 0\n", k, why_stopped);
-  out << table.aligned();
+  if (!a.quiet) print_table(table, set->path(kCsv), out);
   // The wall time goes to standard error: standard output is the result, the same on every run.
-  out << fmt::format("swept chart '{}': {} variant(s){} of {} simulated each, {} job(s); wrote {}\n", base->name,
+  out << fmt::format("swept chart '{}': {} variant(s){} of {} simulated each{}, {} job(s); wrote {}\n", base->name,
                      mine.size(),
                      shard_n > 1 ? fmt::format(" (shard {}/{} of {})", shard_i, shard_n, total) : std::string(),
-                     format_duration(base_plan->duration_ns), jobs,
+                     format_duration(base_plan->duration_ns),
+                     resumed ? fmt::format(" ({} of them finished before, in {})", resumed, partial_path.string())
+                             : std::string(),
+                     jobs,
                      set->path(kCsv) + (shard_n > 1 ? "" : ", " + set->path(kSvg)));
-  err << fmt::format("sweep: {:.2f} s wall\n", wall);
+  if (!a.quiet) err << fmt::format("sweep: {:.2f} s wall\n", wall);
   return kExitOk;
 }
 
@@ -451,7 +552,8 @@ int merge(const MergeArgs& a, std::ostream& out, std::ostream& err) {
   std::string why;
   std::vector<SweepTable> tables;
   std::size_t shard_n = 0, total = 0, params = 0;
-  std::string chart_name;
+  std::string chart_name, first_dir;
+  std::vector<std::string> first_identity;
   std::vector<bool> seen;
   for (const auto& dir : a.shards) {
     const std::string meta_path = (fs::path(dir) / kShard).string(), csv_path = (fs::path(dir) / kCsv).string();
@@ -459,7 +561,7 @@ int merge(const MergeArgs& a, std::ostream& out, std::ostream& err) {
     std::string line, word;
     std::size_t i = 0, n = 0, k = 0, p = 0;
     bool header = false;
-    std::string shard;
+    std::string shard, identity;
     while (std::getline(meta_in, line)) {
       std::istringstream ls(line);
       ls >> word;
@@ -468,6 +570,7 @@ int merge(const MergeArgs& a, std::ostream& out, std::ostream& err) {
       else if (word == "variants") ls >> k;
       else if (word == "params") ls >> p;
       else if (word == "chart") ls >> chart_name;
+      else if (word == "identity") ls >> identity;
     }
     if (!header || !parse_shard(shard, i, n)) {
       err << fmt::format("error: {}: no shard of a sweep here ({} is missing or unreadable)\n", dir, meta_path);
@@ -500,6 +603,28 @@ int merge(const MergeArgs& a, std::ostream& out, std::ostream& err) {
       err << "error: " << why << '\n';
       return kExitInvalid;
     }
+    // Its identity: the '#' lines of its table, the same in every shard but for the last (which shard),
+    // and named by shard.txt (a table from one sweep beside a shard.txt from another is not taken).
+    std::vector<std::string> ident = t->comments;
+    const std::string shard_line = fmt::format("shard: {}/{} of {} variants", i, n, k);
+    if (ident.empty() || ident.back() != shard_line) {
+      err << fmt::format("error: {}: its '#' lines do not end with '{}' as shard.txt says{}\n", csv_path, shard_line,
+                         ident.empty() ? " (written by an older fbchart? run the shard again)" : "");
+      return kExitInvalid;
+    }
+    ident.pop_back();
+    if (identity != identity_key(ident)) {
+      err << fmt::format("error: {}: its identity is not the one {} names; the two files are of different sweeps\n",
+                         csv_path, meta_path);
+      return kExitInvalid;
+    }
+    if (tables.empty()) {
+      first_identity = ident;
+      first_dir = dir;
+    } else if (const std::string diff = identity_difference(ident, dir, first_identity, first_dir); !diff.empty()) {
+      err << fmt::format("error: {}: shard {} is of another sweep than {}: {}\n", dir, shard, first_dir, diff);
+      return kExitInvalid;
+    }
     // Shard i of n holds variants i-1, i-1+n, ... below the total: exactly so many rows.
     const std::size_t holds = i - 1 < k ? (k - (i - 1) + n - 1) / n : 0;
     if (t->rows.size() != holds) {
@@ -519,13 +644,14 @@ int merge(const MergeArgs& a, std::ostream& out, std::ostream& err) {
     err << "error: " << why << '\n';
     return kExitInvalid;
   }
-  const auto set = OutputSet::open(a.out, {kCsv, kShard, kSvg}, a.force, &why);
-  if (!set || !set->add(kCsv, merged->csv(), &why) || !set->add(kSvg, plot_table(*merged, chart_name), &why) ||
-      !set->publish(&why)) {
+  const std::string head = comment_head(first_identity);
+  const auto set = OutputSet::open(a.out, {kCsv, kShard, kSvg, kPartial}, a.force, &why);
+  if (!set || !set->add(kCsv, head + merged->csv(), &why) ||
+      !set->add(kSvg, with_metadata(plot_table(*merged, chart_name), head), &why) || !set->publish(&why)) {
     err << "error: " << why << '\n';
     return kExitFailure;
   }
-  out << merged->aligned();
+  print_table(*merged, set->path(kCsv), out);
   out << fmt::format("merged {} shard(s), {} variant(s): wrote {}, {}\n", tables.size(), merged->rows.size(),
                      (fs::path(a.out) / kCsv).string(), (fs::path(a.out) / kSvg).string());
   return kExitOk;
@@ -548,6 +674,13 @@ const CommandRegistration reg{
        cmd.add_flag("--force", a->force, "overwrite existing results in the output folder");
        cmd.add_flag("--native", a->native,
                     "run the variants on native code (fbchart run --native), one build per distinct chart");
+       cmd.add_flag("--resume", a->resume,
+                    "continue the sweep a stop interrupted in the output folder (its sweep.partial.csv), given the "
+                    "same arguments");
+       cmd.add_flag("-q,--quiet", a->quiet, "no progress and no table: only the result line, warnings and errors");
+       cmd.add_option("--progress", a->progress_s,
+                      "seconds between progress lines when standard error is not a terminal (0: none)")
+           ->capture_default_str();
        return [a] { return sweep(*a, std::cout, std::cerr); };
      }}};
 

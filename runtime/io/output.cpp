@@ -36,6 +36,10 @@ struct Temporary {
 
 Temporary g_temporaries[64];
 
+// set_stop_note's text, written once before a stop can need it.
+char g_stop_note[2 * PATH_MAX];
+std::atomic<bool> g_stop_note_set{false};
+
 int register_temporary(const std::string& path, bool folder) {
   if (path.size() >= PATH_MAX) return -1;
   for (int k = 0; k < 64; ++k) {
@@ -89,7 +93,8 @@ extern "C" void on_stop(int sig) {
   write_stderr(sig == SIGINT    ? "\nfbchart: stopped by SIGINT"
                : sig == SIGTERM ? "fbchart: stopped by SIGTERM"
                                 : "fbchart: stopped by SIGHUP");
-  write_stderr("; nothing of this run was published, its temporary files are removed\n");
+  write_stderr(g_stop_note_set.load() ? g_stop_note
+                                      : "; nothing of this run was published, its temporary files are removed\n");
   errno = saved;
   signal(sig, SIG_DFL);
   raise(sig);
@@ -149,17 +154,25 @@ bool exists_no_follow(const std::string& path) {
   return lstat(path.c_str(), &st) == 0;
 }
 
-// Writes all of `content` to `fd` and closes it; errors name `shown`, the path the user knows.
-bool write_all(int fd, std::string_view content, const std::string& shown, std::string* why) {
+// Writes all of `content` to `fd`; errors name `shown`, the path the user knows.
+bool write_whole(int fd, std::string_view content, const std::string& shown, std::string* why) {
   for (std::size_t done = 0; done < content.size();) {
     const ssize_t w = write(fd, content.data() + done, content.size() - done);
     if (w < 0 && errno == EINTR) continue;
     if (w <= 0) {
       *why = fmt::format("cannot write '{}': {}", shown, w < 0 ? error_text() : "nothing written");
-      close(fd);
       return false;
     }
     done += static_cast<std::size_t>(w);
+  }
+  return true;
+}
+
+// write_whole, then closes `fd`.
+bool write_all(int fd, std::string_view content, const std::string& shown, std::string* why) {
+  if (!write_whole(fd, content, shown, why)) {
+    close(fd);
+    return false;
   }
   if (close(fd) != 0) {
     *why = fmt::format("cannot write '{}': {}", shown, error_text());
@@ -209,6 +222,13 @@ void remove_temporaries_on_stop() {
     if (sigaction(sig, nullptr, &old) == 0 && old.sa_handler == SIG_IGN) continue;
     sigaction(sig, &sa, nullptr);
   }
+}
+
+void set_stop_note(const std::string& note) {
+  const std::string line = "; " + note.substr(0, sizeof g_stop_note - 4) + "\n";
+  g_stop_note_set.store(false);
+  std::memcpy(g_stop_note, line.c_str(), line.size() + 1);
+  g_stop_note_set.store(true);
 }
 
 std::unique_ptr<OutputSet> OutputSet::open(const std::string& dir_arg, std::vector<std::string> family, bool force,
@@ -327,7 +347,7 @@ bool OutputSet::publish(std::string* why) {
   }
   if (!force_)
     for (const auto& f : family_)
-      if (exists_no_follow(path(f))) {
+      if (std::find(in_place_.begin(), in_place_.end(), f) == in_place_.end() && exists_no_follow(path(f))) {
         *why = fmt::format("'{}' appeared while this run ran (another run writing there?); nothing of this run was "
                            "published; pass --force to replace it",
                            path(f));
@@ -451,5 +471,101 @@ bool write_file_atomic(const std::string& path, std::string_view content, std::s
   unregister_temporary(reg);
   return false;
 }
+
+// ---- Journal ------------------------------------------------------------------
+
+namespace {
+
+// An exclusive lock on an open file, or why not.
+bool lock_journal(int fd, const std::string& path, std::string* why) {
+  while (flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    if (errno == EINTR) continue;
+    *why = errno == EWOULDBLOCK
+               ? fmt::format("'{}' is being written by another command now (a sweep into the same folder?)", path)
+               : fmt::format("cannot lock '{}': {}", path, error_text());
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::unique_ptr<Journal> Journal::start(const std::string& path, std::string_view head, bool replace,
+                                        std::string* why) {
+  const fs::path dir = fs::path(path).parent_path();
+  std::error_code ec;
+  if (!dir.empty() && kind_of(dir.string()) == Kind::Absent) fs::create_directories(dir, ec);
+  if (ec) {
+    *why = fmt::format("cannot create output folder '{}': {}", dir.string(), ec.message());
+    return nullptr;
+  }
+  std::unique_ptr<Journal> j(new Journal);
+  j->path_ = path;
+  j->fd_ = create_new(path, O_WRONLY | O_APPEND);
+  if (j->fd_ < 0 && errno == EEXIST && replace) {
+    // Replaced only when no command holds it: its lock is taken first, then it is removed.
+    const int old = open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
+    if (old >= 0 && !lock_journal(old, path, why)) {
+      close(old);
+      return nullptr;
+    }
+    unlink(path.c_str());
+    if (old >= 0) close(old);
+    j->fd_ = create_new(path, O_WRONLY | O_APPEND);
+  }
+  if (j->fd_ < 0) {
+    *why = errno == EEXIST ? fmt::format("'{}' already exists", path)
+                           : fmt::format("cannot write '{}': {}", path, error_text());
+    return nullptr;
+  }
+  if (!lock_journal(j->fd_, path, why)) return nullptr;  // another command created it in the same instant
+  if (!j->append(head, why)) return nullptr;
+  return j;
+}
+
+std::unique_ptr<Journal> Journal::resume(const std::string& path, std::string* text, std::string* why) {
+  std::unique_ptr<Journal> j(new Journal);
+  j->path_ = path;
+  j->fd_ = open(path.c_str(), O_RDWR | O_APPEND | O_NOFOLLOW | O_CLOEXEC);
+  if (j->fd_ < 0) {
+    *why = errno == ELOOP ? fmt::format("'{}' is a symbolic link; fbchart does not write through links", path)
+                          : fmt::format("cannot open '{}': {}", path, error_text());
+    return nullptr;
+  }
+  struct stat st;
+  if (fstat(j->fd_, &st) != 0 || !S_ISREG(st.st_mode)) {
+    *why = fmt::format("'{}' is not a file", path);
+    return nullptr;
+  }
+  if (!lock_journal(j->fd_, path, why)) return nullptr;
+  text->clear();
+  char buf[1 << 16];
+  for (;;) {
+    const ssize_t n = pread(j->fd_, buf, sizeof buf, static_cast<off_t>(text->size()));
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      *why = fmt::format("cannot read '{}': {}", path, error_text());
+      return nullptr;
+    }
+    if (n == 0) break;
+    text->append(buf, static_cast<std::size_t>(n));
+  }
+  // A stop within a write leaves part of a line: it is cut off, and the next append starts a whole one.
+  const std::size_t keep = text->rfind('\n') == std::string::npos ? 0 : text->rfind('\n') + 1;
+  if (keep < text->size()) {
+    if (ftruncate(j->fd_, static_cast<off_t>(keep)) != 0) {
+      *why = fmt::format("cannot write '{}': {}", path, error_text());
+      return nullptr;
+    }
+    text->resize(keep);
+  }
+  return j;
+}
+
+Journal::~Journal() {
+  if (fd_ >= 0) close(fd_);
+}
+
+bool Journal::append(std::string_view lines, std::string* why) { return write_whole(fd_, lines, path_, why); }
 
 }  // namespace fbc

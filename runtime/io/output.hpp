@@ -22,6 +22,11 @@ namespace fbc {
 // so on stderr, and the process ends by that signal (exit status 128 + n).
 void remove_temporaries_on_stop();
 
+// What that line says of the results after "stopped by SIGTERM", in place of
+// "nothing of this run was published" (a sweep keeps its finished rows: where,
+// and how to continue). Set once, before the long part of a command.
+void set_stop_note(const std::string& note);
+
 // The files of one result, by name, with their contents.
 using OutputFiles = std::vector<std::pair<std::string, std::string>>;
 
@@ -53,6 +58,9 @@ class OutputSet {
   // A working file in the staging folder that is never published (removed by publish()).
   std::FILE* scratch(const std::string& name, std::string* why);
   std::string staging_path(const std::string& name) const;
+  // A file of the family that this command writes in the folder itself while
+  // it runs (a Journal): not taken for another run's, removed when the set is published.
+  void keep_in_place(const std::string& name) { in_place_.push_back(name); }
 
   // Publishes the staged files and removes the family's files not among them.
   // Under --force the last set published wins whole; without it, a set that
@@ -63,9 +71,35 @@ class OutputSet {
   OutputSet() = default;
   std::FILE* open_new(const std::string& name, bool scratch, std::string* why);
   std::string dir_, stage_;
-  std::vector<std::string> family_, staged_, scratch_;
+  std::vector<std::string> family_, staged_, scratch_, in_place_;
   bool force_ = false, inside_ = false, published_ = false;
   int registration_ = -1;
+};
+
+// A file of results that grows in its output folder while a long command runs
+// (a sweep's finished rows, a line each), so that what was finished survives
+// any stop, SIGKILL included: each append is whole lines in one write, and a
+// torn last line (a stop within a write) is cut off when the file is resumed.
+// Held under an exclusive lock while open: no second command writes it at once.
+class Journal {
+ public:
+  // A new journal at `path` (its folder made where absent) starting with `head`;
+  // an existing one is replaced only with `replace`, and never while another command holds it.
+  static std::unique_ptr<Journal> start(const std::string& path, std::string_view head, bool replace,
+                                        std::string* why);
+  // An existing journal, to be continued: *text is what it holds, complete lines only.
+  static std::unique_ptr<Journal> resume(const std::string& path, std::string* text, std::string* why);
+  ~Journal();
+  Journal(const Journal&) = delete;
+  Journal& operator=(const Journal&) = delete;
+
+  bool append(std::string_view lines, std::string* why);
+  const std::string& path() const { return path_; }
+
+ private:
+  Journal() = default;
+  int fd_ = -1;
+  std::string path_;
 };
 
 // A private folder under the system's temporary folder (random name, mode

@@ -10,6 +10,7 @@
 #include "engine/text.hpp"
 #include "engine/units.hpp"
 #include "runtime/io/csv.hpp"
+#include "runtime/io/sha256.hpp"
 
 namespace fbc {
 
@@ -227,14 +228,16 @@ std::vector<DataType> MetricSet::types() const {
   return t;
 }
 
-std::string SweepTable::csv() const {
+std::string csv_line(const std::vector<std::string>& cells) {
   std::string s;
-  auto line = [&](const std::vector<std::string>& cells) {
-    for (std::size_t k = 0; k < cells.size(); ++k) s += (k ? "," : "") + cells[k];
-    s += '\n';
-  };
-  line(header);
-  for (const auto& r : rows) line(r);
+  for (std::size_t k = 0; k < cells.size(); ++k) s += (k ? "," : "") + cells[k];
+  s += '\n';
+  return s;
+}
+
+std::string SweepTable::csv() const {
+  std::string s = csv_line(header);
+  for (const auto& r : rows) s += csv_line(r);
   return s;
 }
 
@@ -253,6 +256,48 @@ std::string SweepTable::aligned() const {
   return s;
 }
 
+std::vector<std::string> sweep_identity(std::vector<std::string> lines, const SweepShape& shape) {
+  for (const auto& v : shape.vary) lines.push_back("sweep vary: " + v);
+  lines.push_back("sweep duration: " + shape.duration);
+  std::string figures = "sweep figures:";
+  for (const auto& f : shape.figures) figures += " " + f;
+  lines.push_back(figures);
+  if (!shape.options.empty()) {
+    std::string o = "sweep options:";
+    for (const auto& f : shape.options) o += " " + f;
+    lines.push_back(o);
+  }
+  return lines;
+}
+
+namespace {
+
+// A chart file's provenance line ("chart: PATH sha256:HEX") as compared: its kind and hash.
+std::string compared_line(const std::string& line) {
+  if (line.starts_with("chart: ") || line.starts_with("file: "))
+    if (const auto h = line.rfind(" sha256:"); h != std::string::npos) return line.substr(0, line.find(':')) + line.substr(h);
+  return line;
+}
+
+}  // namespace
+
+std::string identity_difference(const std::vector<std::string>& a, const std::string& a_name,
+                                const std::vector<std::string>& b, const std::string& b_name) {
+  for (std::size_t k = 0; k < std::max(a.size(), b.size()); ++k) {
+    const std::string x = k < a.size() ? a[k] : std::string(), y = k < b.size() ? b[k] : std::string();
+    if (compared_line(x) == compared_line(y)) continue;
+    const auto said = [](const std::string& line) { return line.empty() ? std::string("nothing") : "'" + line + "'"; };
+    return fmt::format("{} in {}, {} in {}", said(x), a_name, said(y), b_name);
+  }
+  return {};
+}
+
+std::string identity_key(const std::vector<std::string>& identity) {
+  std::string text;
+  for (const auto& l : identity) text += compared_line(l) + "\n";
+  return "sha256:" + sha256_hex(text);
+}
+
 std::optional<SweepTable> parse_sweep_csv(std::string_view text, std::size_t params, const std::string& source,
                                           std::string* why) {
   SweepTable t;
@@ -263,7 +308,7 @@ std::optional<SweepTable> parse_sweep_csv(std::string_view text, std::size_t par
     (header ? t.header : t.rows.emplace_back()).assign(row.fields.begin(), row.fields.end());
     return {};
   };
-  *why = read_csv(text, source, [](std::string_view) {}, on_row);
+  *why = read_csv(text, source, [&](std::string_view c) { t.comments.emplace_back(c); }, on_row);
   if (!why->empty()) return std::nullopt;
   return t;
 }

@@ -90,13 +90,41 @@ struct SweepTable {
   std::vector<std::string> header;
   std::size_t params = 0;
   std::vector<std::vector<std::string>> rows;
+  std::vector<std::string> comments;  // the '#' lines before it (not written by csv(); read by parse_sweep_csv)
 
   std::string csv() const;
   std::string aligned() const;  // for the terminal
 };
 
+// One CSV line of cells (as SweepTable::csv writes each).
+std::string csv_line(const std::vector<std::string>& cells);
+
 std::optional<SweepTable> parse_sweep_csv(std::string_view text, std::size_t params, const std::string& source,
                                           std::string* why);
+
+// What makes two runs one sweep, as the '#' lines its tables start with:
+// the provenance lines of its chart (fbchart's version, every chart file and
+// its SHA-256, --set, the parameters), then one line per argument that shapes
+// its variants or figures (each --vary as given, the simulated time, the
+// figures, the options that change how the chart runs). Not --jobs, --native
+// or --out: they change how fast, or where, never what.
+struct SweepShape {
+  std::vector<std::string> vary;     // "Ts=1ms,2ms,4ms" as given
+  std::string duration;              // "6 s"
+  std::vector<std::string> figures;  // labels, or {"the experiment's summary"}
+  std::vector<std::string> options;  // "--dataflow", "--strict"
+};
+std::vector<std::string> sweep_identity(std::vector<std::string> provenance_lines, const SweepShape& shape);
+
+// Where two sweeps' identities differ, said as "'A' in <a_name>, 'B' in <b_name>"
+// for the first line that does; empty when they are the same sweep. A chart
+// file's line compares its SHA-256 only: on another machine it may have another path.
+std::string identity_difference(const std::vector<std::string>& a, const std::string& a_name,
+                                const std::vector<std::string>& b, const std::string& b_name);
+
+// A short name of an identity (a SHA-256 of its lines as compared): two
+// identities have the same key exactly when identity_difference finds nothing.
+std::string identity_key(const std::vector<std::string>& identity);
 
 // Joins shard tables (same header) into one, rows by variant index; all of
 // 0 ... expected-1 must be there exactly once.

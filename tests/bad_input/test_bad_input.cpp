@@ -47,13 +47,6 @@ Run run_guarded(const std::string& args, const std::string& before = "") {
   return r;
 }
 
-std::vector<std::string> lines_of(const std::string& s) {
-  std::vector<std::string> v;
-  std::istringstream in(s);
-  for (std::string l; std::getline(in, l);) v.push_back(l);
-  return v;
-}
-
 // The line a case is judged by: the first error on stderr, or, for a case
 // that succeeds, the first line on stdout.
 std::string first_diagnostic(const Run& r) {

@@ -14,21 +14,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::vector<std::string> lines_of(const std::string& s) {
-  std::vector<std::string> v;
-  std::istringstream in(s);
-  for (std::string l; std::getline(in, l);) v.push_back(l);
-  return v;
-}
-
-// The CSV lines of a trace, without its '#' provenance lines.
-std::vector<std::string> csv_lines(const std::string& s) {
-  std::vector<std::string> v;
-  for (auto& l : lines_of(s))
-    if (l.rfind("# ", 0) != 0) v.push_back(l);
-  return v;
-}
-
 std::vector<std::string> split(const std::string& s, char sep) {
   std::vector<std::string> v;
   std::string cur;

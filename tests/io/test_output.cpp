@@ -2,7 +2,6 @@
 // temporary left by a failure or a stop (issue 16).
 #include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/mount.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -14,8 +13,6 @@
 
 #include "runtime/io/output.hpp"
 #include "tests/support/chart_fixture.hpp"
-
-extern char** environ;
 
 using namespace fbc;
 using namespace fbc::testing;
@@ -40,22 +37,6 @@ std::string set_line(const std::string& path) {
   const std::string t = read_file(path);
   const auto at = t.find("rate=");
   return at == std::string::npos ? "" : t.substr(at, t.find('\n', at) - at);
-}
-
-pid_t spawn_fbchart(const std::vector<std::string>& args, const std::string& err_file) {
-  std::vector<std::string> all = {FBCHART_BINARY};
-  all.insert(all.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& a : all) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&fa, 2, err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  pid_t pid = -1;
-  REQUIRE(posix_spawn(&pid, FBCHART_BINARY, &fa, nullptr, argv.data(), environ) == 0);
-  posix_spawn_file_actions_destroy(&fa);
-  return pid;
 }
 
 // Waits until `parent` holds a staging folder of a set named `name` (the run is past its checks).

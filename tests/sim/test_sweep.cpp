@@ -35,6 +35,15 @@ const char* kTsChart = R"(<chart name="ts" baseClock="250us">
 </chart>
 )";
 
+// A table's CSV without its '#' lines (the sweep's identity).
+std::string body(const std::string& csv) {
+  std::string s;
+  std::istringstream in(csv);
+  for (std::string line; std::getline(in, line);)
+    if (!line.starts_with('#')) s += line + "\n";
+  return s;
+}
+
 std::size_t count_of(const std::string& s, const std::string& what) {
   std::size_t n = 0;
   for (std::size_t k = s.find(what); k != std::string::npos; k = s.find(what, k + 1)) ++n;
@@ -136,8 +145,8 @@ TEST_CASE("sweep: figures of a run against hand computation", "[sweep]") {
 }
 
 TEST_CASE("sweep: shards merge into the table of a single run; a missing or doubled variant is an error", "[sweep]") {
-  SweepTable a{{"variant", "k", "max(y)"}, 1, {{"0", "1", "5"}, {"2", "3", "7"}}};
-  SweepTable b{{"variant", "k", "max(y)"}, 1, {{"1", "2", "6"}}};
+  SweepTable a{{"variant", "k", "max(y)"}, 1, {{"0", "1", "5"}, {"2", "3", "7"}}, {}};
+  SweepTable b{{"variant", "k", "max(y)"}, 1, {{"1", "2", "6"}}, {}};
   std::string why;
   auto m = merge_tables({b, a}, 3, &why);
   INFO(why);
@@ -147,7 +156,7 @@ TEST_CASE("sweep: shards merge into the table of a single run; a missing or doub
   CHECK(why == "1 variant(s) missing: 1");
   CHECK_FALSE(merge_tables({a, b, b}, 3, &why));
   CHECK(why == "variant 1 is in more than one shard");
-  SweepTable other{{"variant", "k", "min(y)"}, 1, {}};
+  SweepTable other{{"variant", "k", "min(y)"}, 1, {}, {}};
   CHECK_FALSE(merge_tables({a, other}, 3, &why));
   const auto back = parse_sweep_csv(m->csv(), 1, "m.csv", &why);
   REQUIRE(back);
@@ -162,14 +171,14 @@ TEST_CASE("sweep: a structural parameter recompiles, the others are set; both gi
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   // 10 ms: the Ts group runs 10 times at 1 ms, 5 at 2 ms; w = rate x 10 ms, summed in float32.
-  CHECK(read_file(dir.file("a/sweep.csv")) ==
+  CHECK(body(read_file(dir.file("a/sweep.csv"))) ==
         "variant,Ts [s],rate [rad/s],final(runs),final(w) [rad/s],complete\n"
         "0,0.001,1,10,0.010000001,1\n1,0.001,3,10,0.030000003,1\n2,0.002,1,5,0.010000001,1\n3,0.002,3,5,0.030000003,1\n");
   // rate=3 through --set (compiled in) instead of set on a context: the same figures.
   r = run_fbchart("sweep '" + chart + "' --set rate=3 --vary Ts=1ms,2ms --duration 10ms --metric final:runs "
                   "--metric final:w --out '" + dir.file("b") + "'");
   REQUIRE(r.exit_code == 0);
-  CHECK(read_file(dir.file("b/sweep.csv")) ==
+  CHECK(body(read_file(dir.file("b/sweep.csv"))) ==
         "variant,Ts [s],final(runs),final(w) [rad/s],complete\n0,0.001,10,0.030000003,1\n1,0.002,5,0.030000003,1\n");
   CHECK(count_of(read_file(dir.file("a/sweep.svg")), "<polyline") == 4);  // 2 figures x 2 rates
 }
@@ -212,7 +221,7 @@ TEST_CASE("sweep: the table is the same whatever the job count, and merged shard
   auto r2 = run_fbchart(common + "--jobs 2 --out '" + dir.file("j2") + "'");
   REQUIRE(r2.exit_code == 0);
   const std::string single = read_file(dir.file("j1/sweep.csv"));
-  CHECK(count_of(single, "\n") == 7);
+  CHECK(count_of(body(single), "\n") == 7);
   CHECK(read_file(dir.file("j2/sweep.csv")) == single);
   CHECK_THAT(r1.out, Catch::Contains("6 variant(s) of 300 ms simulated each, 1 job(s)"));
 
@@ -223,7 +232,7 @@ TEST_CASE("sweep: the table is the same whatever the job count, and merged shard
     REQUIRE(r.exit_code == 0);
     shards += " '" + dir.file("s" + std::to_string(i)) + "'";
   }
-  CHECK(count_of(read_file(dir.file("s3/sweep.csv")), "\n") == 2);  // header and variant 2
+  CHECK(count_of(body(read_file(dir.file("s3/sweep.csv"))), "\n") == 2);  // header and variant 2
   auto m = run_fbchart("sweep-merge" + shards + " --out '" + dir.file("merged") + "'");
   INFO(m.err);
   REQUIRE(m.exit_code == 0);
@@ -253,10 +262,14 @@ TEST_CASE("sweep: the table is the same whatever the job count, and merged shard
   CHECK_THAT(m.err, Catch::Contains("of a different sweep"));
   std::ofstream(dir.file("s2/shard.txt"), std::ios::trunc) << meta;
   for (int i = 1; i <= 4; ++i) {  // all four claim 9 variants: shard 1/4 would hold 0, 4, 8
-    const std::string f = dir.file("s" + std::to_string(i) + "/shard.txt");
-    std::string t = read_file(f);
-    t.replace(t.find("variants 6"), 10, "variants 9");
-    std::ofstream(f, std::ios::trunc) << t;
+    const auto claim = [&](const std::string& name, const std::string& from, const std::string& to) {
+      const std::string f = dir.file("s" + std::to_string(i) + "/" + name);
+      std::string t = read_file(f);
+      t.replace(t.find(from), from.size(), to);
+      std::ofstream(f, std::ios::trunc) << t;
+    };
+    claim("shard.txt", "variants 6", "variants 9");
+    claim("sweep.csv", "of 6 variants", "of 9 variants");
   }
   m = run_fbchart("sweep-merge" + shards + " --out '" + dir.file("m4") + "'");
   CHECK(m.exit_code == 2);

@@ -1,5 +1,7 @@
 #include "tests/support/chart_fixture.hpp"
 
+#include <fcntl.h>
+#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -14,6 +16,8 @@
 #include <catch2/catch.hpp>
 
 #include "engine/loader.hpp"
+
+extern char** environ;
 
 namespace fbc::testing {
 
@@ -82,6 +86,36 @@ std::vector<ShippedChart> compilable_shipped_charts() {
   }
   std::sort(v.begin(), v.end(), [](const ShippedChart& a, const ShippedChart& b) { return a.path < b.path; });
   return v;
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> v;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) v.push_back(l);
+  return v;
+}
+
+std::vector<std::string> csv_lines(const std::string& text) {
+  std::vector<std::string> v;
+  for (auto& l : lines_of(text))
+    if (!l.starts_with('#')) v.push_back(l);
+  return v;
+}
+
+pid_t spawn_fbchart(const std::vector<std::string>& args, const std::string& err_file) {
+  std::vector<std::string> all = {FBCHART_BINARY};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, 2, err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  pid_t pid = -1;
+  REQUIRE(posix_spawn(&pid, FBCHART_BINARY, &fa, nullptr, argv.data(), environ) == 0);
+  posix_spawn_file_actions_destroy(&fa);
+  return pid;
 }
 
 CliResult run_command(const std::string& command) {

@@ -2,6 +2,8 @@
 // temporary folder, and the fbchart binary run as a user would run it.
 #pragma once
 
+#include <sys/types.h>
+
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -51,7 +53,16 @@ CliResult run_fbchart(const std::string& args, const std::string& env = "");
 // Runs a shell command in the source folder.
 CliResult run_command(const std::string& command);
 
+// Starts the fbchart binary with `args` and returns at once (its stdout to /dev/null, its stderr
+// to `err_file`): for tests that stop it while it runs. waitpid is the caller's.
+pid_t spawn_fbchart(const std::vector<std::string>& args, const std::string& err_file);
+
 std::string read_file(const std::string& path);
+
+// The lines of a text, without their '\n'.
+std::vector<std::string> lines_of(const std::string& text);
+// The lines of a CSV output that are not its '#' lines (provenance, a sweep's identity).
+std::vector<std::string> csv_lines(const std::string& text);
 
 // A shipped chart file (charts/**/*.xml) that compiles on its own, with the compiler's diagnostics
 // (its warnings, for lint).
