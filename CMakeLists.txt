@@ -33,9 +33,13 @@ string(TOUPPER "${CMAKE_BUILD_TYPE}" FBCHART_BUILD_TYPE)
 set(FBCHART_NATIVE_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${FBCHART_BUILD_TYPE}}")
 string(REGEX REPLACE "(^| )-g[0-9]*( |$)" " " FBCHART_NATIVE_FLAGS "${FBCHART_NATIVE_FLAGS}")
 string(STRIP "${FBCHART_NATIVE_FLAGS}" FBCHART_NATIVE_FLAGS)
+# Installed, they are under share/fbchart/include, found from the binary's place (engine/native.cpp).
+include(GNUInstallDirs)
+set(FBCHART_INCLUDE_DESTINATION "${CMAKE_INSTALL_DATADIR}/fbchart/include")
+file(RELATIVE_PATH FBCHART_INSTALLED_INCLUDE "/prefix/${CMAKE_INSTALL_BINDIR}" "/prefix/${FBCHART_INCLUDE_DESTINATION}")
 set_property(SOURCE engine/native.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   FBCHART_NATIVE_CXX="${CMAKE_CXX_COMPILER}" FBCHART_NATIVE_FLAGS="${FBCHART_NATIVE_FLAGS}"
-  FBCHART_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  FBCHART_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}" FBCHART_INSTALLED_INCLUDE="${FBCHART_INSTALLED_INCLUDE}")
 target_link_libraries(engine PUBLIC ${CMAKE_DL_LIBS})
 
 # blocks: every block type registers itself from its own file, so this is an
@@ -53,6 +57,16 @@ target_link_libraries(runtime PUBLIC engine CLI11::CLI11 Eigen3::Eigen PRIVATE p
 
 add_executable(fbchart runtime/cli/main.cpp)
 target_link_libraries(fbchart PRIVATE runtime blocks)
+
+# cmake --install BUILD --prefix PREFIX (make install): the binary, the headers its --native
+# builds include, the shipped charts and the docs. The installed fbchart needs neither tree.
+install(TARGETS fbchart RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+foreach(dir engine blocks)
+  install(DIRECTORY ${dir}/ DESTINATION ${FBCHART_INCLUDE_DESTINATION}/${dir} FILES_MATCHING PATTERN "*.hpp")
+endforeach()
+install(DIRECTORY charts/ DESTINATION ${CMAKE_INSTALL_DATADIR}/fbchart/charts)
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 include(CTest)
 if(BUILD_TESTING)

@@ -9,7 +9,7 @@ DEBIAN_PACKAGES := cmake make g++ libpugixml-dev libeigen3-dev catch2 libfmt-dev
 DEBIAN_PACKAGES_LEAN := python3-pandas
 DEMO_OUT ?= out/fig13
 
-.PHONY: setup build demo test test-asan fuzz clean
+.PHONY: setup configure build demo install test test-asan fuzz clean
 
 setup:
 	@missing=""; lean=""; for p in $(DEBIAN_PACKAGES); do \
@@ -26,13 +26,24 @@ setup:
 	  { [ -z "$$lean" ] || DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq --no-install-recommends $$lean; }; \
 	fi
 
-build: setup
+configure: setup
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo
+
+build: configure
 	cmake --build $(BUILD) -j $(JOBS)
 
 # The main job on the shipped reference chart: Fig. 13, the DEML chart emulating a pendulum on S120 drives.
-demo: build
+# Builds fbchart only; make test builds the rest.
+demo: configure
+	cmake --build $(BUILD) -j $(JOBS) --target fbchart
 	./$(BUILD)/fbchart run charts/experiments/fig13.xml --out $(DEMO_OUT) --force
+
+# fbchart, the headers its --native builds include, the shipped charts and the docs under PREFIX
+# (bin/, share/fbchart/, share/doc/fbchart/); the installed fbchart needs neither the source nor the build tree.
+PREFIX ?= /usr/local
+install: configure
+	cmake --build $(BUILD) -j $(JOBS) --target fbchart
+	cmake --install $(BUILD) --prefix $(PREFIX)
 
 # The suite on the optimised build, then again under AddressSanitizer and UndefinedBehaviorSanitizer.
 test: build

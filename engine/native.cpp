@@ -332,6 +332,23 @@ void write_file(const std::filesystem::path& p, const std::string& text) {
   if (!f.flush()) throw NativeBuildError(fmt::format("native code: cannot write {}", p.string()));
 }
 
+// Where the headers the generated code includes are: an installed fbchart's own
+// (<prefix>/bin/fbchart finds <prefix>/share/fbchart/include, so it needs neither
+// the source tree nor the build tree it came from), else the source tree it was built from.
+const std::string& include_root() {
+  static const std::string root = [] {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+    if (!ec) {
+      const fs::path installed = exe.parent_path() / FBCHART_INSTALLED_INCLUDE;
+      if (fs::exists(installed / "engine" / "native_frame.hpp", ec)) return installed.lexically_normal().string();
+    }
+    return std::string(FBCHART_SOURCE_DIR);
+  }();
+  return root;
+}
+
 // ---- the cache of built libraries ---------------------------------------------
 
 std::filesystem::path cache_folder(const NativeOptions& o) {
@@ -352,7 +369,7 @@ const std::string& headers_digest() {
     std::vector<fs::path> files;
     std::error_code ec;
     for (const char* sub : {"engine", "blocks"})
-      for (fs::recursive_directory_iterator it(fs::path(FBCHART_SOURCE_DIR) / sub, ec), end; !ec && it != end;
+      for (fs::recursive_directory_iterator it(fs::path(include_root()) / sub, ec), end; !ec && it != end;
            it.increment(ec))
         if (it->path().extension() == ".hpp") files.push_back(it->path());
     std::sort(files.begin(), files.end());
@@ -480,7 +497,7 @@ std::shared_ptr<const NativeCode> build_native(const Context& ctx, const NativeO
     argv.push_back(std::move(w));
   for (const char* a : {"-std=c++20", "-fPIC", "-shared", "-fvisibility=hidden", "-fvisibility-inlines-hidden"})
     argv.emplace_back(a);
-  argv.push_back("-I" FBCHART_SOURCE_DIR);
+  argv.push_back("-I" + include_root());
   std::string cmd;
   for (const auto& a : argv) cmd += (cmd.empty() ? "" : " ") + a;
 

@@ -6,7 +6,9 @@ add_executable(fbchart_tests ${TEST_SOURCES})
 target_link_libraries(fbchart_tests PRIVATE runtime blocks Catch2::Catch2)
 target_compile_definitions(fbchart_tests PRIVATE
   FBCHART_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  FBCHART_BINARY="$<TARGET_FILE:fbchart>")
+  FBCHART_BINARY="$<TARGET_FILE:fbchart>"
+  FBCHART_BUILD_DIR="${PROJECT_BINARY_DIR}"
+  FBCHART_CMAKE="${CMAKE_COMMAND}")
 add_dependencies(fbchart_tests fbchart)
 # Catch2's single header is most of a test file's compile time: parse it once.
 # main.cpp includes it with CATCH_CONFIG_MAIN and so does without.
