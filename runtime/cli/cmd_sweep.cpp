@@ -96,13 +96,18 @@ std::string plot_table(const SweepTable& t, const std::string& chart) {
     if (fresh) keys.push_back(key);
     row_key.push_back(it->second);
   }
+  // Tall enough to list up to 24 lines; beyond that the legend counts the rest.
+  f.panel_height = std::max(f.panel_height, plot::panel_height_for(std::min<std::size_t>(keys.size(), 24)));
   for (std::size_t col = t.params + 1; col < t.header.size(); ++col) {
     if (t.header[col] == "complete") continue;  // the run's status, not a figure
     plot::Panel panel{t.header[col], t.header[col], {}, {}, {}, {}};
     for (std::size_t k = 0; k < keys.size(); ++k) {
       plot::Series se;
       se.label = keys[k].empty() ? t.header[col] : keys[k];
+      // Eight colours, then the same dashed: sixteen lines a reader can tell apart.
       se.color = kColors[k % std::size(kColors)];
+      se.dashed = k / std::size(kColors) % 2 == 1;
+      se.markers = true;  // each point is a run
       panel.series.push_back(std::move(se));
     }
     for (std::size_t r = 0; r < t.rows.size(); ++r) {

@@ -95,6 +95,20 @@ int twin(const TwinArgs& a, std::ostream& out, std::ostream& err) {
                         {{"dynamometer", time, {me.begin(), me.begin() + static_cast<std::ptrdiff_t>(n)}, "#1f5fb4"},
                          {"real load", time, {mr.begin(), mr.begin() + static_cast<std::ptrdiff_t>(n)}, "#2ca02c", true}},
                         {}, {}, {}});
+  // The differences, what the twin is for: the figures in their titles are the base clock's, the lines the trace's.
+  const auto difference_panel = [&](const char* what, const std::vector<double>& e, const std::vector<double>& r,
+                                    const char* unit, const char* max_name, const char* rms_name) {
+    std::vector<double> d(n);
+    for (std::size_t k = 0; k < n; ++k) d[k] = e[k] - r[k];
+    const SummaryFigure* mx = find_figure(figs, max_name);
+    const SummaryFigure* rms = find_figure(figs, rms_name);
+    std::string title = fmt::format("DUT {} difference: dynamometer − real load", what);
+    if (mx && rms) title += fmt::format(" (max {:.4g} {}, RMS {:.4g} {})", mx->value, unit, rms->value, unit);
+    fig.panels.push_back({title, fmt::format("{} difference [{}]", what, unit),
+                          {{"dynamometer − real load", time, std::move(d), "#d62728"}}, {}, {}, {}});
+  };
+  difference_panel("speed", ne, nr, "rpm", "speed_difference_max", "speed_difference_rms");
+  difference_panel("torque", me, mr, "N·m", "torque_difference_max", "torque_difference_rms");
   const std::string svg = with_metadata(plot::render_svg(fig), head);
   if (!set->add("twin.csv", head + csv, &why) || !set->add("twin_summary.csv", head + summary_csv(figs), &why) ||
       !set->add("twin.svg", svg, &why) || !set->publish(&why)) {

@@ -92,7 +92,42 @@ std::vector<double> nice_ticks(double lo, double hi, int n) {
   return t;
 }
 
+namespace {
+
+constexpr int kLegendLine = 18;      // px between legend entries
+constexpr int kLegendKey = 52;       // px of the line sample and gaps before a label
+constexpr double kCharWidth = 6.8;   // px of an average character at font-size 12
+
+std::size_t chars_of(std::string_view s) {  // UTF-8 code points
+  std::size_t n = 0;
+  for (const char c : s) n += (static_cast<unsigned char>(c) & 0xC0) != 0x80;
+  return n;
+}
+
+// The first `n` code points of `s`.
+std::string first_chars(std::string_view s, std::size_t n) {
+  std::size_t k = 0, seen = 0;
+  for (; k < s.size(); ++k)
+    if ((static_cast<unsigned char>(s[k]) & 0xC0) != 0x80 && seen++ == n) break;
+  return std::string(s.substr(0, k));
+}
+
+}  // namespace
+
+int panel_height_for(std::size_t entries) {
+  return kTop + kBottom + 20 + static_cast<int>(entries) * kLegendLine;
+}
+
 std::string render_svg(const Figure& f) {
+  // The right margin: the legend's longest label, within 2/5 of the width.
+  std::size_t longest = 0;
+  for (const auto& panel : f.panels) {
+    for (const auto& s : panel.series) longest = std::max(longest, chars_of(s.label));
+    if (!panel.bands.empty()) longest = std::max(longest, chars_of(panel.band_label));
+  }
+  const int right = std::clamp(kLegendKey + static_cast<int>(std::ceil(static_cast<double>(longest) * kCharWidth)) + 8,
+                               kRight, std::max(kRight, f.width * 2 / 5));
+  const auto label_room = static_cast<std::size_t>((right - kLegendKey - 8) / kCharWidth);
   const int header = f.subtitle.empty() ? 36 : 54;
   const int height = header + static_cast<int>(f.panels.size()) * f.panel_height;
   std::string out = fmt::format(
@@ -106,7 +141,7 @@ std::string render_svg(const Figure& f) {
   for (std::size_t p = 0; p < f.panels.size(); ++p) {
     const Panel& panel = f.panels[p];
     const double top = header + static_cast<double>(p) * f.panel_height + kTop;
-    const double w = f.width - kLeft - kRight, h = f.panel_height - kTop - kBottom;
+    const double w = f.width - kLeft - right, h = f.panel_height - kTop - kBottom;
     Range xr, yr;
     for (const auto& s : panel.series)
       for (std::size_t k = 0; k < s.x.size() && k < s.y.size(); ++k) {
@@ -159,15 +194,31 @@ std::string render_svg(const Figure& f) {
                          p, s.color, s.width, s.dashed ? " stroke-dasharray=\"6,4\"" : "");
       for (const auto& [x, y] : pts) out += fmt::format("{:.1f},{:.1f} ", X(x), Y(y));
       out += "\"/>\n";
+      if (s.markers)
+        for (const auto& [x, y] : pts)
+          out += fmt::format("<circle clip-path=\"url(#clip{})\" cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"3\" fill=\"{}\"/>\n", p,
+                             X(x), Y(y), s.color);
     }
-    // legend
+    // legend: as many entries as the panel has lines for, then how many more
+    const std::size_t room = static_cast<std::size_t>(std::max(1.0, (h - 10) / kLegendLine + 1));
+    const std::size_t shown = panel.series.size() <= room ? panel.series.size() : room - 1;
     double ly = top + 10;
-    for (const auto& s : panel.series) {
+    for (std::size_t k = 0; k < shown; ++k) {
+      const Series& s = panel.series[k];
+      const bool cut = chars_of(s.label) > label_room;
+      const std::string label = cut ? first_chars(s.label, label_room - 1) + "…" : s.label;
       out += fmt::format("<line x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{2:.1f}\" y2=\"{1:.1f}\" stroke=\"{3}\" "
-                         "stroke-width=\"2\"{4}/><text x=\"{5:.1f}\" y=\"{6:.1f}\">{7}</text>\n",
-                         kLeft + w + 12, ly, kLeft + w + 40, s.color, s.dashed ? " stroke-dasharray=\"6,4\"" : "",
-                         kLeft + w + 46, ly + 4, xml_text(s.label));
-      ly += 18;
+                         "stroke-width=\"2\"{4}/>",
+                         kLeft + w + 12, ly, kLeft + w + 40, s.color, s.dashed ? " stroke-dasharray=\"6,4\"" : "");
+      if (s.markers) out += fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"3\" fill=\"{}\"/>", kLeft + w + 26, ly, s.color);
+      out += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\">{}{}</text>\n", kLeft + w + 46, ly + 4, xml_text(label),
+                         cut ? "<title>" + xml_text(s.label) + "</title>" : std::string());
+      ly += kLegendLine;
+    }
+    if (shown < panel.series.size()) {
+      out += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" fill=\"#555\">… {} more</text>\n", kLeft + w + 46, ly + 4,
+                         panel.series.size() - shown);
+      ly += kLegendLine;
     }
     if (!panel.bands.empty() && !panel.band_label.empty())
       out += fmt::format("<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"28\" height=\"10\" fill=\"#f4c7c3\"/>"

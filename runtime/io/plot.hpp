@@ -15,6 +15,7 @@ struct Series {
   std::string color = "#1f77b4";
   bool dashed = false;
   double width = 1.4;
+  bool markers = false;  // a dot at every point: values of separate runs (a sweep's), not a signal in time
 };
 
 struct Panel {
@@ -35,7 +36,13 @@ struct Figure {
   int panel_height = 250;
 };
 
+// The legend beside each panel takes the room its longest label needs (up to
+// 2/5 of the width; a longer label is cut with "…", whole in its tooltip), and as
+// many lines as the panel is high; the entries beyond are counted ("… 12 more").
 std::string render_svg(const Figure& f);
+
+// The height a panel needs to list `entries` legend lines.
+int panel_height_for(std::size_t entries);
 
 // `s` as XML text or attribute value: & < > " escaped; a control character,
 // which XML does not allow, as \xNN (newline and tab kept).

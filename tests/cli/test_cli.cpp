@@ -1,4 +1,6 @@
 // The fbchart command line, end to end, as a user runs it.
+#include <fmt/format.h>
+
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
@@ -386,7 +388,15 @@ TEST_CASE("twin: the DUT on the dynamometer against the DUT on the real pendulum
       const auto f = split(l, ',');
       if (f.size() >= 2 && f[0] != "figure") fig[f[0]] = std::stod(f[1]);
     }
-    CHECK_THAT(read_file(dir.file(name) + "/twin.svg"), Catch::Contains("real load"));
+    const std::string svg = read_file(dir.file(name) + "/twin.svg");
+    CHECK_THAT(svg, Catch::Contains("real load"));
+    // Beside the overlays, a panel of each difference, titled with the figures of twin_summary.csv.
+    CHECK_THAT(svg, Catch::Contains(fmt::format("DUT speed difference: dynamometer − real load (max {:.4g} rpm, RMS "
+                                                "{:.4g} rpm)",
+                                                fig.at("speed_difference_max"), fig.at("speed_difference_rms"))));
+    CHECK_THAT(svg, Catch::Contains(fmt::format("DUT torque difference: dynamometer − real load (max {:.4g} N·m, "
+                                                "RMS {:.4g} N·m)",
+                                                fig.at("torque_difference_max"), fig.at("torque_difference_rms"))));
     return fig;
   };
   const auto good = figures("", "good");

@@ -181,6 +181,8 @@ TEST_CASE("sweep: a structural parameter recompiles, the others are set; both gi
   CHECK(body(read_file(dir.file("b/sweep.csv"))) ==
         "variant,Ts [s],final(runs),final(w) [rad/s],complete\n0,0.001,10,0.030000003,1\n1,0.002,5,0.030000003,1\n");
   CHECK(count_of(read_file(dir.file("a/sweep.svg")), "<polyline") == 4);  // 2 figures x 2 rates
+  // Each run a dot: 2 figures x 2 rates x 2 values of Ts, and one beside each legend entry.
+  CHECK(count_of(read_file(dir.file("a/sweep.svg")), "<circle") == 8 + 4);
 }
 
 TEST_CASE("sweep: an experiment's summary figures, the same as fbchart run gives", "[sweep][cli]") {
