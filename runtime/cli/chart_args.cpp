@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <CLI/CLI.hpp>
 #include <filesystem>
 #include <ostream>
 
@@ -11,8 +10,8 @@
 
 namespace fbc {
 
-void add_chart_options(CLI::App& cmd, ChartArgs& a) {
-  cmd.add_option("chart", a.chart, "chart XML file")->required();
+void add_chart_options(Options& cmd, ChartArgs& a) {
+  cmd.add_option("chart", a.chart, "chart XML file").required();
   cmd.add_option("--set", a.set, "override a parameter: NAME=VALUE (units allowed: 21ms, 1200rpm)");
   cmd.add_flag("--strict", a.strict, "treat warnings (feedback loops) as errors");
   cmd.add_flag("--dataflow", a.dataflow, "order every runtime group by data flow instead of the chart's order");

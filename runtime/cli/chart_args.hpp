@@ -7,10 +7,7 @@
 #include <vector>
 
 #include "engine/compiled_chart.hpp"
-
-namespace CLI {
-class App;
-}
+#include "runtime/cli/options.hpp"
 
 namespace fbc {
 
@@ -21,7 +18,7 @@ struct ChartArgs {
   bool dataflow = false;
 };
 
-void add_chart_options(CLI::App& cmd, ChartArgs& a);
+void add_chart_options(Options& cmd, ChartArgs& a);
 
 // Loads and compiles; prints every diagnostic to err. Null when the chart is invalid.
 std::shared_ptr<const CompiledChart> build_chart(const ChartArgs& a, std::ostream& err);

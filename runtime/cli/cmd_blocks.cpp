@@ -1,7 +1,6 @@
 // fbchart blocks: the block registry, as a list, one type, or the whole reference.
 #include <fmt/format.h>
 
-#include <CLI/CLI.hpp>
 #include <iostream>
 
 #include "engine/registry.hpp"
@@ -37,7 +36,7 @@ struct BlocksArgs {
   bool markdown = false;
 };
 
-const CommandRegistration reg{{"blocks", "list block types, or describe one", 30, [](CLI::App& cmd) {
+const CommandRegistration reg{{"blocks", "list block types, or describe one", 30, [](Options& cmd) {
                                  auto a = std::make_shared<BlocksArgs>();
                                  cmd.add_option("type", a->type, "block type, e.g. PIC");
                                  cmd.add_flag("--markdown", a->markdown,

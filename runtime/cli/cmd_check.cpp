@@ -1,7 +1,6 @@
 // fbchart check: every error at once, or a summary of the compiled chart.
 #include <fmt/format.h>
 
-#include <CLI/CLI.hpp>
 #include <iostream>
 
 #include "engine/units.hpp"
@@ -43,7 +42,7 @@ int check(const ChartArgs& a, std::ostream& out, std::ostream& err) {
   return kExitOk;
 }
 
-const CommandRegistration reg{{"check", "check a chart: every error at once, or a summary", 10, [](CLI::App& cmd) {
+const CommandRegistration reg{{"check", "check a chart: every error at once, or a summary", 10, [](Options& cmd) {
                                  auto a = std::make_shared<ChartArgs>();
                                  add_chart_options(cmd, *a);
                                  return [a] { return check(*a, std::cout, std::cerr); };

@@ -3,7 +3,6 @@
 // largest is, and a plot of both and their difference.
 #include <fmt/format.h>
 
-#include <CLI/CLI.hpp>
 #include <filesystem>
 #include <iostream>
 
@@ -146,12 +145,12 @@ int compare(const CompareArgs& a, std::ostream& out, std::ostream& err) {
 }
 
 const CommandRegistration reg{
-    {"compare", "compare the signals of two traces: max and RMS difference, and a plot", 26, [](CLI::App& cmd) {
+    {"compare", "compare the signals of two traces: max and RMS difference, and a plot", 26, [](Options& cmd) {
        auto a = std::make_shared<CompareArgs>();
        cmd.add_option("a", a->a, "a trace (CSV, as fbchart run writes it or a drive's export; docs/replay.md)")
-           ->required();
+           .required();
        cmd.add_option("b", a->b, "the trace to compare it with; interpolated linearly onto a's sample times")
-           ->required();
+           .required();
        cmd.add_option("--signals", a->signals,
                       "signals to compare, comma-separated (default: every one both have); NAME_A=NAME_B where the "
                       "names differ");

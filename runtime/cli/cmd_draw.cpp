@@ -1,7 +1,6 @@
 // fbchart draw chart.xml -o chart.svg: the chart as a block diagram.
 #include <fmt/format.h>
 
-#include <CLI/CLI.hpp>
 #include <filesystem>
 #include <iostream>
 
@@ -32,7 +31,7 @@ int draw(const DrawArgs& a, std::ostream& out, std::ostream& err) {
                     out, err);
 }
 
-const CommandRegistration reg{{"draw", "draw a chart as an SVG block diagram", 72, [](CLI::App& cmd) {
+const CommandRegistration reg{{"draw", "draw a chart as an SVG block diagram", 72, [](Options& cmd) {
                                  auto a = std::make_shared<DrawArgs>();
                                  add_chart_options(cmd, a->chart);
                                  cmd.add_option("-o,--out,--output", a->out, "SVG file (default: standard output)");

@@ -1,7 +1,6 @@
 // fbchart export --to port-sheet|openness|plcopen: the chart in a form to port it to DCC.
 #include <fmt/format.h>
 
-#include <CLI/CLI.hpp>
 #include <filesystem>
 #include <iostream>
 
@@ -9,6 +8,7 @@
 #include "engine/loader.hpp"
 #include "runtime/cli/chart_args.hpp"
 #include "runtime/cli/command.hpp"
+#include "runtime/cli/lint_args.hpp"
 #include "runtime/cli/emit.hpp"
 #include "runtime/port/lint_options.hpp"
 #include "runtime/port/openness.hpp"
@@ -118,14 +118,14 @@ int export_chart(const ExportArgs& a, std::ostream& out, std::ostream& err) {
 }
 
 const CommandRegistration reg{
-    {"export", "write a chart for porting to DCC: port sheet, Openness C#, PLCopen XML; the Openness reader", 70, [](CLI::App& cmd) {
+    {"export", "write a chart for porting to DCC: port sheet, Openness C#, PLCopen XML; the Openness reader", 70, [](Options& cmd) {
        auto a = std::make_shared<ExportArgs>();
        add_chart_options(cmd, a->chart);
-       cmd.get_option("chart")->required(false);  // openness-reader takes none; the others say so
+       cmd.get_option("chart").required(false);  // openness-reader takes none; the others say so
        cmd.add_option("--to", a->to,
                       "port-sheet (Markdown or HTML), openness (C#), plcopen (TC6 XML 2.01); openness-reader (C#, "
                       "no chart: reads DCC charts into chart files)")
-           ->required();
+           .required();
        cmd.add_option("-o,--out,--output", a->out, "output file (default: standard output)");
        cmd.add_option("--format", a->format, "port sheet: md or html (default: from the -o extension)");
        add_bico_option(cmd, a->bico);

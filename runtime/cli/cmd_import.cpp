@@ -3,7 +3,6 @@
 // written; nothing is written when any part fails.
 #include <fmt/format.h>
 
-#include <CLI/CLI.hpp>
 #include <filesystem>
 #include <iostream>
 
@@ -113,7 +112,7 @@ int import_chart(const ImportArgs& a, std::ostream& out, std::ostream& err) {
 
 const CommandRegistration reg{
     {"import", "read the FBD programs of a PLCopen XML file (Beremiz, OpenPLC, CODESYS, fbchart) into a chart", 71,
-     [](CLI::App& cmd) {
+     [](Options& cmd) {
        auto a = std::make_shared<ImportArgs>();
        cmd.add_option("format", a->from, "plcopen");
        cmd.add_option("file", a->file, "the PLCopen file to read (TC6 XML 2.01, or CODESYS's 2.00)");

@@ -6,7 +6,6 @@
 #include <iostream>
 #include <numbers>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -252,22 +251,22 @@ int linearize_cmd(const LinearizeArgs& a, std::ostream& out, std::ostream& err) 
 
 const CommandRegistration reg{
     {"linearize", "discrete closed loop around an operating point: poles, continuous equivalents, frequency response",
-     45, [](CLI::App& cmd) {
+     45, [](Options& cmd) {
        auto a = std::make_shared<LinearizeArgs>();
        add_chart_options(cmd, a->chart);
-       cmd.add_option("--at", a->at, "operating point: simulated time from reset, e.g. 2s")->capture_default_str();
+       cmd.add_option("--at", a->at, "operating point: simulated time from reset, e.g. 2s").capture_default_str();
        cmd.add_option("--input", a->input, "what drives the response: a parameter or an interface input");
        cmd.add_option("--output", a->output, "a REAL/LREAL block output, e.g. omega_r");
        cmd.add_option("--ref", a->ref, "a second output; the response shown is output/ref, e.g. omega_em");
-       cmd.add_option("--freq", a->freq, "frequencies (Hz or rad/s), comma-separated")->capture_default_str();
+       cmd.add_option("--freq", a->freq, "frequencies (Hz or rad/s), comma-separated").capture_default_str();
        cmd.add_flag("--f1", a->f1, "compare with F1(jω) of deml.md (5), from the chart's parameters");
        cmd.add_option("--f1-param", a->f1_params,
                       "where F1 takes a value: ROLE=PARAMETER or ROLE=VALUE (roles Jm, Bm, Jm_hat, Bm_hat, k, h; "
                       "default Jm=Jm, Bm=Bm, Jm_hat=dyn.Jm_hat, Bm_hat=dyn.Bm_hat, k=dyn.k, h=dyn.h)");
-       cmd.add_option("--step", a->rel_step, "perturbation, relative to max(|x|, 1)")->capture_default_str();
+       cmd.add_option("--step", a->rel_step, "perturbation, relative to max(|x|, 1)").capture_default_str();
        cmd.add_option("--marginal-tol", a->marginal_tol,
                       "a pole within this of |z| = 1 is marginal (exit code 3), not stable or unstable")
-           ->capture_default_str();
+           .capture_default_str();
        cmd.add_option("-o,--out", a->out, "also write poles.csv and response.csv into this folder");
        cmd.add_flag("--force", a->force, "overwrite those files in --out");
        return [a] { return linearize_cmd(*a, std::cout, std::cerr); };

@@ -2,7 +2,6 @@
 // exit 0 clean, 2 findings (or an invalid chart), 1 when the file cannot be read.
 #include <fmt/format.h>
 
-#include <CLI/CLI.hpp>
 #include <fstream>
 #include <iostream>
 
@@ -10,6 +9,7 @@
 #include "engine/loader.hpp"
 #include "engine/units.hpp"
 #include "runtime/cli/command.hpp"
+#include "runtime/cli/lint_args.hpp"
 #include "runtime/port/lint.hpp"
 #include "runtime/port/lint_options.hpp"
 #include "runtime/io/target.hpp"
@@ -68,9 +68,9 @@ int lint(const LintArgs& a, std::ostream& out, std::ostream& err) {
 
 
 const CommandRegistration reg{
-    {"lint", "check a chart against DCC's rules (file:line:column per finding)", 60, [](CLI::App& cmd) {
+    {"lint", "check a chart against DCC's rules (file:line:column per finding)", 60, [](Options& cmd) {
        auto a = std::make_shared<LintArgs>();
-       cmd.add_option("chart", a->chart, "chart XML file")->required();
+       cmd.add_option("chart", a->chart, "chart XML file").required();
        cmd.add_flag("--dcc", a->dcc, "lint for SINAMICS DCC");
        cmd.add_flag("--warn-only", a->warn_only, "report findings but exit 0");
        add_lint_options(cmd, a->target, a->basic_clock, a->hw_times);

@@ -2,7 +2,6 @@
 #include <filesystem>
 #include <iostream>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
 #include "engine/text.hpp"
@@ -63,9 +62,9 @@ int plot_trace(const PlotArgs& a, std::ostream& out, std::ostream& err) {
   return kExitOk;
 }
 
-const CommandRegistration reg{{"plot", "redraw the plot of a trace.csv a run wrote", 25, [](CLI::App& cmd) {
+const CommandRegistration reg{{"plot", "redraw the plot of a trace.csv a run wrote", 25, [](Options& cmd) {
                                  auto a = std::make_shared<PlotArgs>();
-                                 cmd.add_option("trace", a->trace, "trace.csv written by fbchart run")->required();
+                                 cmd.add_option("trace", a->trace, "trace.csv written by fbchart run").required();
                                  cmd.add_option("-o,--out", a->out, "SVG file (default: plot.svg beside the trace)");
                                  cmd.add_flag("--force", a->force, "overwrite an existing plot");
                                  return [a] { return plot_trace(*a, std::cout, std::cerr); };

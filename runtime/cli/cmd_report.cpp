@@ -6,7 +6,6 @@
 
 #include <fmt/format.h>
 
-#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
@@ -260,14 +259,14 @@ int docs_report(const ReportArgs& a, std::ostream& out, std::ostream& err) {
 
 const CommandRegistration reg{
     {"report", "the figures docs quote: experiments' summaries as a table, or docs regions rewritten by their commands",
-     65, [](CLI::App& cmd) {
+     65, [](Options& cmd) {
        auto a = std::make_shared<ReportArgs>();
        cmd.add_option("paths", a->paths, "experiment charts, or folders of them (e.g. charts/experiments)");
        cmd.add_flag("--markdown", a->markdown, "the experiments' table as Markdown");
        cmd.add_option("--docs", a->docs,
                       "Markdown files whose '<!-- fbchart ARGS -->' regions are rewritten with what fbchart ARGS "
                       "prints now")
-           ->type_name("FILE ...");
+           .type_name("FILE ...");
        cmd.add_flag("--check", a->check, "with --docs: rewrite nothing; exit 1 when a file is stale");
        return [a] {
          if (!a->docs.empty() == !a->paths.empty()) {

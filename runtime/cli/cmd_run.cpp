@@ -1,7 +1,6 @@
 // fbchart run: simulate a chart for a simulated time and write a CSV trace.
 #include <fmt/format.h>
 
-#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
@@ -164,7 +163,7 @@ int run(const RunArgs& a, std::ostream& out, std::ostream& err) {
 }
 
 const CommandRegistration reg{
-    {"run", "simulate a chart and write a CSV trace", 20, [](CLI::App& cmd) {
+    {"run", "simulate a chart and write a CSV trace", 20, [](Options& cmd) {
        auto a = std::make_shared<RunArgs>();
        add_chart_options(cmd, a->chart);
        cmd.add_option("--duration", a->duration, "simulated time, e.g. 2s or 500ms (default: the experiment's, or 1 s)");
@@ -174,14 +173,14 @@ const CommandRegistration reg{
        cmd.add_option("--sample", a->sample,
                       "trace sampling time (default: the experiment's, or the fastest runtime group's)");
        cmd.add_flag("--plot", a->plot, "also plot the trace (experiments always are): plot.svg");
-       cmd.add_option("-o,--out", a->out, "output folder")->capture_default_str();
+       cmd.add_option("-o,--out", a->out, "output folder").capture_default_str();
        cmd.add_flag("--force", a->force, "overwrite existing results in the output folder");
        cmd.add_option("--inputs", a->inputs,
                       "drive the chart's interface inputs from a recorded trace (CSV: a time column and one column "
                       "per input, 'name [unit]'; docs/replay.md); may be given more than once");
        cmd.add_option("--inputs-interp", a->interp, "between a recording's samples: hold (zero-order) or linear")
-           ->check(CLI::IsMember({"hold", "linear"}))
-           ->capture_default_str();
+           .one_of({"hold", "linear"})
+           .capture_default_str();
        cmd.add_option("--inputs-max-gap", a->max_gap,
                       "the largest time step allowed in a recording, e.g. 2ms (default: 1.5 x its median step)");
        cmd.add_option("--inputs-map", a->map,

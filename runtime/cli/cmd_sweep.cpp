@@ -4,7 +4,6 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
-#include <CLI/CLI.hpp>
 #include <atomic>
 #include <chrono>
 #include <filesystem>
@@ -664,7 +663,7 @@ int merge(const MergeArgs& a, std::ostream& out, std::ostream& err) {
 
 const CommandRegistration reg{
     {"sweep", "run a chart for every combination of parameter values; tabulate and plot summary figures", 50,
-     [](CLI::App& cmd) {
+     [](Options& cmd) {
        auto a = std::make_shared<SweepArgs>();
        add_chart_options(cmd, a->chart);
        cmd.add_option("--vary", a->vary,
@@ -675,7 +674,7 @@ const CommandRegistration reg{
                       "a figure KIND:SIGNAL or KIND:A-B; KIND: max min mean rms final maxabs time");
        cmd.add_option("--jobs", a->jobs, "variants run in parallel (default: all cores)");
        cmd.add_option("--shard", a->shard, "run only shard i of N: the variants k with k % N == i-1");
-       cmd.add_option("-o,--out", a->out, "output folder")->capture_default_str();
+       cmd.add_option("-o,--out", a->out, "output folder").capture_default_str();
        cmd.add_flag("--force", a->force, "overwrite existing results in the output folder");
        cmd.add_flag("--native", a->native,
                     "run the variants on native code (fbchart run --native), one build per distinct chart");
@@ -685,16 +684,16 @@ const CommandRegistration reg{
        cmd.add_flag("-q,--quiet", a->quiet, "no progress and no table: only the result line, warnings and errors");
        cmd.add_option("--progress", a->progress_s,
                       "seconds between progress lines when standard error is not a terminal (0: none)")
-           ->capture_default_str();
+           .capture_default_str();
        return [a] { return sweep(*a, std::cout, std::cerr); };
      }}};
 
 const CommandRegistration merge_reg{
     {"sweep-merge", "join the shards of a sweep (folders of fbchart sweep --shard) into one table and plot", 51,
-     [](CLI::App& cmd) {
+     [](Options& cmd) {
        auto a = std::make_shared<MergeArgs>();
-       cmd.add_option("shards", a->shards, "shard output folders")->required();
-       cmd.add_option("-o,--out", a->out, "output folder")->capture_default_str();
+       cmd.add_option("shards", a->shards, "shard output folders").required();
+       cmd.add_option("-o,--out", a->out, "output folder").capture_default_str();
        cmd.add_flag("--force", a->force, "overwrite existing results in the output folder");
        return [a] { return merge(*a, std::cout, std::cerr); };
      }}};

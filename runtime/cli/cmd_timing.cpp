@@ -3,7 +3,6 @@
 // same measured on this machine.
 #include <fmt/format.h>
 
-#include <CLI/CLI.hpp>
 #include <iostream>
 
 #include "runtime/cli/chart_args.hpp"
@@ -51,7 +50,7 @@ int timing(const TimingArgs& a, std::ostream& out, std::ostream& err) {
 
 const CommandRegistration reg{
     {"timing", "computing time and load per runtime group on a target control unit (estimate), or on this host",
-     40, [](CLI::App& cmd) {
+     40, [](Options& cmd) {
        auto a = std::make_shared<TimingArgs>();
        add_chart_options(cmd, a->chart);
        cmd.add_option("--target", a->target,
@@ -59,7 +58,7 @@ const CommandRegistration reg{
        cmd.add_flag("--check", a->check, "exit 1 when anything is flagged (overload, budget, sampling times)");
        cmd.add_flag("--host", a->host, "also measure each group and block type on this machine");
        cmd.add_option("--host-ticks", a->host_ticks, "base-clock ticks per host run (default: 1 s simulated)");
-       cmd.add_option("--host-repeats", a->host_repeats, "host runs; the best counts")->capture_default_str();
+       cmd.add_option("--host-repeats", a->host_repeats, "host runs; the best counts").capture_default_str();
        return [a] { return timing(*a, std::cout, std::cerr); };
      }}};
 

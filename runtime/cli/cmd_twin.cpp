@@ -4,7 +4,6 @@
 #include <filesystem>
 #include <iostream>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
 #include "engine/units.hpp"
@@ -122,10 +121,10 @@ int twin(const TwinArgs& a, std::ostream& out, std::ostream& err) {
 }
 
 const CommandRegistration reg{{"twin", "run an experiment against the same DUT on its real load, and compare", 27,
-                               [](CLI::App& cmd) {
+                               [](Options& cmd) {
                                  auto a = std::make_shared<TwinArgs>();
                                  add_chart_options(cmd, a->chart);
-                                 cmd.add_option("-o,--out", a->out, "output folder")->capture_default_str();
+                                 cmd.add_option("-o,--out", a->out, "output folder").capture_default_str();
                                  cmd.add_flag("--force", a->force, "overwrite existing results");
                                  return [a] { return twin(*a, std::cout, std::cerr); };
                                }}};

@@ -10,9 +10,7 @@
 #include <string_view>
 #include <vector>
 
-namespace CLI {
-class App;
-}
+#include "runtime/cli/options.hpp"
 
 namespace fbc {
 
@@ -28,7 +26,7 @@ struct Command {
   std::string_view help;
   int order;  // position in --help
   // Declares the command's options on `cmd` (bound to storage it owns) and returns what runs it.
-  std::function<CommandAction(CLI::App& cmd)> setup;
+  std::function<CommandAction(Options& cmd)> setup;
 };
 
 struct CommandRegistration {

@@ -27,7 +27,8 @@ int main(int argc, char** argv) {
   std::vector<std::pair<CLI::App*, fbc::CommandAction>> actions;
   for (const fbc::Command* c : fbc::commands()) {
     CLI::App* sub = app.add_subcommand(std::string(c->name), std::string(c->help));
-    actions.emplace_back(sub, c->setup(*sub));
+    fbc::Options options(*sub);
+    actions.emplace_back(sub, c->setup(options));
     // A list option takes one value each time it is given (--set a=1 --set b=2), so it never swallows
     // the chart after it (fbchart run --set Ts=2ms chart.xml).
     for (CLI::Option* o : sub->get_options())

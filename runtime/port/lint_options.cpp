@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <ostream>
 
@@ -43,20 +42,6 @@ bool lint_options(const std::string& target, const std::string& basic_clock, int
   }
   if (hw_times >= 0) o.hw_times = hw_times;
   return true;
-}
-
-void add_lint_options(CLI::App& cmd, std::string& target, std::string& basic_clock, int& hw_times) {
-  cmd.add_option("--target", target, "target file with the basic clock and sampling-time budget "
-                 "(default: built-in CU320-2, SERVO)");
-  cmd.add_option("--basic-clock", basic_clock, "basic clock for hardware sampling times (default: the target's, 250us)");
-  cmd.add_option("--hw-times", hw_times,
-                 "distinct hardware sampling times the charts may use (default: the target's, 11 - 2 kept free)");
-}
-
-void add_bico_option(CLI::App& cmd, std::vector<std::string>& bico) {
-  cmd.add_option("--bico", bico,
-                 "wire an interface signal to a drive parameter: SIGNAL=PARAMETER, e.g. omega_r=r0063 "
-                 "(adds to or replaces the chart's bico=)");
 }
 
 bool parse_bico(const std::vector<std::string>& args, std::map<std::string, std::string>& out, std::ostream& err) {

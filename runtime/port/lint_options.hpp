@@ -8,19 +8,13 @@
 
 #include "runtime/port/lint.hpp"
 
-namespace CLI {
-class App;
-}
-
 namespace fbc {
 
-void add_lint_options(CLI::App& cmd, std::string& target, std::string& basic_clock, int& hw_times);
 bool lint_options(const std::string& target, const std::string& basic_clock, int hw_times, port::LintOptions& o,
                   std::ostream& err);
 
 // --bico SIGNAL=PARAM (repeatable), as lint and export take it: parsed into `out`, then checked
 // against the chart's interface.
-void add_bico_option(CLI::App& cmd, std::vector<std::string>& bico);
 bool parse_bico(const std::vector<std::string>& args, std::map<std::string, std::string>& out, std::ostream& err);
 bool bico_signals_known(const CompiledChart& c, const std::map<std::string, std::string>& bico, std::ostream& err);
 

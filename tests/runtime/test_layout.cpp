@@ -83,3 +83,19 @@ TEST_CASE("each room of runtime/ opens its main header with what it owns and may
   // runtime/ holds rooms only: no source file directly in it.
   for (const auto& e : fs::directory_iterator(root / "runtime")) CHECK(e.is_directory());
 }
+
+// CLI11's header costs seconds of compile time per file (runtime/cli/options.hpp says why); the
+// commands declare their options through that facade.
+TEST_CASE("only main.cpp and the options facade include CLI11", "[layout]") {
+  const fs::path root = FBCHART_SOURCE_DIR;
+  const std::regex include(R"(^\s*#\s*include\s*<CLI/)");
+  std::set<std::string> including;
+  for (const std::string top : {"engine", "blocks", "runtime"})
+    for (const auto& e : fs::recursive_directory_iterator(root / top)) {
+      if (!e.is_regular_file()) continue;
+      std::ifstream in(e.path());
+      for (std::string line; std::getline(in, line);)
+        if (std::regex_search(line, include)) including.insert(fs::relative(e.path(), root).generic_string());
+    }
+  CHECK(including == std::set<std::string>{"runtime/cli/main.cpp", "runtime/cli/options.cpp"});
+}
