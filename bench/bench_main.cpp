@@ -10,6 +10,7 @@
 //   fig13           the Fig. 13 experiment (when charts/experiments/fig13.xml is there)
 //   */native        ideal_bench and fig13 with native code
 //   contexts        one compiled chart run in several threads (sweeps scale so)
+//   tick3           three runtime groups of one trivial block each: the fixed cost of a tick
 //
 // After the runs, a summary prints the ratios and the issue's targets.
 #include <benchmark/benchmark.h>
@@ -263,6 +264,39 @@ void BM_fig13_native(benchmark::State& st) {
 }
 BENCHMARK(BM_fig13_native)->Name("fig13/native")->Unit(benchmark::kMillisecond);
 
+// The fixed cost of a tick: three runtime groups (25 µs, 250 µs, 1 ms on a 25 µs clock), one
+// trivial ADD in each, so nearly all of a tick is the scheduler deciding what is due.
+const char* kTick3 = R"(<chart name="tick3" baseClock="25us">
+  <runtimeGroups><group number="1" sampling="25us"/><group number="2" sampling="250us"/><group number="3" sampling="1ms"/></runtimeGroups>
+  <blocks>
+    <block type="ADD" name="a" group="1"><pin name="X1" value="1"/><pin name="X2" value="2"/></block>
+    <block type="ADD" name="b" group="2"><pin name="X1" value="1"/><pin name="X2" value="2"/></block>
+    <block type="ADD" name="c" group="3"><pin name="X1" value="1"/><pin name="X2" value="2"/></block>
+  </blocks>
+</chart>
+)";
+
+void run_tick3(benchmark::State& st, bool native) {
+  static const auto c = [] {
+    const std::string path = (std::filesystem::temp_directory_path() / "fbchart-bench-tick3.xml").string();
+    std::ofstream(path) << kTick3;
+    return compile_or_die(path);
+  }();
+  Context ctx(c);
+  if (native) ctx.use_native(native_code(ctx, "tick3/native"));
+  constexpr std::int64_t kTicks = 1'000'000;
+  for (auto _ : st) {
+    ctx.reset();
+    ctx.run_ticks(kTicks);
+  }
+  st.counters["ns/tick"] = benchmark::Counter(static_cast<double>(st.iterations()) * kTicks * 1e-9,
+                                              benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+void BM_tick3(benchmark::State& st) { run_tick3(st, false); }
+BENCHMARK(BM_tick3)->Name("tick3")->Unit(benchmark::kMillisecond);
+void BM_tick3_native(benchmark::State& st) { run_tick3(st, true); }
+BENCHMARK(BM_tick3_native)->Name("tick3/native")->Unit(benchmark::kMillisecond);
+
 // Independent contexts of one compiled chart, one per thread: how a sweep scales with cores.
 void BM_contexts(benchmark::State& st) {
   static const auto c = compile_or_die(source_dir() + "/charts/experiments/ideal_bench.xml");
@@ -327,6 +361,9 @@ void fig13_split() {
 
 void summary(const Collector& c) {
   std::printf("\nsummary (this machine; figures vary from run to run)\n");
+  if (const double t = counter(c, "tick3", "ns/tick"); t > 0)
+    std::printf("  a tick of three groups with one ADD each: %.2f ns interpreted, %.2f ns native\n", t,
+                counter(c, "tick3/native", "ns/tick"));
   for (auto n : kSizes) {
     const std::string a = "engine/N:" + std::to_string(n), b = "hand/N:" + std::to_string(n);
     const double e = counter(c, a, "ns/block") * 1e9, h = counter(c, b, "ns/block") * 1e9;

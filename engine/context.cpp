@@ -35,7 +35,7 @@ Context::Context(std::shared_ptr<const CompiledChart> chart)
   }
   for (std::size_t k = 0; k < c.groups.size(); ++k) {
     const std::size_t end = k + 1 < c.groups.size() ? begin[k + 1] : exec_.size();
-    groups_.push_back({c.groups[k].period_ticks, exec_.data() + begin[k], exec_.data() + end, 0});
+    groups_.push_back({c.groups[k].period_ticks, 0, exec_.data() + begin[k], exec_.data() + end, 0});
   }
   frame_ = {arrays_, state_.get(), exec_.data()};
   for (const auto& p : c.params) param_values_.push_back(p.value);
@@ -70,7 +70,7 @@ void Context::reset() {
       b.type->init(io);
     }
   }
-  for (auto& g : groups_) g.runs = 0;
+  for (auto& g : groups_) g.runs = 0, g.next = 0;
   tick_ = 0;
 }
 
@@ -92,7 +92,11 @@ void Context::restore(const Snapshot& s) {
   memory_.assign(*s.signals);
   std::memcpy(state_.get(), s.state.data(), s.state.size());
   param_values_ = s.params;
-  for (std::size_t k = 0; k < groups_.size(); ++k) groups_[k].runs = s.runs[k];
+  for (std::size_t k = 0; k < groups_.size(); ++k) {
+    GroupRun& g = groups_[k];
+    g.runs = s.runs[k];
+    g.next = (s.tick + g.period - 1) / g.period * g.period;  // the first multiple of its period from there
+  }
   tick_ = s.tick;
 }
 

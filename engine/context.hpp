@@ -31,7 +31,8 @@ class Context {
   void step() {
     const std::int64_t k = tick_;
     for (auto& g : groups_) {
-      if (k % g.period != 0) continue;
+      if (k != g.next) continue;  // a comparison, not a division per group and tick
+      g.next += g.period;
       if (g.native) g.native(frame_);
       else
         for (BoundBlock* e = g.begin; e != g.end; ++e) e->step(e->io);
@@ -91,6 +92,7 @@ class Context {
   // the cyclic path only calls.
   struct GroupRun {
     std::int64_t period;
+    std::int64_t next;  // the tick it runs next: the multiples of period
     BoundBlock* begin;
     BoundBlock* end;
     std::uint64_t runs;

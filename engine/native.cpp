@@ -495,7 +495,10 @@ std::shared_ptr<const NativeCode> build_native(const Context& ctx, const NativeO
   for (auto& w : split_words(options.flags.empty() ? default_from("FBCHART_NATIVE_FLAGS", FBCHART_NATIVE_FLAGS)
                                                    : options.flags))
     argv.push_back(std::move(w));
-  for (const char* a : {"-std=c++20", "-fPIC", "-shared", "-fvisibility=hidden", "-fvisibility-inlines-hidden"})
+  // -fno-math-errno: no step reads errno, and without it a math call whose result nobody reads
+  // (DIV's remainder, fmodf, where YMOD is left out) stays for its errno; the values are the same.
+  for (const char* a : {"-std=c++20", "-fPIC", "-shared", "-fvisibility=hidden", "-fvisibility-inlines-hidden",
+                        "-fno-math-errno"})
     argv.emplace_back(a);
   argv.push_back("-I" + include_root());
   std::string cmd;

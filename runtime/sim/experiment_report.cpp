@@ -91,7 +91,9 @@ ExperimentMeter::ExperimentMeter(const CompiledChart& c, std::int64_t ticks, con
 }
 
 void ExperimentMeter::after_step(const Context& ctx, const Context* real, std::int64_t k) {
-  const bool chart_instant = k % chart_period_ == 0;
+  // Called tick after tick from 0: the next instant is kept, not found by a division per tick.
+  const bool chart_instant = k == next_instant_;
+  if (chart_instant) next_instant_ += chart_period_;
   if (actual_.slot) {
     const double wr = actual_.read(ctx);
     if (emulated_.slot && chart_instant) {

@@ -71,6 +71,7 @@ class ExperimentMeter {
   std::int64_t base_ns_ = 0;
   double base_s_ = 0;
   std::int64_t chart_period_ = 1;  // ticks between the chart's sampling instants
+  std::int64_t next_instant_ = 0;  // the tick of the next one
   Role ref_, actual_, emulated_, dut_, dyno_, saturated_, real_actual_, real_dut_;
   Error chart_, load_, load_torque_, reference_;
   Peak dut_peak_, dyno_peak_;

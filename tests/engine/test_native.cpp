@@ -219,6 +219,36 @@ TEST_CASE("native: outputs nobody reads or observes are left out, the rest is th
   }
 }
 
+TEST_CASE("native: DIV's remainder is not computed where nobody reads it; its quotient has the interpreter's bits",
+          "[native]") {
+  const auto chart = must_compile(R"(<chart name="divs" baseClock="1ms">
+  <runtimeGroups><group number="1" sampling="1ms"/></runtimeGroups>
+  <blocks>
+    <block type="INT" name="ramp"><pin name="X" value="7.3"/><pin name="TI" value="1s"/></block>
+    <block type="DIV" name="d"><pin name="X1" from="ramp.Y"/><pin name="X2" value="-0.37"/></block>
+  </blocks>
+</chart>)");
+  TempDir dir;
+  // The library's dynamic symbols name the C library's fmodf only where it is called.
+  const auto calls_fmod = [&](const char* observed, std::vector<Slot>* left) {
+    Context interp(chart), native(chart);
+    NativeOptions o;
+    o.cache_dir = dir.file(observed);
+    o.observed.emplace();
+    o.observed->push_back(chart->find_signal(observed)->slot);
+    const auto code = build_native(native, o);
+    native.use_native(code);
+    *left = code->left_out();
+    expect_same_run(interp, native, 400, [](int, std::size_t) { return 0.0; }, *left);
+    return read_file(code->library_path()).find("fmodf") != std::string::npos;
+  };
+  std::vector<Slot> left;
+  CHECK_FALSE(calls_fmod("d.Y", &left));
+  CHECK(std::find(left.begin(), left.end(), chart->find_signal("d.YMOD")->slot) != left.end());
+  CHECK(calls_fmod("d.YMOD", &left));  // the control: read, it is computed
+  CHECK(std::find(left.begin(), left.end(), chart->find_signal("d.YMOD")->slot) == left.end());
+}
+
 TEST_CASE("native: shipped experiments with plant models run bit-identical", "[native]") {
   for (const char* file : {"charts/experiments/ideal_bench.xml", "charts/experiments/fig13.xml"}) {
     INFO(file);

@@ -280,3 +280,35 @@ TEST_CASE("a runtime group's sampling time can be a parameter, set at compile ti
   CHECK_THAT(diag_text(d3), Catch::Contains("test.xml:4:36: error: <group> 1: parameter 'bad' sets a sampling time, "
                                             "so it must be REAL or LREAL in unit s (it is REAL without unit)"));
 }
+
+TEST_CASE("a snapshot restored between due times: each group runs again at its next multiple of its period",
+          "[engine][scheduler]") {
+  // 1 ms and 3 ms groups on a 250 µs clock: periods of 4 and 12 ticks. Each INT counts its runs.
+  const auto c = must_compile(R"(
+<chart name="rates" baseClock="250us">
+  <runtimeGroups><group number="1" sampling="1ms"/><group number="2" sampling="3ms"/></runtimeGroups>
+  <blocks>
+    <block type="INT" name="fast" group="1"><pin name="X" value="1"/><pin name="TI" value="1ms"/></block>
+    <block type="INT" name="slow" group="2"><pin name="X" value="1"/><pin name="TI" value="3ms"/></block>
+  </blocks>
+</chart>)");
+  Context ctx(c);
+  // Runs in ticks 0 .. n-1 of a group of period p: ceil(n / p).
+  const auto runs = [](std::int64_t n, std::int64_t p) { return static_cast<double>((n + p - 1) / p); };
+  for (const std::int64_t at : {0, 1, 5, 11, 12, 13}) {
+    ctx.reset();
+    ctx.run_ticks(at);
+    const Context::Snapshot s = ctx.snapshot();
+    ctx.run_ticks(40);
+    const double fast = value(ctx, "fast.Y"), slow = value(ctx, "slow.Y");
+    INFO("restored at tick " << at);
+    CHECK(fast == runs(at + 40, 4));
+    CHECK(slow == runs(at + 40, 12));
+    ctx.run_ticks(7);
+    ctx.restore(s);
+    ctx.run_ticks(40);
+    CHECK(value(ctx, "fast.Y") == fast);
+    CHECK(value(ctx, "slow.Y") == slow);
+    CHECK(ctx.runs(1) == static_cast<std::uint64_t>(runs(at + 40, 12)));
+  }
+}
