@@ -17,6 +17,9 @@ find_package(pugixml REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
+# libmatio writes trace.mat (--format mat); Debian ships no CMake config for it.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
@@ -53,7 +56,7 @@ target_link_libraries(blocks PUBLIC engine Eigen3::Eigen)
 file(GLOB_RECURSE RUNTIME_SOURCES CONFIGURE_DEPENDS runtime/*.cpp)
 list(FILTER RUNTIME_SOURCES EXCLUDE REGEX "runtime/cli/main\\.cpp$")
 add_library(runtime OBJECT ${RUNTIME_SOURCES})
-target_link_libraries(runtime PUBLIC engine CLI11::CLI11 Eigen3::Eigen PRIVATE pugixml::pugixml)
+target_link_libraries(runtime PUBLIC engine CLI11::CLI11 Eigen3::Eigen PRIVATE pugixml::pugixml PkgConfig::MATIO)
 
 add_executable(fbchart runtime/cli/main.cpp)
 target_link_libraries(fbchart PRIVATE runtime blocks)

@@ -35,6 +35,7 @@ struct RunArgs {
   std::string max_gap;              // empty: 1.5 x the recording's median step
   bool ignore_unknown = false;
   std::vector<std::string> map;     // INPUT=COLUMN
+  std::vector<std::string> format;  // csv, mat; empty: csv
 };
 
 // The recordings of --inputs, checked against the chart; nullopt after reporting why (with the exit code in *code).
@@ -84,6 +85,12 @@ std::optional<std::vector<std::shared_ptr<const Replay>>> load_inputs(const Comp
 }
 
 int run(const RunArgs& a, std::ostream& out, std::ostream& err) {
+  std::string bad_format;
+  const auto formats = parse_trace_formats(a.format, &bad_format);
+  if (!formats) {
+    err << "error: " << bad_format << '\n';
+    return kExitInvalid;
+  }
   const auto c = build_chart(a.chart, err);
   if (!c) return kExitInvalid;
   int code = kExitOk;
@@ -126,11 +133,11 @@ int run(const RunArgs& a, std::ostream& out, std::ostream& err) {
     err << "error: " << why << '\n';
     return kExitFailure;
   }
-  if (!trace_fits(*plan, *set, &why)) {
+  if (!trace_fits(*plan, *formats, *set, &why)) {
     err << "error: " << why << '\n';
     return kExitInvalid;
   }
-  const auto trace = TraceRecording::start(*set, *c, *plan, &why);
+  const auto trace = TraceRecording::start(*set, *c, *plan, *formats, &why);
   if (!trace) {
     err << "error: " << why << '\n';
     return kExitFailure;
@@ -141,7 +148,9 @@ int run(const RunArgs& a, std::ostream& out, std::ostream& err) {
   std::string groups;
   for (std::size_t g = 0; g < c->groups.size(); ++g)
     groups += fmt::format("{}{} {}x", g ? ", " : "", group_label(c->groups[g]), r.runs[g]);
-  const std::string path = (std::filesystem::path(a.out) / "trace.csv").string();
+  const auto in_out = [&](const char* name) { return (std::filesystem::path(a.out) / name).string(); };
+  const std::string path = formats->csv && formats->mat ? in_out("trace.csv") + " and " + in_out("trace.mat")
+                                                        : in_out(formats->csv ? "trace.csv" : "trace.mat");
   const std::string ran = r.ticks < plan->ticks ? fmt::format("{} of {} (stopped by a fault)",
                                                                format_duration(r.ticks * c->base_clock_ns),
                                                                format_duration(plan->duration_ns))
@@ -152,9 +161,9 @@ int run(const RunArgs& a, std::ostream& out, std::ostream& err) {
   for (const auto& in : *inputs)
     out << fmt::format("inputs from {} ({} samples, {} ... {} s): {}\n", in->path(), in->samples(),
                        format_seconds(in->start_ns()), format_seconds(in->last_sample_ns()), in->describe());
-  if (!figures->empty()) out << "summary (" << (std::filesystem::path(a.out) / "summary.csv").string() << "):\n"
+  if (!figures->empty()) out << "summary (" << in_out("summary.csv") << "):\n"
                              << summary_table(*figures);
-  if (outputs.plot) out << "plot: " << (std::filesystem::path(a.out) / "plot.svg").string() << '\n';
+  if (outputs.plot) out << "plot: " << in_out("plot.svg") << '\n';
   if (r.fault) {
     err << "error: " << *r.fault << "; the trace up to there is kept, marked incomplete\n";
     return kExitFailure;
@@ -172,6 +181,9 @@ const CommandRegistration reg{
                       "comma-separated");
        cmd.add_option("--sample", a->sample,
                       "trace sampling time (default: the experiment's, or the fastest runtime group's)");
+       cmd.add_option("--format", a->format,
+                      "trace file format: csv (trace.csv, the default), mat (trace.mat, a MATLAB v5 file; its "
+                      "layout in the README), or csv,mat for both");
        cmd.add_flag("--plot", a->plot, "also plot the trace (experiments always are): plot.svg");
        cmd.add_option("-o,--out", a->out, "output folder").capture_default_str();
        cmd.add_flag("--force", a->force, "overwrite existing results in the output folder");

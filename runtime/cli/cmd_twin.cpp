@@ -13,6 +13,7 @@
 #include "runtime/io/plot.hpp"
 #include "runtime/io/format.hpp"
 #include "runtime/io/provenance.hpp"
+#include "runtime/io/trace_mat.hpp"
 #include "runtime/sim/simulation.hpp"
 
 namespace fbc {
@@ -23,9 +24,16 @@ struct TwinArgs {
   ChartArgs chart;
   std::string out = "out/twin";
   bool force = false;
+  std::vector<std::string> format;  // csv, mat; empty: csv
 };
 
 int twin(const TwinArgs& a, std::ostream& out, std::ostream& err) {
+  std::string bad_format;
+  const auto formats = parse_trace_formats(a.format, &bad_format);
+  if (!formats) {
+    err << "error: " << bad_format << '\n';
+    return kExitInvalid;
+  }
   const auto emulated = build_chart(a.chart, err);
   if (!emulated) return kExitInvalid;
   if (!emulated->experiment || emulated->experiment->real.empty()) {
@@ -47,11 +55,12 @@ int twin(const TwinArgs& a, std::ostream& out, std::ostream& err) {
                                format_seconds(plan_e->sample_ticks * emulated->base_clock_ns) + "s", trace, err);
   if (!plan_r) return kExitInvalid;
   std::string why;
+  // Within 4 GB a trace has far fewer rows than a twin.mat's columns may (kMatMaxRows); write_trace_mat checks too.
   if (!trace_fits_in_memory(*plan_e, &why) || !trace_fits_in_memory(*plan_r, &why)) {
     err << "error: " << why << '\n';
     return kExitInvalid;
   }
-  const auto set = OutputSet::open(a.out, {"twin.csv", "twin_summary.csv", "twin.svg"}, a.force, &why);
+  const auto set = OutputSet::open(a.out, {"twin.csv", "twin.mat", "twin_summary.csv", "twin.svg"}, a.force, &why);
   if (!set) {
     err << "error: " << why << '\n';
     return kExitFailure;
@@ -109,14 +118,28 @@ int twin(const TwinArgs& a, std::ostream& out, std::ostream& err) {
   difference_panel("speed", ne, nr, "rpm", "speed_difference_max", "speed_difference_rms");
   difference_panel("torque", me, mr, "N·m", "torque_difference_max", "torque_difference_rms");
   const std::string svg = with_metadata(plot::render_svg(fig), head);
-  if (!set->add("twin.csv", head + csv, &why) || !set->add("twin_summary.csv", head + summary_csv(figs), &why) ||
-      !set->add("twin.svg", svg, &why) || !set->publish(&why)) {
+  // twin.mat: the columns of twin.csv, its time as the CSV's decimals.
+  std::vector<double> seconds;
+  for (std::size_t k = 0; k < n; ++k) seconds.push_back(trace_seconds(re.trace.tick(k) * emulated->base_clock_ns));
+  MatTrace mat{n,
+               seconds.data(),
+               {{"n_emulated", "rpm", ne.data()},
+                {"n_real", "rpm", nr.data()},
+                {"T_dut_emulated", "N·m", me.data()},
+                {"T_dut_real", "N·m", mr.data()}},
+               comment_text(lines)};
+  if ((formats->csv && !set->add("twin.csv", head + csv, &why)) ||
+      (formats->mat && !add_trace_mat(*set, "twin.mat", mat, &why)) ||
+      !set->add("twin_summary.csv", head + summary_csv(figs), &why) || !set->add("twin.svg", svg, &why) ||
+      !set->publish(&why)) {
     err << "error: " << why << '\n';
     return kExitFailure;
   }
   out << fmt::format("twin of '{}': the DUT on the dynamometer against the DUT on the real load ({})\n", emulated->name,
                      real_path)
-      << summary_table(figs) << fmt::format("wrote {}/twin.csv, twin_summary.csv, twin.svg\n", a.out);
+      << summary_table(figs)
+      << fmt::format("wrote {}/{}{}twin_summary.csv, twin.svg\n", a.out, formats->csv ? "twin.csv, " : "",
+                     formats->mat ? "twin.mat, " : "");
   return kExitOk;
 }
 
@@ -126,6 +149,9 @@ const CommandRegistration reg{{"twin", "run an experiment against the same DUT o
                                  add_chart_options(cmd, a->chart);
                                  cmd.add_option("-o,--out", a->out, "output folder").capture_default_str();
                                  cmd.add_flag("--force", a->force, "overwrite existing results");
+                                 cmd.add_option("--format", a->format,
+                                                "file format of the two traces: csv (twin.csv, the default), mat "
+                                                "(twin.mat, a MATLAB v5 file), or csv,mat for both");
                                  return [a] { return twin(*a, std::cout, std::cerr); };
                                }}};
 

@@ -50,6 +50,12 @@ std::string comment_head(const std::vector<std::string>& lines) {
   return s;
 }
 
+std::string comment_text(const std::vector<std::string>& lines) {
+  std::string s;
+  for (std::size_t k = 0; k < lines.size(); ++k) s += (k ? "\n" : "") + comment_safe(lines[k]);
+  return s;
+}
+
 std::string with_metadata(std::string svg, const std::string& head) {
   svg.insert(svg.find('\n') + 1, "<metadata>\n" + plot::xml_text(head) + "</metadata>\n");
   return svg;

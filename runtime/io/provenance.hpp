@@ -20,6 +20,10 @@ std::string comment_safe(std::string_view line);
 // "# line\n" for each of `lines`, each comment_safe: the head of a CSV output.
 std::string comment_head(const std::vector<std::string>& lines);
 
+// Each of `lines` comment_safe, one per line, without the '# ' (nor a final
+// newline): comment_head's text as a trace.mat carries it.
+std::string comment_text(const std::vector<std::string>& lines);
+
 // `svg` with `head` (comment_head's lines) in its <metadata>, as XML text: a
 // comment could not hold a "--" of a path.
 std::string with_metadata(std::string svg, const std::string& head);

@@ -72,6 +72,13 @@ bool is_time_name(std::string_view n) {
 }  // namespace
 
 std::optional<TraceTable> read_trace_csv(const std::string& text, const std::string& path, std::string* why) {
+  // A run's trace.mat where a CSV is read (plot, compare, --inputs): said as such, not as a line that is no number.
+  if (text.rfind("MATLAB 5.0 MAT-file", 0) == 0) {
+    *why = fmt::format("{}: a MATLAB MAT-file; fbchart reads traces as CSV: run with --format csv,mat to have the "
+                       "trace.csv beside it",
+                       path);
+    return std::nullopt;
+  }
   TraceTable t;
   double time_factor = 1;  // the time column's unit to s
   const auto on_comment = [&](std::string_view c) { t.comments.emplace_back(c); };

@@ -47,7 +47,8 @@ TraceTable to_table(const Trace& t, std::int64_t base_clock_ns);
 // "time", "t" or "zeit" (any case) with a unit of time in the header
 // ("time [s]", "Time [ms]"), read in s; it must increase from row to row. Every
 // other header field is "name [unit]" or "name". On failure returns nullopt and
-// says why, starting "path:line:" (and the column where it applies).
+// says why, starting "path:line:" (and the column where it applies); a
+// trace.mat (--format mat) is named as such.
 std::optional<TraceTable> read_trace_csv(const std::string& text, const std::string& path, std::string* why);
 
 }  // namespace fbc

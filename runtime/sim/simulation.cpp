@@ -170,6 +170,22 @@ RunResult simulate(const std::shared_ptr<const CompiledChart>& c, const RunPlan&
   return r;
 }
 
+std::optional<TraceFormats> parse_trace_formats(const std::vector<std::string>& values, std::string* why) {
+  const std::vector<std::string> names = comma_list(values);
+  if (names.empty()) return TraceFormats{};
+  TraceFormats f{false, false};
+  for (const std::string& n : names) {
+    if (n == "csv") f.csv = true;
+    else if (n == "mat") f.mat = true;
+    else {
+      *why = fmt::format("--format {}: no such trace format; accepted: csv, mat (a MATLAB v5 file), or both as csv,mat",
+                         n);
+      return std::nullopt;
+    }
+  }
+  return f;
+}
+
 double trace_file_bytes(const RunPlan& p) {
   // Typical printed widths: "12.345678" seconds, a float's shortest form, a double's, an integer.
   double row = 12;
@@ -178,11 +194,20 @@ double trace_file_bytes(const RunPlan& p) {
   return row * static_cast<double>(trace_rows(p));
 }
 
-bool trace_fits(const RunPlan& p, const OutputSet& set, std::string* why) {
-  const double bytes = trace_file_bytes(p);
+bool trace_fits(const RunPlan& p, const TraceFormats& f, const OutputSet& set, std::string* why) {
   const double rows = static_cast<double>(trace_rows(p));
+  if (f.mat && trace_rows(p) > kMatMaxRows) {
+    *why = fmt::format("--format mat: the trace would have {} rows, each signal's column {:.1f} GB; a MATLAB v5 file "
+                       "holds at most {} rows (a column is one variable, at most {} bytes): sample less often "
+                       "(--sample) or run shorter (--duration)",
+                       trace_rows(p), rows * 8 / 1e9, kMatMaxRows, kMatVariableBytes);
+    return false;
+  }
+  // A trace.mat: every column, the time's too, as doubles.
+  const double bytes = (f.csv ? trace_file_bytes(p) : 0) +
+                       (f.mat ? rows * 8 * static_cast<double>(p.signals.size() + 1) : 0);
   struct statvfs fs {};
-  // Written twice at the end (the rows, then trace.csv), so twice the room.
+  // Written twice at the end (the rows or columns, then trace.csv or trace.mat), so twice the room.
   const double free = statvfs(set.staging_path("").c_str(), &fs) == 0
                           ? static_cast<double>(fs.f_bavail) * static_cast<double>(fs.f_frsize)
                           : 1e300;
@@ -208,10 +233,8 @@ bool trace_fits_in_memory(const RunPlan& p, std::string* why) {
   return false;
 }
 
-TraceRecording::TraceRecording(std::FILE* rows, const CompiledChart& c, const RunPlan& plan)
-    : rows_(rows),
-      columns_(Trace(plan.signals, 1, 0).csv_header()),
-      csv_(rows, plan.signals, c.base_clock_ns),
+TraceRecording::TraceRecording(const CompiledChart& c, const RunPlan& plan)
+    : columns_(Trace(plan.signals, 1, 0).csv_header()),
       plot_(plan.signals, c.base_clock_ns, plan.sample_ticks,
             static_cast<std::size_t>(trace_rows(plan)),
             c.experiment && c.experiment->detail_from_ns && c.experiment->detail_to_ns
@@ -220,24 +243,43 @@ TraceRecording::TraceRecording(std::FILE* rows, const CompiledChart& c, const Ru
                 : std::nullopt) {}
 
 TraceRecording::~TraceRecording() {
-  if (rows_) std::fclose(rows_);
+  for (std::FILE* f : {rows_, cols_})
+    if (f) std::fclose(f);
 }
 
 std::unique_ptr<TraceRecording> TraceRecording::start(OutputSet& set, const CompiledChart& c, RunPlan& plan,
-                                                      std::string* why) {
-  std::FILE* rows = set.scratch("trace.rows", why);
-  if (!rows) return nullptr;
-  std::unique_ptr<TraceRecording> t(new TraceRecording(rows, c, plan));
-  plan.sinks = {&t->csv_, &t->plot_};
+                                                      const TraceFormats& f, std::string* why) {
+  std::unique_ptr<TraceRecording> t(new TraceRecording(c, plan));
+  std::vector<TraceSink*> sinks = {&t->plot_};
+  if (f.csv) {
+    if (!(t->rows_ = set.scratch("trace.rows", why))) return nullptr;
+    sinks.push_back(&t->csv_.emplace(t->rows_, plan.signals, c.base_clock_ns));
+  }
+  if (f.mat) {
+    if (!(t->cols_ = set.scratch("trace.cols", why))) return nullptr;
+    sinks.push_back(&t->mat_.emplace(fileno(t->cols_), plan.signals, c.base_clock_ns,
+                                     static_cast<std::size_t>(trace_rows(plan))));
+  }
+  plan.sinks = sinks;
   return t;
 }
 
-bool TraceRecording::write(OutputSet& set, const std::string& head, std::string* why) {
+bool TraceRecording::write(OutputSet& set, const std::vector<std::string>& lines, std::string* why) {
+  if (csv_ && !write_csv(set, comment_head(lines), why)) return false;
+  if (!mat_) return true;
+  const bool ok = mat_->write(set, "trace.mat", comment_text(lines), why);
+  std::fclose(cols_);
+  cols_ = nullptr;
+  unlink(set.staging_path("trace.cols").c_str());
+  return ok;
+}
+
+bool TraceRecording::write_csv(OutputSet& set, const std::string& head, std::string* why) {
   const auto failed = [&](int e) {
     *why = fmt::format("cannot write '{}': {}", set.path("trace.csv"), std::strerror(e));
     return false;
   };
-  if (!csv_.ok()) return failed(csv_.error());
+  if (!csv_->ok()) return failed(csv_->error());
   if (std::fflush(rows_) != 0 || std::fseek(rows_, 0, SEEK_SET) != 0) return failed(errno);
   std::FILE* out = set.create("trace.csv", why);
   if (!out) return false;
@@ -258,7 +300,7 @@ bool TraceRecording::write(OutputSet& set, const std::string& head, std::string*
   return ok || failed(e ? e : EIO);
 }
 
-std::vector<std::string> run_output_family() { return {"trace.csv", "summary.csv", "plot.svg"}; }
+std::vector<std::string> run_output_family() { return {"trace.csv", "trace.mat", "summary.csv", "plot.svg"}; }
 
 std::string status_line(const RunResult& r) {
   return r.fault ? "status: incomplete: " + *r.fault : "status: complete";
@@ -274,7 +316,7 @@ std::optional<std::vector<SummaryFigure>> write_run_outputs(const CompiledChart&
   lines.push_back(status_line(r));
   const std::string head = comment_head(lines);
   std::string why;
-  if (!trace.write(set, head, &why)) {
+  if (!trace.write(set, lines, &why)) {
     err << "error: " << why << '\n';
     return std::nullopt;
   }

@@ -18,6 +18,7 @@
 #include "runtime/sim/experiment_report.hpp"
 #include "runtime/sim/replay.hpp"
 #include "runtime/io/trace.hpp"
+#include "runtime/io/trace_mat.hpp"
 #include "runtime/io/trace_stream.hpp"
 #include "runtime/io/trace_table.hpp"
 
@@ -56,36 +57,51 @@ struct RunResult {
 
 RunResult simulate(const std::shared_ptr<const CompiledChart>& c, const RunPlan& plan);
 
-// Whether the trace of `p` fits on the file system of `set` (written twice at
-// the end) and under 100 GB; says why not.
-bool trace_fits(const RunPlan& p, const OutputSet& set, std::string* why);
+// The files a run writes its trace as (--format): trace.csv, trace.mat (a
+// MATLAB v5 file, runtime/io/trace_mat.hpp), or both.
+struct TraceFormats {
+  bool csv = true;
+  bool mat = false;
+};
+// `values`: "csv", "mat", comma-separated or repeated; none: csv. Says which are accepted when one is not.
+std::optional<TraceFormats> parse_trace_formats(const std::vector<std::string>& values, std::string* why);
+
+// Whether the trace of `p`, as `f`, fits its format (a trace.mat column is one
+// MAT v5 variable: kMatMaxRows), the file system of `set` (written twice at
+// the end) and 100 GB; says why not.
+bool trace_fits(const RunPlan& p, const TraceFormats& f, const OutputSet& set, std::string* why);
 
 // Whether a trace of `p` kept in memory (twin) fits in 4 GB, counted with the
 // copies its outputs make (the table, the CSV text, the plot): says why not.
 bool trace_fits_in_memory(const RunPlan& p, std::string* why);
 
-// A run's trace on its way to disk: its rows are written as CSV into the output
-// set's staging folder as they are taken, and a bounded copy is kept for the
-// plot (TracePlotCopy), so a run's memory does not grow with its duration.
+// A run's trace on its way to disk: its rows are written as CSV, and as the
+// columns of trace.mat, into the output set's staging folder as they are taken,
+// and a bounded copy is kept for the plot (TracePlotCopy), so a run's memory
+// does not grow with its duration.
 class TraceRecording {
  public:
-  // Makes `plan` stream its trace here.
+  // Makes `plan` stream its trace here, in the formats `f`.
   static std::unique_ptr<TraceRecording> start(OutputSet& set, const CompiledChart& c, RunPlan& plan,
-                                               std::string* why);
+                                               const TraceFormats& f, std::string* why);
   ~TraceRecording();
   TraceRecording(const TraceRecording&) = delete;
   TraceRecording& operator=(const TraceRecording&) = delete;
 
-  // trace.csv into the set: `head`, the column names, then the rows written while the run ran.
-  bool write(OutputSet& set, const std::string& head, std::string* why);
+  // trace.csv and/or trace.mat into the set: `lines` (the provenance, as '#'
+  // lines in the CSV, the `provenance` text in the .mat), then the rows taken.
+  bool write(OutputSet& set, const std::vector<std::string>& lines, std::string* why);
   TraceTable plot_table() const { return plot_.table(); }
   bool plot_enveloped() const { return plot_.enveloped(); }
 
  private:
-  TraceRecording(std::FILE* rows, const CompiledChart& c, const RunPlan& plan);
-  std::FILE* rows_;
-  std::string columns_;  // the CSV's header line
-  TraceCsvWriter csv_;
+  TraceRecording(const CompiledChart& c, const RunPlan& plan);
+  bool write_csv(OutputSet& set, const std::string& head, std::string* why);
+  std::FILE* rows_ = nullptr;  // the CSV's rows (trace.rows)
+  std::FILE* cols_ = nullptr;  // the .mat's columns (trace.cols)
+  std::string columns_;        // the CSV's header line
+  std::optional<TraceCsvWriter> csv_;
+  std::optional<TraceMatColumns> mat_;
   TracePlotCopy plot_;
 };
 
@@ -97,10 +113,11 @@ struct RunOutputs {
 // Every file a run may write: a run replaces them all, so no file of an earlier run stays beside its set.
 std::vector<std::string> run_output_family();
 
-// Stages trace.csv and, as asked, summary.csv and plot.svg, each carrying the
-// provenance and the run's status, and publishes them as one set. Returns the
-// summary figures (empty without an experiment), or nullopt after reporting a
-// write error (nothing published).
+// Stages the trace (trace.csv and/or trace.mat, as `trace` was started) and,
+// as asked, summary.csv and plot.svg, each carrying the provenance and the
+// run's status, and publishes them as one set. Returns the summary figures
+// (empty without an experiment), or nullopt after reporting a write error
+// (nothing published).
 std::optional<std::vector<SummaryFigure>> write_run_outputs(const CompiledChart& c, const RunResult& r,
                                                             const RunOutputs& o, OutputSet& set, TraceRecording& trace,
                                                             const std::vector<std::string>& set_args,

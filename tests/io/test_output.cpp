@@ -2,7 +2,6 @@
 // temporary left by a failure or a stop (issue 16).
 #include <fcntl.h>
 #include <signal.h>
-#include <sys/mount.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -250,15 +249,11 @@ TEST_CASE("fbchart run: a stop the caller ignores (nohup) stays ignored", "[outp
 TEST_CASE("fbchart run: a full disk: refused before the run, or failing it, and nothing published", "[output][cli]") {
   TempDir tmp;
   const fs::path disk = tmp.path() / "disk";
-  fs::create_directory(disk);
-  if (geteuid() != 0 || mount("tmpfs", disk.c_str(), "tmpfs", 0, "size=64m") != 0) {
+  const SmallDisk small(disk, "64m");
+  if (!small.mounted()) {
     WARN("a small tmpfs cannot be mounted here (needs root): the full-disk cases are not run");
     return;
   }
-  struct Unmount {
-    std::string at;
-    ~Unmount() { umount(at.c_str()); }
-  } unmount{disk.string()};
   const std::string chart = tmp.write("ramp.xml", kRampChart);
   const std::string out = (disk / "out").string();
 
@@ -269,25 +264,30 @@ TEST_CASE("fbchart run: a full disk: refused before the run, or failing it, and 
                    out + "' has 0.1 GB free") != std::string::npos);
   CHECK(listing(disk).empty());
 
-  // It fits when the run starts; then the disk fills up while it runs.
-  const pid_t pid =
-      spawn_fbchart({"run", chart, "--duration", "20000s", "--sample", "1s", "--out", out}, tmp.file("err"));
-  REQUIRE(wait_for_staging(disk, "out", pid));
-  {
-    const int fd = open((disk / "filler").c_str(), O_WRONLY | O_CREAT, 0600);
-    REQUIRE(fd >= 0);
-    std::vector<char> block(1 << 20, 'x');
-    while (write(fd, block.data(), block.size()) > 0) {
-    }
-    for (std::size_t n = 4096; n > 0; n /= 2)
-      while (write(fd, block.data(), n) > 0) {
+  // It fits when the run starts; then the disk fills up while it runs (its CSV rows, or a trace.mat's columns).
+  for (const std::string format : {"csv", "mat"}) {
+    CAPTURE(format);
+    const pid_t pid = spawn_fbchart(
+        {"run", chart, "--duration", "20000s", "--sample", "1s", "--format", format, "--out", out}, tmp.file("err"));
+    REQUIRE(wait_for_staging(disk, "out", pid));
+    {
+      const int fd = open((disk / "filler").c_str(), O_WRONLY | O_CREAT, 0600);
+      REQUIRE(fd >= 0);
+      std::vector<char> block(1 << 20, 'x');
+      while (write(fd, block.data(), block.size()) > 0) {
       }
-    close(fd);
+      for (std::size_t n = 4096; n > 0; n /= 2)
+        while (write(fd, block.data(), n) > 0) {
+        }
+      close(fd);
+    }
+    int status = 0;
+    REQUIRE(waitpid(pid, &status, 0) == pid);
+    CHECK(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 1);
+    CHECK(read_file(tmp.file("err")).find("cannot write '" + out + "/trace." + format + "': No space left on device") !=
+          std::string::npos);
+    CHECK(listing(disk) == "filler ");
+    fs::remove(disk / "filler");
   }
-  int status = 0;
-  REQUIRE(waitpid(pid, &status, 0) == pid);
-  CHECK(WIFEXITED(status));
-  CHECK(WEXITSTATUS(status) == 1);
-  CHECK(read_file(tmp.file("err")).find("No space left on device") != std::string::npos);
-  CHECK(listing(disk) == "filler ");
 }

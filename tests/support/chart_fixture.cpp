@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/mount.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -62,6 +63,15 @@ std::string TempDir::write(const std::string& name, std::string_view content) co
   fs::create_directories(p.parent_path());
   std::ofstream(p, std::ios::binary) << content;
   return p.string();
+}
+
+SmallDisk::SmallDisk(const std::filesystem::path& dir, const std::string& size) : dir_(dir.string()) {
+  std::filesystem::create_directory(dir);
+  mounted_ = geteuid() == 0 && mount("tmpfs", dir_.c_str(), "tmpfs", 0, ("size=" + size).c_str()) == 0;
+}
+
+SmallDisk::~SmallDisk() {
+  if (mounted_) umount(dir_.c_str());
 }
 
 std::string read_file(const std::string& path) {

@@ -41,6 +41,21 @@ class TempDir {
   std::filesystem::path path_;
 };
 
+// A tmpfs of `size` ("64m") mounted on the new folder `dir`, unmounted when this goes: a small disk
+// for the full-disk cases. Only root can mount one; elsewhere mounted() is false.
+class SmallDisk {
+ public:
+  SmallDisk(const std::filesystem::path& dir, const std::string& size);
+  ~SmallDisk();
+  SmallDisk(const SmallDisk&) = delete;
+  SmallDisk& operator=(const SmallDisk&) = delete;
+  bool mounted() const { return mounted_; }
+
+ private:
+  std::string dir_;
+  bool mounted_ = false;
+};
+
 struct CliResult {
   int exit_code = -1;
   std::string out, err;
