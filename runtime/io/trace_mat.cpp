@@ -181,9 +181,11 @@ bool write_trace_mat(const std::string& path, const MatTrace& t, std::string* wh
   if (written && closed && whole) return true;
   struct statvfs fs {};
   const bool full = statvfs(path.c_str(), &fs) == 0 && fs.f_bavail == 0;
-  *why = close_errno ? std::strerror(close_errno)
-                     : fmt::format("{}libmatio wrote {} of its {} bytes", full ? "No space left on device: " : "",
-                                   static_cast<std::uint64_t>(st.st_size), expected);
+  if (!closed && close_errno) *why = std::strerror(close_errno);
+  else if (!written) *why = "libmatio refused one of its variables";
+  else
+    *why = fmt::format("{}libmatio wrote {} of its {} bytes", full ? "No space left on device: " : "",
+                       static_cast<std::uint64_t>(st.st_size), expected);
   return false;
 }
 

@@ -83,7 +83,8 @@ class MatFile {
     const Var v = read(name, MAT_C_CELL);
     REQUIRE(v->dims[1] == 1);
     std::vector<std::string> texts;
-    for (std::size_t k = 0; k < v->dims[0]; ++k) texts.push_back(char_text(Mat_VarGetCell(v.get(), static_cast<int>(k))));
+    for (std::size_t k = 0; k < v->dims[0]; ++k)
+      texts.push_back(char_text(Mat_VarGetCell(v.get(), static_cast<int>(k))));
     return texts;
   }
   // A 1×K char.
@@ -249,7 +250,8 @@ TEST_CASE("fbchart run --format mat: trace.mat holds trace.csv's signals, units,
       WARN("python3-scipy is not installed: trace.mat is checked with libmatio only");
       return;
     }
-    const auto r = run_command("/usr/bin/python3 -c \"import scipy.io as s; m = s.loadmat('" + tmp.file("mat/trace.mat") +
+    const auto r = run_command("/usr/bin/python3 -c \"import scipy.io as s; m = s.loadmat('" +
+                               tmp.file("mat/trace.mat") +
                                "'); print(m['time'].shape[0], repr(float(m['T_dut'][-1, 0])))\"");
     INFO(r.err);
     REQUIRE(r.exit_code == 0);
