@@ -1,14 +1,10 @@
 // ATAN: Arc tangent: Y = arctan(X).
-#include <cmath>
-
 #include "blocks/unary.hpp"
 
 namespace fbc::blocks {
 namespace {
 
-float f(float x) { return std::atan(x); }
-
-const BlockRegistration reg{unary_type<f>({
+const BlockRegistration reg{unary_type<atan_f>({
     .name = "ATAN",
     .summary = "Arc tangent: Y = arctan(X)",
     .algorithm = "Y = arctan(X) in REAL (float32), -π/2 < Y < π/2. Assumption (no public text): Y is in radians.",
@@ -16,6 +12,7 @@ const BlockRegistration reg{unary_type<f>({
     .x_doc = "input",
     .y_unit = "rad",
     .y_doc = "angle",
+    .native = "fbc::blocks::unary_step<&fbc::blocks::atan_f>",
 })};
 
 }  // namespace

@@ -1,24 +1,8 @@
-// AVA, AVA_I, AVA_D: absolute value with sign.
-#include <cmath>
+// AVA, AVA_I, AVA_D: absolute value with sign (the algorithm is in ava.hpp).
+#include "blocks/ava.hpp"
 
-#include "blocks/typed.hpp"
-
-namespace fbc::blocks {
+namespace fbc::blocks::ava {
 namespace {
-
-enum : int { X, Y, SN, QF };
-
-template <DataType T> void step(BlockIo& io) {
-  const value_t<T> x = get<T>(io, X);
-  io.set_bool(SN, x < 0);
-  if constexpr (T == DataType::REAL) {
-    put<T>(io, Y, std::fabs(x));
-  } else {
-    const auto r = saturate<T>(x < 0 ? -std::int64_t{x} : std::int64_t{x});  // |MIN| does not fit
-    put<T>(io, Y, r.value);
-    io.set_bool(QF, r.overflow);
-  }
-}
 
 std::vector<PinSpec> pins(DataType t) {
   return with_qf(t,
@@ -35,7 +19,11 @@ const TypedRegistration reg{
      .real_algorithm = "Y = |X| in REAL, SN = 1 if X < 0 (-0.0 counts as 0).",
      .int_algorithm = "Y = |X|, SN = 1 if X < 0. |range minimum| does not fit the type: Y saturates at the range "
                       "maximum and QF = 1 (DCC integer rule)."},
-    pins};
+    pins,
+    nullptr,
+    {{step<DataType::REAL>, "blocks/ava.hpp", "fbc::blocks::ava::step<fbc::DataType::REAL>"},
+     {step<DataType::INT>, "blocks/ava.hpp", "fbc::blocks::ava::step<fbc::DataType::INT>"},
+     {step<DataType::DINT>, "blocks/ava.hpp", "fbc::blocks::ava::step<fbc::DataType::DINT>"}}};
 
 }  // namespace
-}  // namespace fbc::blocks
+}  // namespace fbc::blocks::ava

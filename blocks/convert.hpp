@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cmath>
+#include <string>
 
 #include "blocks/typed.hpp"
 
@@ -39,13 +40,18 @@ struct ConvertText {
 template <DataType From, DataType To> BlockType convert_type(const ConvertText& t) {
   std::vector<PinSpec> pins{in("X", From, 0, "", "input"), out("Y", To, "", "converted input")};
   if (narrows(From, To)) pins.push_back(out("QF", DataType::BOOL, "", "X beyond the range of Y: Y saturated"));
-  return stateless<convert_step<From, To>>({
+  BlockType b = stateless<convert_step<From, To>>({
       .name = t.name,
       .family = "conversion",
       .summary = t.summary,
       .algorithm = t.algorithm,
       .pins = std::move(pins),
   });
+  // Its name for native code, made once per conversion (a registered type lives as long as the program).
+  static const std::string native = "fbc::blocks::convert_step<fbc::DataType::" + std::string(type_name(From)) +
+                                    ", fbc::DataType::" + std::string(type_name(To)) + ">";
+  b.native = {{convert_step<From, To>, "blocks/convert.hpp", native}};
+  return b;
 }
 
 }  // namespace fbc::blocks

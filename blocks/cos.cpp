@@ -1,14 +1,10 @@
 // COS: Cosine: Y = cos(X).
-#include <cmath>
-
 #include "blocks/unary.hpp"
 
 namespace fbc::blocks {
 namespace {
 
-float f(float x) { return std::cos(x); }
-
-const BlockRegistration reg{unary_type<f>({
+const BlockRegistration reg{unary_type<cos_f>({
     .name = "COS",
     .summary = "Cosine: Y = cos(X)",
     .algorithm = "Y = cos(X) in REAL (float32). Assumption (no public text): X is in radians.",
@@ -16,6 +12,7 @@ const BlockRegistration reg{unary_type<f>({
     .x_doc = "angle",
     .y_unit = "",
     .y_doc = "cosine",
+    .native = "fbc::blocks::unary_step<&fbc::blocks::cos_f>",
 })};
 
 }  // namespace

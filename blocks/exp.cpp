@@ -1,14 +1,10 @@
 // EXP: Exponential function: Y = e^X.
-#include <cmath>
-
 #include "blocks/unary.hpp"
 
 namespace fbc::blocks {
 namespace {
 
-float f(float x) { return std::exp(x); }
-
-const BlockRegistration reg{unary_type<f>({
+const BlockRegistration reg{unary_type<exp_f>({
     .name = "EXP",
     .summary = "Exponential function: Y = e^X",
     .algorithm = "Y = e^X in REAL (float32); X > 88.72 overflows the REAL range and saturates at 3.40282e38, as in ADD.",
@@ -16,6 +12,7 @@ const BlockRegistration reg{unary_type<f>({
     .x_doc = "exponent",
     .y_unit = "",
     .y_doc = "e^X",
+    .native = "fbc::blocks::unary_step<&fbc::blocks::exp_f>",
 })};
 
 }  // namespace

@@ -1,12 +1,8 @@
-// NSW, NSW_I, NSW_D: numeric changeover switch.
-#include "blocks/typed.hpp"
+// NSW, NSW_I, NSW_D: numeric changeover switch (the algorithm is in nsw.hpp).
+#include "blocks/nsw.hpp"
 
-namespace fbc::blocks {
+namespace fbc::blocks::nsw {
 namespace {
-
-enum : int { X0, X1, I, Y };
-
-template <DataType T> void step(BlockIo& io) { put<T>(io, Y, get<T>(io, io.boolean(I) ? X1 : X0)); }
 
 std::vector<PinSpec> pins(DataType t) {
   return {in("X0", t, 0, "", "output while I = 0"), in("X1", t, 0, "", "output while I = 1"),
@@ -21,7 +17,11 @@ const TypedRegistration reg{{"NSW", "NSW_I", "NSW_D"},
                              .summary = "Numeric switch: Y = X0 or X1 by I",
                              .real_algorithm = kAlgo,
                              .int_algorithm = kAlgo},
-                            pins};
+                            pins,
+                            nullptr,
+                            {{step<DataType::REAL>, "blocks/nsw.hpp", "fbc::blocks::nsw::step<fbc::DataType::REAL>"},
+                             {step<DataType::INT>, "blocks/nsw.hpp", "fbc::blocks::nsw::step<fbc::DataType::INT>"},
+                             {step<DataType::DINT>, "blocks/nsw.hpp", "fbc::blocks::nsw::step<fbc::DataType::DINT>"}}};
 
 }  // namespace
-}  // namespace fbc::blocks
+}  // namespace fbc::blocks::nsw

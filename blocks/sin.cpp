@@ -1,14 +1,10 @@
 // SIN: Sine: Y = sin(X).
-#include <cmath>
-
 #include "blocks/unary.hpp"
 
 namespace fbc::blocks {
 namespace {
 
-float f(float x) { return std::sin(x); }
-
-const BlockRegistration reg{unary_type<f>({
+const BlockRegistration reg{unary_type<sin_f>({
     .name = "SIN",
     .summary = "Sine: Y = sin(X)",
     .algorithm = "Y = sin(X) in REAL (float32). Assumption (no public text): X is in radians.",
@@ -16,6 +12,7 @@ const BlockRegistration reg{unary_type<f>({
     .x_doc = "angle",
     .y_unit = "",
     .y_doc = "sine",
+    .native = "fbc::blocks::unary_step<&fbc::blocks::sin_f>",
 })};
 
 }  // namespace

@@ -268,3 +268,28 @@ TEST_CASE("progress: the time left from the pace of this run's items", "[progres
   CHECK(format_wall_time(200) == "3 min 20 s");
   CHECK(format_wall_time(7300) == "2 h 01 min");
 }
+
+TEST_CASE("sweep: a second sweep into the folder of one that runs is refused, even with --force or --resume",
+          "[sweep][cli][resume]") {
+  TempDir dir;
+  const std::string chart = dir.write("ramp.xml", kRampChart);
+  const fs::path out = dir.file("out"), partial = out / "sweep.partial.csv";
+  auto slow = sweep_args(chart, out.string());
+  slow[5] = "300000s";  // each variant some seconds: still running when the others try
+  const pid_t pid = spawn_fbchart(slow, dir.file("err"));
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (std::chrono::steady_clock::now() < until && !fs::exists(partial))
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  const std::string before = read_file(partial.string());
+  for (const char* how : {" --force", " --resume"}) {
+    const auto r = run_fbchart(joined(slow) + how);
+    INFO(how << ": " << r.err);
+    CHECK(r.exit_code == 1);
+    CHECK_THAT(r.err, Catch::Contains("'" + partial.string() + "' is being written by another command now"));
+  }
+  CHECK(read_file(partial.string()).starts_with(before));  // the running sweep's journal, untouched
+  REQUIRE(kill(pid, SIGTERM) == 0);
+  int status = 0;
+  REQUIRE(waitpid(pid, &status, 0) == pid);
+  CHECK(WIFSIGNALED(status));  // it was still running: the refusals were not a finished sweep's folder
+}

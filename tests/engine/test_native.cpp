@@ -2,6 +2,8 @@
 // the interpreter's bits on every signal and state, tick after tick, with
 // inlined and called blocks mixed, across function boundaries, and on the
 // shipped experiments with their plant models.
+#include <fmt/format.h>
+
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -110,8 +112,8 @@ TEST_CASE("native: every native step type, mixed with called blocks, gives the i
   const auto code = build_native(native, o);
   native.use_native(code);
   CHECK(native.native());
-  CHECK(code->called() == 2);   // SIN and OR
-  CHECK(code->inlined() == 19);
+  CHECK(code->called() == 1);   // OR
+  CHECK(code->inlined() == 20);
   expect_same_run(interp, native, 400, mixed_input);
 }
 
@@ -197,7 +199,7 @@ TEST_CASE("native: outputs nobody reads or observes are left out, the rest is th
     // independently: outputs of the inlined blocks that no input reads
     std::vector<Slot> expect;
     for (const auto& b : chart->blocks) {
-      if (b.type->native.empty() || b.type->name == "SIN" || b.type->name == "OR") continue;
+      if (b.type->native.empty()) continue;
       for (std::size_t k = 0; k < b.type->pins.size(); ++k) {
         if (b.type->pins[k].dir != PinDir::Out) continue;
         const Slot s = chart->pin_slot(b, static_cast<int>(k));
@@ -348,14 +350,14 @@ TEST_CASE("native: fbchart run --native and sweep --native write the interpreter
   INFO(a.err << b.err);
   REQUIRE(a.exit_code == 0);
   REQUIRE(b.exit_code == 0);
-  CHECK_THAT(b.out, Catch::StartsWith("native code: 26 block(s) compiled in, 7 called through their step; built in "));
+  CHECK_THAT(b.out, Catch::StartsWith("native code: 28 block(s) compiled in, 5 called through their step; built in "));
   // With a cache: the first run builds and keeps the library, the next finds it.
   const std::string cache = "FBCHART_NATIVE_CACHE='" + dir.file("cache") + "'";
   const auto b1 = run_fbchart("run " + exp + " --native --out '" + dir.file("native1") + "'", cache);
   const auto b2 = run_fbchart("run " + exp + " --native --out '" + dir.file("native2") + "'", cache);
   INFO(b1.err << b2.err);
-  CHECK_THAT(b1.out, Catch::StartsWith("native code: 26 block(s) compiled in, 7 called through their step; built in "));
-  CHECK_THAT(b2.out, Catch::StartsWith("native code: 26 block(s) compiled in, 7 called through their step; found "
+  CHECK_THAT(b1.out, Catch::StartsWith("native code: 28 block(s) compiled in, 5 called through their step; built in "));
+  CHECK_THAT(b2.out, Catch::StartsWith("native code: 28 block(s) compiled in, 5 called through their step; found "
                                        "built in the cache in "));
   CHECK_THAT(b2.out, Catch::Contains(dir.file("cache")));
   for (const char* f : {"trace.csv", "summary.csv", "plot.svg"}) {
@@ -398,4 +400,31 @@ TEST_CASE("native: every registered native step names a header of the source tre
       ++n;
     }
   CHECK(n >= 19);
+}
+
+TEST_CASE("native: SIN, COS, TAN, ATAN and EXP of literals: the C library's values, not the compiler's folding",
+          "[native]") {
+  std::string blocks;
+  int n = 0;
+  for (const char* type : {"SIN", "COS", "TAN", "ATAN", "EXP"})
+    for (const char* x : {"0.7", "-2.5", "1e-5", "33.3", "88.5", "3.14159274", "1e30"})
+      blocks += fmt::format("<block type=\"{}\" name=\"b{}\"><pin name=\"X\" value=\"{}\"/></block>\n", type, n++, x);
+  const auto chart = must_compile("<chart name=\"lits\" baseClock=\"1ms\"><runtimeGroups><group number=\"1\" "
+                                  "sampling=\"1ms\"/></runtimeGroups><blocks>" + blocks + "</blocks></chart>");
+  Context interp(chart), native(chart);
+  const auto code = build_native(native);
+  native.use_native(code);
+  CHECK(code->inlined() == static_cast<std::size_t>(n));
+  expect_same_run(interp, native, 3, [](int, std::size_t) { return 0.0; });
+}
+
+TEST_CASE("native: the DCC free block types native code calls through their step are these, no more", "[native]") {
+  // Issue 19 asks for every one inlinable; those left (state machines, logic, the PIC and the filters
+  // beyond PT1) are listed so that none is added to them unnoticed, and one made inlinable is struck off.
+  const std::string left = "AND, BSW, DEL, DEZ, DFR, DIF, DT1, LN, LR_R, LVM, MAS, MAS_D, MAS_I, MFP, MIS, MIS_D, "
+                           "MIS_I, NOT, OR, PDE, PDF, PIC, PLI20, PT2, RGE, RSR, R_LR, SQR, XOR";
+  std::string called;
+  for (const BlockType* t : BlockRegistry::global().all())
+    if (t->dcc_standard && t->native.empty()) called += std::string(called.empty() ? "" : ", ") + std::string(t->name);
+  CHECK(called == left);
 }
