@@ -65,7 +65,8 @@ std::string untraced(const CompiledChart& c) { return fmt::format("{}ns", c.base
 
 // The table on the terminal up to a screenful; the rest is in the file.
 void print_table(const SweepTable& t, const std::string& path, std::ostream& out) {
-  const std::size_t room = std::max<std::size_t>(screen_lines(), 8) - 4;  // less the command, the header, the result and the next prompt
+  // The screen less the command, the header, the result line and the next prompt.
+  const std::size_t room = std::max<std::size_t>(screen_lines(), 8) - 4;
   if (t.rows.size() <= room) {
     out << t.aligned();
     return;
