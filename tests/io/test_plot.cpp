@@ -5,16 +5,12 @@
 #include <string>
 
 #include "runtime/io/plot.hpp"
+#include "tests/support/chart_fixture.hpp"
 
 using namespace fbc;
+using namespace fbc::testing;
 
 namespace {
-
-std::size_t count_of(const std::string& s, const std::string& what) {
-  std::size_t n = 0;
-  for (std::size_t k = s.find(what); k != std::string::npos; k = s.find(what, k + 1)) ++n;
-  return n;
-}
 
 plot::Figure one_panel(std::size_t series, const std::string& label) {
   plot::Figure f;

@@ -38,16 +38,8 @@ const char* kTsChart = R"(<chart name="ts" baseClock="250us">
 // A table's CSV without its '#' lines (the sweep's identity).
 std::string body(const std::string& csv) {
   std::string s;
-  std::istringstream in(csv);
-  for (std::string line; std::getline(in, line);)
-    if (!line.starts_with('#')) s += line + "\n";
+  for (const auto& line : csv_lines(csv)) s += line + "\n";
   return s;
-}
-
-std::size_t count_of(const std::string& s, const std::string& what) {
-  std::size_t n = 0;
-  for (std::size_t k = s.find(what); k != std::string::npos; k = s.find(what, k + 1)) ++n;
-  return n;
 }
 
 }  // namespace

@@ -112,6 +112,12 @@ std::vector<std::string> csv_lines(const std::string& text) {
   return v;
 }
 
+std::size_t count_of(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t k = text.find(what); k != std::string::npos; k = text.find(what, k + 1)) ++n;
+  return n;
+}
+
 pid_t spawn_fbchart(const std::vector<std::string>& args, const std::string& err_file) {
   std::vector<std::string> all = {FBCHART_BINARY};
   all.insert(all.end(), args.begin(), args.end());

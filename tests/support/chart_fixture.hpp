@@ -79,6 +79,9 @@ std::vector<std::string> lines_of(const std::string& text);
 // The lines of a CSV output that are not its '#' lines (provenance, a sweep's identity).
 std::vector<std::string> csv_lines(const std::string& text);
 
+// How often `what` occurs in `text` (overlapping occurrences counted).
+std::size_t count_of(const std::string& text, const std::string& what);
+
 // A shipped chart file (charts/**/*.xml) that compiles on its own, with the compiler's diagnostics
 // (its warnings, for lint).
 struct ShippedChart {
