@@ -10,6 +10,7 @@ template <class T> struct Limited {
 };
 
 template <class T> Limited<T> limit(T x, T lu, T ll) {
+  if (x < lu && x > ll) [[likely]] return {x, false, false};  // the usual case first, one branch (implies ll < lu)
   if (ll >= lu) return {lu, true, true};
   if (x >= lu) return {lu, true, false};
   if (x <= ll) return {ll, false, true};

@@ -8,6 +8,11 @@ namespace fbc::blocks::nsw {
 
 enum : int { X0, X1, I, Y };
 
-template <DataType T> void step(BlockIo& io) { put<T>(io, Y, get<T>(io, io.boolean(I) ? X1 : X0)); }
+// Both inputs are read and one value picked, not one connector: native code then selects in a
+// register instead of loading through a pointer it picked (issue 19, the DEML loop).
+template <DataType T> void step(BlockIo& io) {
+  const auto x0 = get<T>(io, X0), x1 = get<T>(io, X1);
+  put<T>(io, Y, io.boolean(I) ? x1 : x0);
+}
 
 }  // namespace fbc::blocks::nsw
