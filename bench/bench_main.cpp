@@ -11,6 +11,8 @@
 //   */native        ideal_bench and fig13 with native code
 //   contexts        one compiled chart run in several threads (sweeps scale so)
 //   tick3           three runtime groups of one trivial block each: the fixed cost of a tick
+//   deml_loop       the DEML loop of Fig. 1 on the bench (bench/deml_loop.xml, 43 free blocks in
+//                   three groups): interpreted, native, and written by hand (bench/deml_loop.hpp)
 //
 // After the runs, a summary prints the ratios and the issue's targets.
 #include <benchmark/benchmark.h>
@@ -34,6 +36,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "bench/deml_loop.hpp"
 #include "bench/synthetic.hpp"
 #include "engine/compiler.hpp"
 #include "engine/context.hpp"
@@ -276,6 +279,12 @@ const char* kTick3 = R"(<chart name="tick3" baseClock="25us">
 </chart>
 )";
 
+// ns per base-clock tick, of `ticks` per iteration.
+void per_tick(benchmark::State& st, std::int64_t ticks) {
+  st.counters["ns/tick"] = benchmark::Counter(static_cast<double>(st.iterations()) * static_cast<double>(ticks) * 1e-9,
+                                              benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
 void run_tick3(benchmark::State& st, bool native) {
   static const auto c = [] {
     const std::string path = (std::filesystem::temp_directory_path() / "fbchart-bench-tick3.xml").string();
@@ -289,13 +298,45 @@ void run_tick3(benchmark::State& st, bool native) {
     ctx.reset();
     ctx.run_ticks(kTicks);
   }
-  st.counters["ns/tick"] = benchmark::Counter(static_cast<double>(st.iterations()) * kTicks * 1e-9,
-                                              benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  per_tick(st, kTicks);
 }
 void BM_tick3(benchmark::State& st) { run_tick3(st, false); }
 BENCHMARK(BM_tick3)->Name("tick3")->Unit(benchmark::kMillisecond);
 void BM_tick3_native(benchmark::State& st) { run_tick3(st, true); }
 BENCHMARK(BM_tick3_native)->Name("tick3/native")->Unit(benchmark::kMillisecond);
+
+// The DEML loop: 1 s simulated (40 000 ticks of 25 µs) per iteration, from reset.
+constexpr std::int64_t kDemlTicks = 40'000;
+
+void run_deml_loop(benchmark::State& st, bool native) {
+  static const auto c = compile_or_die(source_dir() + "/bench/deml_loop.xml");
+  Context ctx(c);
+  if (native) {
+    // What `fbchart run --native` builds: its traced signals observed (here the interface outputs).
+    fbc::NativeOptions o;
+    o.observed.emplace();
+    for (const auto& s : c->outputs) o.observed->push_back(s.slot);
+    ctx.use_native(native_code(ctx, "deml_loop/native", o));
+  }
+  for (auto _ : st) {
+    ctx.reset();
+    ctx.run_ticks(kDemlTicks);
+  }
+  per_tick(st, kDemlTicks);
+}
+void BM_deml_loop(benchmark::State& st) { run_deml_loop(st, false); }
+BENCHMARK(BM_deml_loop)->Name("deml_loop")->Unit(benchmark::kMillisecond);
+void BM_deml_loop_native(benchmark::State& st) { run_deml_loop(st, true); }
+BENCHMARK(BM_deml_loop_native)->Name("deml_loop/native")->Unit(benchmark::kMillisecond);
+void BM_deml_loop_hand(benchmark::State& st) {
+  for (auto _ : st) {
+    fbc::bench::DemlLoop hand;
+    for (std::int64_t k = 0; k < kDemlTicks; ++k) hand.tick();
+    benchmark::DoNotOptimize(hand);
+  }
+  per_tick(st, kDemlTicks);
+}
+BENCHMARK(BM_deml_loop_hand)->Name("deml_loop/hand")->Unit(benchmark::kMillisecond);
 
 // Independent contexts of one compiled chart, one per thread: how a sweep scales with cores.
 void BM_contexts(benchmark::State& st) {
@@ -364,6 +405,12 @@ void summary(const Collector& c) {
   if (const double t = counter(c, "tick3", "ns/tick"); t > 0)
     std::printf("  a tick of three groups with one ADD each: %.2f ns interpreted, %.2f ns native\n", t,
                 counter(c, "tick3/native", "ns/tick"));
+  if (const double h = counter(c, "deml_loop/hand", "ns/tick"); h > 0) {
+    const double i = counter(c, "deml_loop", "ns/tick"), n = counter(c, "deml_loop/native", "ns/tick");
+    std::printf("  DEML loop, per 25 us tick: hand-written %.2f ns; native %.2f ns, ratio %.2f (target <= 1.2: %s); "
+                "interpreted %.2f ns, ratio %.2f (target <= 2.5: %s); matiec-compiled ST was 1.32 (issue 19)\n",
+                h, n, n / h, verdict(n > 0 && n / h <= 1.2), i, i / h, verdict(i > 0 && i / h <= 2.5));
+  }
   for (auto n : kSizes) {
     const std::string a = "engine/N:" + std::to_string(n), b = "hand/N:" + std::to_string(n);
     const double e = counter(c, a, "ns/block") * 1e9, h = counter(c, b, "ns/block") * 1e9;
