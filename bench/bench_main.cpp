@@ -11,6 +11,8 @@
 //   */native        ideal_bench and fig13 with native code
 //   contexts        one compiled chart run in several threads (sweeps scale so)
 //   tick3           three runtime groups of one trivial block each: the fixed cost of a tick
+//   trace/row       a trace row of fig13's signals as `fbchart run` streams it: taken after the
+//                   tick, written as a CSV line, kept for the plot
 //   deml_loop       the DEML loop of Fig. 1 on the bench (bench/deml_loop.xml, 43 free blocks in
 //                   three groups): interpreted, native, and written by hand (bench/deml_loop.hpp)
 //
@@ -41,6 +43,8 @@
 #include "engine/compiler.hpp"
 #include "engine/context.hpp"
 #include "engine/native.hpp"
+#include "runtime/io/trace.hpp"
+#include "runtime/io/trace_stream.hpp"
 #include "runtime/sim/host_timing.hpp"
 #include "runtime/cli/memory_policy.hpp"
 
@@ -338,6 +342,45 @@ void BM_deml_loop_hand(benchmark::State& st) {
 }
 BENCHMARK(BM_deml_loop_hand)->Name("deml_loop/hand")->Unit(benchmark::kMillisecond);
 
+// A trace row: fig13 sampled at every 125 µs tick for 1 s, the rows streamed to a CSV writer
+// (into /dev/null) and to the plot's copy, as `fbchart run` does. Its time less that of the
+// same run without a trace, per row.
+void BM_trace_row(benchmark::State& st) {
+  if (!std::filesystem::exists(kFig13)) {
+    st.SkipWithError("charts/experiments/fig13.xml is not there yet");
+    return;
+  }
+  static const auto c = compile_or_die(kFig13);
+  std::vector<fbc::SignalInfo> signals = c->outputs;
+  const std::int64_t ticks = 1'000'000'000 / c->base_clock_ns;
+  std::FILE* null = std::fopen("/dev/null", "w");
+  Context ctx(c);
+  const auto run = [&](bool traced) {
+    ctx.reset();
+    if (!traced) return ctx.run_ticks(ticks);
+    fbc::TraceCsvWriter csv(null, signals, c->base_clock_ns);
+    fbc::TracePlotCopy plot(signals, c->base_clock_ns, 1, static_cast<std::size_t>(ticks));
+    fbc::Trace trace(signals, 1, static_cast<std::size_t>(ticks), {&csv, &plot});
+    for (std::int64_t k = 0; k < ticks; ++k) {
+      ctx.step();
+      trace.after_step(ctx);
+    }
+    trace.finish();
+  };
+  double untraced = 1e300;  // the best of a few, once
+  for (int r = 0; r < 5; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    run(false);
+    untraced = std::min(untraced, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  for (auto _ : st) run(true);
+  std::fclose(null);
+  st.counters["signals"] = static_cast<double>(signals.size());
+  st.counters["untraced_s"] = untraced;
+  st.counters["rows"] = static_cast<double>(ticks);
+}
+BENCHMARK(BM_trace_row)->Name("trace/row")->Unit(benchmark::kMillisecond);
+
 // Independent contexts of one compiled chart, one per thread: how a sweep scales with cores.
 void BM_contexts(benchmark::State& st) {
   static const auto c = compile_or_die(source_dir() + "/charts/experiments/ideal_bench.xml");
@@ -410,6 +453,13 @@ void summary(const Collector& c) {
     std::printf("  DEML loop, per 25 us tick: hand-written %.2f ns; native %.2f ns, ratio %.2f (target <= 1.2: %s); "
                 "interpreted %.2f ns, ratio %.2f (target <= 2.5: %s); matiec-compiled ST was 1.32 (issue 19)\n",
                 h, n, n / h, verdict(n > 0 && n / h <= 1.2), i, i / h, verdict(i > 0 && i / h <= 2.5));
+  }
+  if (const auto it = c.results.find("trace/row"); it != c.results.end()) {
+    const double with = seconds(c, "trace/row"), without = counter(c, "trace/row", "untraced_s");
+    const double rows = counter(c, "trace/row", "rows");
+    const double us = (with - without) / rows * 1e6;
+    std::printf("  a trace row of fig13's %.0f signals (CSV line and plot copy): %.3f us (target <= 0.1 us: %s)\n",
+                counter(c, "trace/row", "signals"), us, verdict(us <= 0.1));
   }
   for (auto n : kSizes) {
     const std::string a = "engine/N:" + std::to_string(n), b = "hand/N:" + std::to_string(n);

@@ -2,6 +2,7 @@
 
 #include <iterator>
 
+#include <fmt/compile.h>
 #include <fmt/format.h>
 
 #include "engine/units.hpp"
@@ -11,7 +12,9 @@ namespace fbc {
 void append_seconds(std::string& out, std::int64_t ns) {
   const bool neg = ns < 0;
   const std::uint64_t a = neg ? static_cast<std::uint64_t>(-ns) : static_cast<std::uint64_t>(ns);
-  fmt::format_to(std::back_inserter(out), "{}{}", neg ? "-" : "", a / 1'000'000'000);
+  if (neg) out += '-';
+  const fmt::format_int whole(a / 1'000'000'000);
+  out.append(whole.data(), whole.size());
   std::uint64_t frac = a % 1'000'000'000;
   if (frac == 0) return;
   char f[10];
@@ -26,15 +29,23 @@ void append_value(std::string& out, double v, DataType t) {
   switch (t) {
     case DataType::BOOL:
     case DataType::INT:
-    case DataType::DINT:
-      fmt::format_to(std::back_inserter(out), "{}", static_cast<std::int64_t>(v));
+    case DataType::DINT: {
+      const fmt::format_int i(static_cast<std::int64_t>(v));
+      out.append(i.data(), i.size());
       return;
-    case DataType::REAL:
-      fmt::format_to(std::back_inserter(out), "{}", static_cast<float>(v));
+    }
+    // Compiled formats into a buffer on the stack: the same text as "{}", without parsing the
+    // format at every value (a trace writes millions; issue 19's 0.1 µs a row).
+    case DataType::REAL: {
+      char buf[32];
+      out.append(buf, fmt::format_to(buf, FMT_COMPILE("{}"), static_cast<float>(v)));
       return;
-    case DataType::LREAL:
-      fmt::format_to(std::back_inserter(out), "{}", v);
+    }
+    case DataType::LREAL: {
+      char buf[32];
+      out.append(buf, fmt::format_to(buf, FMT_COMPILE("{}"), v));
       return;
+    }
   }
 }
 
