@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "runtime/sim/fault_monitor.hpp"
 #include "tests/support/chart_fixture.hpp"
 
 using namespace fbc;
@@ -61,4 +62,23 @@ TEST_CASE("fault watch: a parameter outside the plant model sets FAULT at the fi
   const auto r = run_fbchart("run '" + chart + "' --trace fly.OMEGA --sample 100ms --out '" + tmp.file("out") + "'");
   CHECK(r.exit_code == 1);
   CHECK(r.err.rfind("error: numeric fault at t = 0 s: fly.FAULT (LOAD_FLYWHEEL) is set", 0) == 0);
+}
+
+TEST_CASE("fault watch: it watches the plant and drive models' outputs only, however many free blocks", "[fault]") {
+  // Free blocks never yield NaN or INF (tests/blocks), so the per-tick watch must not grow with them:
+  // a chart of 2000 free REAL blocks beside one flywheel watches the flywheel's outputs alone.
+  std::string blocks;
+  for (int k = 0; k < 2000; ++k)
+    blocks += "<block type=\"ADD\" name=\"a" + std::to_string(k) + "\"><pin name=\"X1\" value=\"1\"/></block>\n";
+  const std::string flywheel = runaway("100");
+  const std::string big = std::string(flywheel).insert(flywheel.find("<block "), blocks);
+  const auto one = must_compile(flywheel), many = must_compile(big);
+  REQUIRE(many->blocks.size() == 2001);
+  std::size_t outputs = 0;  // the flywheel's REAL and LREAL outputs and its FAULT flag
+  for (const PinSpec& p : one->blocks[0].type->pins)
+    outputs += p.dir == PinDir::Out && (p.type == DataType::REAL || p.type == DataType::LREAL || p.name == "FAULT") ? 1 : 0;
+  CHECK(outputs >= 2);
+  CHECK(FaultMonitor(*one).watched() == outputs);
+  CHECK(FaultMonitor(*many).watched() == outputs);
+  CHECK(FaultMonitor(*must_compile(read_file(source_dir() + "/bench/deml_loop.xml"))).watched() == 0);
 }
