@@ -75,8 +75,10 @@ TEST_CASE("fault watch: it watches the plant and drive models' outputs only, how
   const auto one = must_compile(flywheel), many = must_compile(big);
   REQUIRE(many->blocks.size() == 2001);
   std::size_t outputs = 0;  // the flywheel's REAL and LREAL outputs and its FAULT flag
-  for (const PinSpec& p : one->blocks[0].type->pins)
-    outputs += p.dir == PinDir::Out && (p.type == DataType::REAL || p.type == DataType::LREAL || p.name == "FAULT") ? 1 : 0;
+  for (const PinSpec& p : one->blocks[0].type->pins) {
+    const bool real = p.type == DataType::REAL || p.type == DataType::LREAL;
+    outputs += p.dir == PinDir::Out && (real || p.name == "FAULT") ? 1 : 0;
+  }
   CHECK(outputs >= 2);
   CHECK(FaultMonitor(*one).watched() == outputs);
   CHECK(FaultMonitor(*many).watched() == outputs);
