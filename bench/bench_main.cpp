@@ -50,6 +50,7 @@
 
 namespace {
 
+using fbc::BoundBlock;
 using fbc::CompiledChart;
 using fbc::Context;
 
@@ -289,13 +290,17 @@ void per_tick(benchmark::State& st, std::int64_t ticks) {
                                               benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
-void run_tick3(benchmark::State& st, bool native) {
+std::shared_ptr<const CompiledChart> tick3_chart() {
   static const auto c = [] {
     const std::string path = (std::filesystem::temp_directory_path() / "fbchart-bench-tick3.xml").string();
     std::ofstream(path) << kTick3;
     return compile_or_die(path);
   }();
-  Context ctx(c);
+  return c;
+}
+
+void run_tick3(benchmark::State& st, bool native) {
+  Context ctx(tick3_chart());
   if (native) ctx.use_native(native_code(ctx, "tick3/native"));
   constexpr std::int64_t kTicks = 1'000'000;
   for (auto _ : st) {
@@ -304,6 +309,21 @@ void run_tick3(benchmark::State& st, bool native) {
   }
   per_tick(st, kTicks);
 }
+// The same blocks without the scheduler: in every 40 ticks, a runs 40 times, b 4, c once.
+void BM_tick3_blocks(benchmark::State& st) {
+  Context ctx(tick3_chart());
+  const auto bound = ctx.bound_blocks();  // run order: a (group 1), b (group 2), c (group 3)
+  BoundBlock a = bound[0], b = bound[1], cc = bound[2];
+  constexpr std::int64_t kTicks = 1'000'000;
+  for (auto _ : st)
+    for (std::int64_t k = 0; k < kTicks; k += 40) {
+      for (int j = 0; j < 40; ++j) a.step(a.io);
+      for (int j = 0; j < 4; ++j) b.step(b.io);
+      cc.step(cc.io);
+    }
+  per_tick(st, kTicks);
+}
+BENCHMARK(BM_tick3_blocks)->Name("tick3/blocks")->Unit(benchmark::kMillisecond);
 void BM_tick3(benchmark::State& st) { run_tick3(st, false); }
 BENCHMARK(BM_tick3)->Name("tick3")->Unit(benchmark::kMillisecond);
 void BM_tick3_native(benchmark::State& st) { run_tick3(st, true); }
@@ -445,9 +465,12 @@ void fig13_split() {
 
 void summary(const Collector& c) {
   std::printf("\nsummary (this machine; figures vary from run to run)\n");
-  if (const double t = counter(c, "tick3", "ns/tick"); t > 0)
-    std::printf("  a tick of three groups with one ADD each: %.2f ns interpreted, %.2f ns native\n", t,
-                counter(c, "tick3/native", "ns/tick"));
+  if (const double t = counter(c, "tick3", "ns/tick"); t > 0) {
+    const double blocks = counter(c, "tick3/blocks", "ns/tick");
+    std::printf("  a tick of three groups with one ADD each: %.2f ns interpreted, %.2f ns native; the blocks alone "
+                "%.2f ns, so the tick's fixed cost is %.2f ns (target <= 2 ns: %s)\n",
+                t, counter(c, "tick3/native", "ns/tick"), blocks, t - blocks, verdict(blocks > 0 && t - blocks <= 2));
+  }
   if (const double h = counter(c, "deml_loop/hand", "ns/tick"); h > 0) {
     const double i = counter(c, "deml_loop", "ns/tick"), n = counter(c, "deml_loop/native", "ns/tick");
     std::printf("  DEML loop, per 25 us tick: hand-written %.2f ns; native %.2f ns, ratio %.2f (target <= 1.2: %s); "
