@@ -62,7 +62,7 @@ std::string synthetic_file(std::size_t n) {
   const auto dir = std::filesystem::temp_directory_path() / "fbchart-bench";
   std::filesystem::create_directories(dir);
   const auto path = (dir / ("synthetic_" + std::to_string(n) + ".xml")).string();
-  if (!std::filesystem::exists(path)) std::ofstream(path) << fbc::bench::synthetic_xml(n);
+  std::ofstream(path) << fbc::bench::synthetic_xml(n);  // never a file of an earlier pattern
   return path;
 }
 
@@ -93,9 +93,9 @@ void check_same(std::size_t n, const std::shared_ptr<const fbc::NativeCode>& nat
     ctx.step();
     hand.step();
   }
-  for (std::size_t k = 0; k < n; ++k) {
+  for (std::size_t k = 3; k < n; k += 4) {  // every lag: what the hand-written chart keeps
     const auto s = c->find_signal("b" + std::to_string(k) + ".Y");
-    if (!s || static_cast<float>(ctx.read(s->slot)) != hand.y(k))
+    if (!s || static_cast<float>(ctx.read(s->slot)) != hand.lag(k / 4))
       throw std::runtime_error("engine and hand-written chart differ at block " + std::to_string(k));
   }
 }

@@ -2,10 +2,16 @@
 //
 // N blocks in one 1 ms group, a repeating pattern of four free blocks, each
 // reading the block before it, the adder also the block five back:
-//   k % 4 == 0  ADD  Y = y[k-1] + y[k-5]    (0.1 and 0.5 before the first blocks)
-//   k % 4 == 1  MUL  Y = y[k-1] · 0.999
+//   k % 4 == 0  ADD  Y = y[k-1] + y[k-5] + 0.25    (0.1 and 0.5 before the first blocks)
+//   k % 4 == 1  MUL  Y = y[k-1] · 0.4
 //   k % 4 == 2  LIM  Y = y[k-1] limited to ±10
 //   k % 4 == 3  PT1  Y = PT1 of y[k-1], T = 10 ms
+// Every value stays between 0.01 and 1 (the lags settle at 0.5, none is ever
+// near a subnormal), so no limiter ever limits and the chart is one chain of
+// dependent blocks, as a control chart is. (Until
+// issue 19 it multiplied by 0.999: the values grew until every limiter sat at
+// its limit, which cut the chain into independent pieces and flattered the
+// figures, 0.44 ns a block where 1.23 ns were true of an unlimited chain.)
 #pragma once
 
 #include <algorithm>
@@ -31,11 +37,12 @@ inline std::string synthetic_xml(std::size_t n) {
     switch (k % 4) {
       case 0:
         x += "<block type=\"ADD\" name=\"" + name + "\"><pin name=\"X1\" " + prev + "/><pin name=\"X2\" " +
-             (k >= 5 ? "from=\"" + ref(k - 5) + "\"" : std::string("value=\"0.5\"")) + "/></block>\n";
+             (k >= 5 ? "from=\"" + ref(k - 5) + "\"" : std::string("value=\"0.5\"")) +
+             "/><pin name=\"X3\" value=\"0.25\"/></block>\n";
         break;
       case 1:
         x += "<block type=\"MUL\" name=\"" + name + "\"><pin name=\"X1\" " + prev +
-             "/><pin name=\"X2\" value=\"0.999\"/></block>\n";
+             "/><pin name=\"X2\" value=\"0.4\"/></block>\n";
         break;
       case 2:
         x += "<block type=\"LIM\" name=\"" + name + "\"><pin name=\"X\" " + prev +
@@ -49,38 +56,32 @@ inline std::string synthetic_xml(std::size_t n) {
   return x + "</blocks>\n</chart>\n";
 }
 
-// The same chart as a C++ programmer would write it: float32 throughout, every
-// REAL result through the same NaN/INF guard as the blocks, constants folded,
-// the outputs nobody reads (LIM's QU/QL) not computed.
+// The same chart as a C++ programmer would write it: float32 as the drive
+// computes, the chain in locals, only the lags' states kept from tick to tick
+// (nothing else is stored), every REAL result through the blocks' NaN/INF guard,
+// constants folded. Its values are the chart's: tests/engine/test_native.cpp.
 class HandChart {
  public:
-  explicit HandChart(std::size_t n) : y_(n, 0.0f), pt1_(n / 4 + 1, 0.0f) {}
+  explicit HandChart(std::size_t n) : lag_(n / 4, 0.0f) {}  // n: a multiple of 4
 
-  // n is a multiple of 4.
   void step() {
-    float* y = y_.data();
-    float* s = pt1_.data();
-    const std::size_t n = y_.size();
-    quad(y, s, 0, 0.1f, 0.5f);
-    if (n > 4) quad(y, s + 1, 4, y[3], 0.5f);
-    for (std::size_t k = 8; k < n; k += 4) quad(y, s + k / 4, k, y[k - 1], y[k - 5]);
+    constexpr float kPt1 = 0.001f / 0.01f;  // TA / T, as the block computes it in float
+    float* lag = lag_.data();
+    float back1 = 0.1f, back2 = 0.5f;  // what the next adder adds: the lags of the two quads before
+    for (std::size_t q = 0; q < lag_.size(); ++q) {
+      const float scaled = finite(finite(back1 + back2 + 0.25f) * 0.4f);
+      const float limited = scaled >= 10.0f ? 10.0f : scaled <= -10.0f ? -10.0f : scaled;
+      lag[q] = finite(lag[q] + kPt1 * (limited - lag[q]));
+      back2 = q == 0 ? 0.5f : back1;  // the second quad's adder still adds the literal
+      back1 = lag[q];
+    }
   }
-  float y(std::size_t k) const { return y_[k]; }
+  // The output of the lag that ends quad q (block 4q + 3).
+  float lag(std::size_t q) const { return lag_[q]; }
 
  private:
-  // Blocks k ... k+3: ADD(a, b), MUL(·, 0.999), LIM(·, ±10), PT1(·, 10 ms).
-  static void quad(float* y, float* s, std::size_t k, float a, float b) {
-    constexpr float kPt1 = 0.001f / 0.01f;  // TA / T, as the block computes it in float
-    y[k] = finite(a + b);
-    y[k + 1] = finite(y[k] * 0.999f);
-    const float x = y[k + 1];
-    y[k + 2] = x >= 10.0f ? 10.0f : x <= -10.0f ? -10.0f : x;
-    *s = finite(*s + kPt1 * (y[k + 2] - *s));
-    y[k + 3] = *s;
-  }
   static float finite(float v) { return blocks::finite(v); }  // the blocks' own guard
-  std::vector<float> y_;
-  std::vector<float> pt1_;
+  std::vector<float> lag_;
 };
 
 }  // namespace fbc::bench

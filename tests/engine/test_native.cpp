@@ -126,8 +126,32 @@ TEST_CASE("native: the synthetic benchmark chart is inlined whole and matches ov
   CHECK(code->inlined() == 300);
   CHECK(code->called() == 0);
   expect_same_run(interp, native, 300, [](int, std::size_t) { return 0.0; });
-  // and it computed something: the chain settles at the limiter's bound
-  CHECK(std::isfinite(native.arrays().r[0]));
+  // and it computed something: the first adder's 0.1 + 0.5 + 0.25
+  CHECK(native.read(chart->find_signal("b0.Y")->slot) == Approx(0.85));
+}
+
+TEST_CASE("native: the bench's hand-written synthetic chart has the chart's values, and no limiter limits",
+          "[native]") {
+  // bench/synthetic.hpp: the baseline `make bench` compares with must compute what the chart does, on
+  // a chain no limiter cuts (a limited output no longer depends on its input).
+  constexpr std::size_t n = 400;
+  const auto chart = must_compile(bench::synthetic_xml(n));
+  Context ctx(chart);
+  bench::HandChart hand(n);
+  bool limited = false;
+  for (int t = 0; t < 60; ++t) {
+    ctx.step();
+    hand.step();
+    for (std::size_t k = 3; k < n; k += 4) {
+      const float engine = static_cast<float>(ctx.read(chart->find_signal("b" + std::to_string(k) + ".Y")->slot));
+      if (engine != hand.lag(k / 4)) FAIL("tick " << t << ", block " << k << ": " << engine << " != " << hand.lag(k / 4));
+    }
+    for (std::size_t k = 2; k < n; k += 4)
+      for (const char* flag : {".QU", ".QL"})
+        limited |= ctx.read(chart->find_signal("b" + std::to_string(k) + flag)->slot) != 0;
+  }
+  CHECK_FALSE(limited);
+  CHECK(hand.lag(n / 4 - 1) > 0.01f);  // the chain carries values to its end
 }
 
 // Runs of like blocks: 30 stages of INT then ADD, where stage 17 adds another literal and stage 23's
@@ -170,7 +194,11 @@ TEST_CASE("native: runs of like blocks become loops, broken where a literal or a
 
 TEST_CASE("native: outputs nobody reads or observes are left out, the rest is the interpreter's", "[native]") {
   SECTION("the benchmark chart observed at its Y outputs: LIM's QU and QL go") {
-    const auto chart = must_compile(bench::synthetic_xml(120));
+    // with limits its values reach (±0.3), so that the flags left out are ones the interpreter sets
+    std::string xml = bench::synthetic_xml(120);
+    for (const auto& [from, to] : {std::pair{"\"10\"", "\"0.3\""}, std::pair{"\"-10\"", "\"-0.3\""}})
+      for (std::size_t at; (at = xml.find(from)) != std::string::npos;) xml.replace(at, std::strlen(from), to);
+    const auto chart = must_compile(xml);
     Context interp(chart), native(chart);
     NativeOptions o;
     o.observed.emplace();
@@ -319,7 +347,7 @@ TEST_CASE("native: the generated source is kept on request and compiler failures
   build_native(ctx, o);
   const std::string src = read_file(o.keep_source);
   CHECK(src.find("#include \"blocks/add.hpp\"") != std::string::npos);
-  CHECK(src.find("fbc::blocks::add::two(io); }  // b4") != std::string::npos);
+  CHECK(src.find("fbc::blocks::add::step<fbc::DataType::REAL>(io); }  // b4") != std::string::npos);
   CHECK(src.find("fbchart_group_0") != std::string::npos);
 
   // A file name with a line break cannot end a comment of the generated code and inject code.
