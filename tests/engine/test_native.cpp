@@ -57,8 +57,9 @@ void expect_same_run(Context& interp, Context& native, int ticks, F inputs, cons
 }
 
 // Every type with a native step, fed from inputs that sweep zero, −0, subnormal,
-// huge and ordinary values, next to blocks that are called (SIN, OR) so that
-// the functions holding them are built without __restrict.
+// huge and ordinary values, next to a block that stays called (a drive model,
+// S120_SERVO, reading an inlined block's output and written for another) so
+// that the functions holding it are built without __restrict.
 const char* kMixed = R"(<chart name="mixed" baseClock="1ms">
   <runtimeGroups><group number="1" sampling="1ms"/><group number="2" sampling="4ms"/></runtimeGroups>
   <interface>
@@ -76,7 +77,8 @@ const char* kMixed = R"(<chart name="mixed" baseClock="1ms">
     <block type="SIN" name="sn" group="1"><pin name="X" from="dv.YMOD"/></block>
     <block type="LIM" name="l" group="1"><pin name="X" from="sn.Y"/><pin name="LU" input="u"/><pin name="LL" value="-0.25"/></block>
     <block type="INT" name="it" group="1"><pin name="X" from="l.Y"/><pin name="TI" value="20ms"/><pin name="LU" value="2"/><pin name="LL" value="-2"/><pin name="S" from="o.Q"/><pin name="SV" input="v"/></block>
-    <block type="OR" name="o" group="1"><pin name="I1" from="l.QU"/><pin name="I2" from="dv.QF"/></block>
+    <block type="S120_SERVO" name="sv" group="1"><pin name="p1503" from="l.Y"/><pin name="p1520" value="0.125"/><pin name="p1521" value="-0.125"/></block>
+    <block type="OR" name="o" group="1"><pin name="I1" from="l.QU"/><pin name="I2" from="dv.QF"/><pin name="I3" from="sv.Q_LIM"/></block>
     <block type="PT1" name="pt" group="1"><pin name="X" from="it.Y"/><pin name="T" value="5ms"/></block>
     <block type="ADD_I" name="ai" group="1"><pin name="X1" input="m"/><pin name="X2" input="n"/><pin name="X3" value="1000"/></block>
     <block type="SUB_I" name="si" group="1"><pin name="X1" from="ai.Y"/><pin name="X2" input="n"/></block>
@@ -112,9 +114,16 @@ TEST_CASE("native: every native step type, mixed with called blocks, gives the i
   const auto code = build_native(native, o);
   native.use_native(code);
   CHECK(native.native());
-  CHECK(code->called() == 1);   // OR
+  CHECK(code->called() == 2);   // the servo, OR
   CHECK(code->inlined() == 20);
-  expect_same_run(interp, native, 400, mixed_input);
+  // and the servo's torque limit is reached: the called block's output changes what inlined ones do
+  const Slot at_limit = chart->find_signal("sv.Q_LIM")->slot;
+  bool limited = false;
+  expect_same_run(interp, native, 400, [&](int tick, std::size_t j) {
+    limited = limited || interp.read(at_limit) != 0.0;
+    return mixed_input(tick, j);
+  });
+  CHECK(limited);
 }
 
 // 300 blocks: two functions (256 per function), every block inlined; small enough to build quickly under ASan.
