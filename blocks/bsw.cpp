@@ -1,12 +1,8 @@
-// BSW: binary changeover switch.
-#include "engine/block_type.hpp"
+// BSW: binary changeover switch (the algorithm is in bsw.hpp).
+#include "blocks/bsw.hpp"
 
-namespace fbc::blocks {
+namespace fbc::blocks::bsw {
 namespace {
-
-enum : int { I0, I1, I, Q };
-
-void step(BlockIo& io) { io.set_bool(Q, io.boolean(io.boolean(I) ? I1 : I0)); }
 
 const BlockRegistration reg{stateless<step>({
     .name = "BSW",
@@ -16,7 +12,8 @@ const BlockRegistration reg{stateless<step>({
     .pins = {in("I0", DataType::BOOL, 0, "", "output while I = 0"),
              in("I1", DataType::BOOL, 0, "", "output while I = 1"), in("I", DataType::BOOL, 0, "", "switch setting"),
              out("Q", DataType::BOOL, "", "selected input")},
+    .native = {{step, "blocks/bsw.hpp", "fbc::blocks::bsw::step"}},
 })};
 
 }  // namespace
-}  // namespace fbc::blocks
+}  // namespace fbc::blocks::bsw

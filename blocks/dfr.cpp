@@ -1,27 +1,8 @@
-// DFR: D flip-flop, reset dominant.
-#include "engine/block_type.hpp"
+// DFR: D flip-flop, reset dominant (the algorithm is in dfr.hpp).
+#include "blocks/dfr.hpp"
 
-namespace fbc::blocks {
+namespace fbc::blocks::dfr {
 namespace {
-
-enum : int { I, D, S, R, Q, QN };
-
-struct State {
-  bool q;
-  bool i;  // I in the previous cycle, for the rising edge
-};
-
-void reset(BlockIo&, State& s) { s = {}; }
-
-void step(BlockIo& io, State& s) {
-  const bool i = io.boolean(I);
-  if (io.boolean(R)) s.q = false;
-  else if (io.boolean(S)) s.q = true;
-  else if (i && !s.i) s.q = io.boolean(D);
-  s.i = i;
-  io.set_bool(Q, s.q);
-  io.set_bool(QN, !s.q);
-}
 
 const BlockRegistration reg{with_state<State, reset, step>({
     .name = "DFR",
@@ -35,7 +16,9 @@ const BlockRegistration reg{with_state<State, reset, step>({
              in("D", DataType::BOOL, 0, "", "data input"), in("S", DataType::BOOL, 0, "", "set"),
              in("R", DataType::BOOL, 0, "", "reset (dominant)"), out("Q", DataType::BOOL, "", "output"),
              out("QN", DataType::BOOL, "", "inverted output", 1)},
+    .native = {{step_with<State, step>, "blocks/dfr.hpp",
+                "fbc::step_with<fbc::blocks::dfr::State, fbc::blocks::dfr::step>"}},
 })};
 
 }  // namespace
-}  // namespace fbc::blocks
+}  // namespace fbc::blocks::dfr

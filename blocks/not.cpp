@@ -1,12 +1,8 @@
-// NOT: inverter.
-#include "engine/block_type.hpp"
+// NOT: inverter (the algorithm is in not.hpp).
+#include "blocks/not.hpp"
 
-namespace fbc::blocks {
+namespace fbc::blocks::inverter {
 namespace {
-
-enum : int { I, Q };
-
-void step(BlockIo& io) { io.set_bool(Q, !io.boolean(I)); }
 
 const BlockRegistration reg{stateless<step>({
     .name = "NOT",
@@ -14,7 +10,8 @@ const BlockRegistration reg{stateless<step>({
     .summary = "Inverter: Q = NOT I",
     .algorithm = "Q = 1 if I = 0, Q = 0 if I = 1.",
     .pins = {in("I", DataType::BOOL, 0, "", "input"), out("Q", DataType::BOOL, "", "inverted input", 1)},
+    .native = {{step, "blocks/not.hpp", "fbc::blocks::inverter::step"}},
 })};
 
 }  // namespace
-}  // namespace fbc::blocks
+}  // namespace fbc::blocks::inverter

@@ -114,8 +114,8 @@ TEST_CASE("native: every native step type, mixed with called blocks, gives the i
   const auto code = build_native(native, o);
   native.use_native(code);
   CHECK(native.native());
-  CHECK(code->called() == 2);   // the servo, OR
-  CHECK(code->inlined() == 20);
+  CHECK(code->called() == 1);   // the servo
+  CHECK(code->inlined() == 21);
   // and the servo's torque limit is reached: the called block's output changes what inlined ones do
   const Slot at_limit = chart->find_signal("sv.Q_LIM")->slot;
   bool limited = false;
@@ -387,14 +387,14 @@ TEST_CASE("native: fbchart run --native and sweep --native write the interpreter
   INFO(a.err << b.err);
   REQUIRE(a.exit_code == 0);
   REQUIRE(b.exit_code == 0);
-  CHECK_THAT(b.out, Catch::StartsWith("native code: 28 block(s) compiled in, 5 called through their step; built in "));
+  CHECK_THAT(b.out, Catch::StartsWith("native code: 29 block(s) compiled in, 4 called through their step; built in "));
   // With a cache: the first run builds and keeps the library, the next finds it.
   const std::string cache = "FBCHART_NATIVE_CACHE='" + dir.file("cache") + "'";
   const auto b1 = run_fbchart("run " + exp + " --native --out '" + dir.file("native1") + "'", cache);
   const auto b2 = run_fbchart("run " + exp + " --native --out '" + dir.file("native2") + "'", cache);
   INFO(b1.err << b2.err);
-  CHECK_THAT(b1.out, Catch::StartsWith("native code: 28 block(s) compiled in, 5 called through their step; built in "));
-  CHECK_THAT(b2.out, Catch::StartsWith("native code: 28 block(s) compiled in, 5 called through their step; found "
+  CHECK_THAT(b1.out, Catch::StartsWith("native code: 29 block(s) compiled in, 4 called through their step; built in "));
+  CHECK_THAT(b2.out, Catch::StartsWith("native code: 29 block(s) compiled in, 4 called through their step; found "
                                        "built in the cache in "));
   CHECK_THAT(b2.out, Catch::Contains(dir.file("cache")));
   for (const char* f : {"trace.csv", "summary.csv", "plot.svg"}) {
@@ -458,8 +458,8 @@ TEST_CASE("native: SIN, COS, TAN, ATAN and EXP of literals: the C library's valu
 TEST_CASE("native: the DCC free block types native code calls through their step are these, no more", "[native]") {
   // Issue 19 asks for every one inlinable; those left (state machines, logic, the PIC and the filters
   // beyond PT1) are listed so that none is added to them unnoticed, and one made inlinable is struck off.
-  const std::string left = "AND, BSW, DEL, DEZ, DFR, DIF, DT1, LN, LR_R, LVM, MAS, MAS_D, MAS_I, MFP, MIS, MIS_D, "
-                           "MIS_I, NOT, OR, PDE, PDF, PIC, PLI20, PT2, RGE, RSR, R_LR, SQR, XOR";
+  const std::string left = "DEL, DEZ, DIF, DT1, LN, LR_R, LVM, MAS, MAS_D, MAS_I, MFP, MIS, MIS_D, MIS_I, PDE, PDF, "
+                           "PIC, PLI20, PT2, RGE, R_LR, SQR";
   std::string called;
   for (const BlockType* t : BlockRegistry::global().all())
     if (t->dcc_standard && t->native.empty()) called += std::string(called.empty() ? "" : ", ") + std::string(t->name);
