@@ -1,19 +1,8 @@
-// LR_R: LREAL to REAL, rounded to the nearest float32, saturated beyond its range.
-#include <cmath>
+// LR_R: LREAL to REAL, the nearest float32, saturated beyond its range (the algorithm is in lr_r.hpp).
+#include "blocks/lr_r.hpp"
 
-#include "blocks/real_guard.hpp"
-#include "engine/block_type.hpp"
-
-namespace fbc::blocks {
+namespace fbc::blocks::lr_r {
 namespace {
-
-enum : int { X, Y, QF };
-
-void step(BlockIo& io) {
-  const double x = io.lreal(X);
-  io.set_real(Y, finite_real(x));
-  io.set_bool(QF, !(std::fabs(x) <= kRealMax));  // NaN too: it has no REAL value
-}
 
 const BlockRegistration reg{stateless<step>({
     .name = "LR_R",
@@ -25,7 +14,8 @@ const BlockRegistration reg{stateless<step>({
                  "block.",
     .pins = {in("X", DataType::LREAL, 0, "", "input"), out("Y", DataType::REAL, "", "X as REAL"),
              out("QF", DataType::BOOL, "", "X beyond the range of REAL (or NaN): Y saturated (or 0)")},
+    .native = {{step, "blocks/lr_r.hpp", "fbc::blocks::lr_r::step"}},
 })};
 
 }  // namespace
-}  // namespace fbc::blocks
+}  // namespace fbc::blocks::lr_r

@@ -1,4 +1,4 @@
-// MAS, MAS_I, MAS_D: maximum selector.
+// MAS, MAS_I, MAS_D: maximum selector (the algorithm is in extremum.hpp).
 #include "blocks/extremum.hpp"
 
 namespace fbc::blocks {

@@ -1,4 +1,4 @@
-// MIS, MIS_I, MIS_D: minimum selector.
+// MIS, MIS_I, MIS_D: minimum selector (the algorithm is in extremum.hpp).
 #include "blocks/extremum.hpp"
 
 namespace fbc::blocks {

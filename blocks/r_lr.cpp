@@ -1,12 +1,8 @@
-// R_LR: REAL to LREAL, exact. The compiler's type-mismatch message names it.
-#include "engine/block_type.hpp"
+// R_LR: REAL to LREAL, exact (the algorithm is in r_lr.hpp). The compiler's type-mismatch message names it.
+#include "blocks/r_lr.hpp"
 
-namespace fbc::blocks {
+namespace fbc::blocks::r_lr {
 namespace {
-
-enum : int { X, Y };
-
-void step(BlockIo& io) { io.set_lreal(Y, io.real(X)); }
 
 const BlockRegistration reg{stateless<step>({
     .name = "R_LR",
@@ -15,7 +11,8 @@ const BlockRegistration reg{stateless<step>({
     .algorithm = "Y = X, exact: every float32 is a float64. Assumption: DCC names its LREAL blocks with the "
                  "postfix _LR; no public text names this conversion block.",
     .pins = {in("X", DataType::REAL, 0, "", "input"), out("Y", DataType::LREAL, "", "X as LREAL")},
+    .native = {{step, "blocks/r_lr.hpp", "fbc::blocks::r_lr::step"}},
 })};
 
 }  // namespace
-}  // namespace fbc::blocks
+}  // namespace fbc::blocks::r_lr
