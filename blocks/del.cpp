@@ -1,29 +1,8 @@
-// DEL: dead time of N cycles.
-#include <algorithm>
-#include <array>
+// DEL: dead time of N cycles (the algorithm is in del.hpp).
+#include "blocks/del.hpp"
 
-#include "engine/block_type.hpp"
-
-namespace fbc::blocks {
+namespace fbc::blocks::del {
 namespace {
-
-enum : int { X, N, Y };
-constexpr int kMaxCycles = 128;  // the run state is fixed-size plain memory
-
-struct State {
-  std::array<float, kMaxCycles + 1> buf;  // ring of the last kMaxCycles + 1 inputs
-  int pos;
-};
-
-void reset(BlockIo&, State& s) { s = {}; }
-
-void step(BlockIo& io, State& s) {
-  constexpr int kSize = kMaxCycles + 1;
-  s.pos = (s.pos + 1) % kSize;
-  s.buf[static_cast<std::size_t>(s.pos)] = io.real(X);
-  const int n = std::clamp<int>(io.int16(N), 0, kMaxCycles);
-  io.set_real(Y, s.buf[static_cast<std::size_t>((s.pos - n + kSize) % kSize)]);
-}
 
 const BlockRegistration reg{with_state<State, reset, step>({
     .name = "DEL",
@@ -36,7 +15,9 @@ const BlockRegistration reg{with_state<State, reset, step>({
              in("N", DataType::INT, 1, "", "dead time in cycles of TA").range(0, kMaxCycles),
              out("Y", DataType::REAL, "", "delayed input")},
     .states = {{"buf", offsetof(State, buf), DataType::REAL, kMaxCycles + 1}},
+    .native = {{step_with<State, step>, "blocks/del.hpp",
+                "fbc::step_with<fbc::blocks::del::State, fbc::blocks::del::step>"}},
 })};
 
 }  // namespace
-}  // namespace fbc::blocks
+}  // namespace fbc::blocks::del

@@ -1,21 +1,8 @@
-// PDE: on delay.
-#include "blocks/timer.hpp"
+// PDE: on delay (the algorithm is in pde.hpp).
+#include "blocks/pde.hpp"
 
-namespace fbc::blocks {
+namespace fbc::blocks::pde {
 namespace {
-
-enum : int { I, T, Q };
-
-struct State {
-  std::int32_t on;  // cycles I has been 1, this one included
-};
-
-void reset(BlockIo&, State& s) { s.on = 0; }
-
-void step(BlockIo& io, State& s) {
-  s.on = io.boolean(I) ? count_up(s.on) : 0;
-  io.set_bool(Q, s.on > cycles(io.real(T), io.ta()));
-}
 
 const BlockRegistration reg{with_state<State, reset, step>({
     .name = "PDE",
@@ -26,7 +13,9 @@ const BlockRegistration reg{with_state<State, reset, step>({
                  "whole cycles of TA.",
     .pins = {in("I", DataType::BOOL, 0, "", "input"), time_pin("delay time"),
              out("Q", DataType::BOOL, "", "delayed input")},
+    .native = {{step_with<State, step>, "blocks/pde.hpp",
+                "fbc::step_with<fbc::blocks::pde::State, fbc::blocks::pde::step>"}},
 })};
 
 }  // namespace
-}  // namespace fbc::blocks
+}  // namespace fbc::blocks::pde

@@ -1,22 +1,8 @@
-// PDF: off delay (pulse extension).
-#include "blocks/timer.hpp"
+// PDF: off delay, pulse extension (the algorithm is in pdf.hpp).
+#include "blocks/pdf.hpp"
 
-namespace fbc::blocks {
+namespace fbc::blocks::pdf {
 namespace {
-
-enum : int { I, T, Q };
-
-struct State {
-  std::int32_t off;  // cycles I has been 0, this one included
-};
-
-// Starts as if I had been 0 for ever: Q = 0.
-void reset(BlockIo&, State& s) { s.off = kCycleCountMax; }
-
-void step(BlockIo& io, State& s) {
-  s.off = io.boolean(I) ? 0 : count_up(s.off);
-  io.set_bool(Q, s.off <= cycles(io.real(T), io.ta()));
-}
 
 const BlockRegistration reg{with_state<State, reset, step>({
     .name = "PDF",
@@ -27,7 +13,9 @@ const BlockRegistration reg{with_state<State, reset, step>({
                  "reset.",
     .pins = {in("I", DataType::BOOL, 0, "", "input"), time_pin("off-delay (extension) time"),
              out("Q", DataType::BOOL, "", "extended input")},
+    .native = {{step_with<State, step>, "blocks/pdf.hpp",
+                "fbc::step_with<fbc::blocks::pdf::State, fbc::blocks::pdf::step>"}},
 })};
 
 }  // namespace
-}  // namespace fbc::blocks
+}  // namespace fbc::blocks::pdf
