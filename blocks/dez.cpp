@@ -1,19 +1,8 @@
-// DEZ: dead zone.
-#include <algorithm>
+// DEZ: dead zone (the algorithm is in dez.hpp).
+#include "blocks/dez.hpp"
 
-#include "blocks/real_guard.hpp"
-#include "engine/block_type.hpp"
-
-namespace fbc::blocks {
+namespace fbc::blocks::dez {
 namespace {
-
-enum : int { X, TH, Y };
-
-void step(BlockIo& io) {
-  const float x = io.real(X);
-  const float th = std::max(io.real(TH), 0.0f);
-  io.set_real(Y, x > th ? x - th : x < -th ? x + th : 0.0f);
-}
 
 const BlockRegistration reg{stateless<step>({
     .name = "DEZ",
@@ -25,7 +14,8 @@ const BlockRegistration reg{stateless<step>({
     .pins = {in("X", DataType::REAL, 0, "", "input"),
              in("TH", DataType::REAL, 0, "", "half width of the dead zone, TH >= 0").range(0, kRealMax),
              out("Y", DataType::REAL, "", "output")},
+    .native = {{step, "blocks/dez.hpp", "fbc::blocks::dez::step"}},
 })};
 
 }  // namespace
-}  // namespace fbc::blocks
+}  // namespace fbc::blocks::dez

@@ -1,26 +1,8 @@
-// DIF: differentiator.
-#include <algorithm>
+// DIF: differentiator (the algorithm is in dif.hpp).
+#include "blocks/dif.hpp"
 
-#include "blocks/real_guard.hpp"
-#include "engine/block_type.hpp"
-
-namespace fbc::blocks {
+namespace fbc::blocks::dif {
 namespace {
-
-enum : int { X, TD, Y };
-
-struct State {
-  float x;  // X(n-1)
-};
-
-void reset(BlockIo&, State& s) { s.x = 0.0f; }
-
-void step(BlockIo& io, State& s) {
-  const float x = io.real(X);
-  const float td = std::max(io.real(TD), 0.0f);  // TD >= 0
-  io.set_real(Y, finite(finite(x - s.x) * (td / io.ta())));
-  s.x = x;
-}
 
 const BlockRegistration reg{with_state<State, reset, step>({
     .name = "DIF",
@@ -34,7 +16,9 @@ const BlockRegistration reg{with_state<State, reset, step>({
              in("TD", DataType::REAL, 1, "s", "derivative action time, TD >= 0").range(0, kRealMax),
              out("Y", DataType::REAL, "", "output, TD times the rate of change of X")},
     .states = {{"x", offsetof(State, x)}},
+    .native = {{step_with<State, step>, "blocks/dif.hpp",
+                "fbc::step_with<fbc::blocks::dif::State, fbc::blocks::dif::step>"}},
 })};
 
 }  // namespace
-}  // namespace fbc::blocks
+}  // namespace fbc::blocks::dif

@@ -1,30 +1,8 @@
-// DT1: differentiator with first-order smoothing.
-#include <algorithm>
+// DT1: differentiator with first-order smoothing (the algorithm is in dt1.hpp).
+#include "blocks/dt1.hpp"
 
-#include "blocks/real_guard.hpp"
-#include "engine/block_type.hpp"
-
-namespace fbc::blocks {
+namespace fbc::blocks::dt1 {
 namespace {
-
-enum : int { X, TD, T1, Y, YPT };
-
-struct State {
-  float ypt;  // YPT(n-1)
-};
-
-void reset(BlockIo&, State& s) { s.ypt = 0.0f; }
-
-void step(BlockIo& io, State& s) {
-  const float ta = io.ta();
-  const float td = std::max(io.real(TD), 0.0f);  // TD >= 0
-  const float t1 = std::max(io.real(T1), ta);    // T1 >= TA
-  const float e = finite(io.real(X) - s.ypt);
-  // (TD/T1)·e equals (YPT(n) - YPT(n-1))·TD/TA but does not cancel digits as YPT settles.
-  io.set_real(Y, finite((td / t1) * e));
-  s.ypt = finite(s.ypt + (ta / t1) * e);
-  io.set_real(YPT, s.ypt);
-}
 
 const BlockRegistration reg{with_state<State, reset, step>({
     .name = "DT1",
@@ -42,7 +20,9 @@ const BlockRegistration reg{with_state<State, reset, step>({
              in("T1", DataType::REAL, 0, "s", "smoothing time constant, limited to T1 >= TA").range(0, kRealMax),
              out("Y", DataType::REAL, "", "output"), out("YPT", DataType::REAL, "", "output of the smoothing stage")},
     .states = {{"ypt", offsetof(State, ypt)}},
+    .native = {{step_with<State, step>, "blocks/dt1.hpp",
+                "fbc::step_with<fbc::blocks::dt1::State, fbc::blocks::dt1::step>"}},
 })};
 
 }  // namespace
-}  // namespace fbc::blocks
+}  // namespace fbc::blocks::dt1

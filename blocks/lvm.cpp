@@ -1,29 +1,8 @@
-// LVM: double-sided limit monitor with hysteresis.
-#include <algorithm>
+// LVM: double-sided limit monitor with hysteresis (the algorithm is in lvm.hpp).
+#include "blocks/lvm.hpp"
 
-#include "blocks/real_guard.hpp"
-#include "engine/block_type.hpp"
-
-namespace fbc::blocks {
+namespace fbc::blocks::lvm {
 namespace {
-
-enum : int { X, M, L, HY, QU, QM, QL };
-
-struct State {
-  bool qu, ql;
-};
-
-void reset(BlockIo&, State& s) { s = {}; }
-
-void step(BlockIo& io, State& s) {
-  const float x = io.real(X), m = io.real(M), hy = std::max(io.real(HY), 0.0f);
-  const float upper = finite(m + io.real(L)), lower = finite(m - io.real(L));
-  s.qu = s.qu ? x > upper - hy : x > upper;
-  s.ql = s.ql ? x < lower + hy : x < lower;
-  io.set_bool(QU, s.qu);
-  io.set_bool(QL, s.ql);
-  io.set_bool(QM, !s.qu && !s.ql);
-}
 
 const BlockRegistration reg{with_state<State, reset, step>({
     .name = "LVM",
@@ -42,7 +21,9 @@ const BlockRegistration reg{with_state<State, reset, step>({
              out("QU", DataType::BOOL, "", "X is above the band"),
              out("QM", DataType::BOOL, "", "X is within the band"),
              out("QL", DataType::BOOL, "", "X is below the band")},
+    .native = {{step_with<State, step>, "blocks/lvm.hpp",
+                "fbc::step_with<fbc::blocks::lvm::State, fbc::blocks::lvm::step>"}},
 })};
 
 }  // namespace
-}  // namespace fbc::blocks
+}  // namespace fbc::blocks::lvm

@@ -1,36 +1,8 @@
-// PT2: second-order lag with damping.
-#include <algorithm>
+// PT2: second-order lag with damping (the algorithm is in pt2.hpp).
+#include "blocks/pt2.hpp"
 
-#include "blocks/real_guard.hpp"
-#include "engine/block_type.hpp"
-
-namespace fbc::blocks {
+namespace fbc::blocks::pt2 {
 namespace {
-
-enum : int { X, T, D, SV, S, Y };
-constexpr float kDMax = 1e6f;  // keeps 2·D·TA/T and the internal T limit finite
-
-struct State {
-  float y;
-  float v;  // T·dY/dt
-};
-
-void reset(BlockIo&, State& s) { s = {}; }
-
-void step(BlockIo& io, State& s) {
-  const float ta = io.ta();
-  const float d = std::clamp(io.real(D), 0.0f, kDMax);
-  // Semi-implicit Euler is stable for TA/T <= 1 and 2·D·TA/T <= 1.
-  const float t = std::max(io.real(T), ta * std::max(1.0f, 2.0f * d));
-  if (io.boolean(S)) {
-    s = {io.real(SV), 0.0f};
-  } else {
-    const float a = ta / t;
-    s.v = finite(s.v + a * (finite(io.real(X) - s.y) - 2.0f * d * s.v));
-    s.y = finite(s.y + a * s.v);
-  }
-  io.set_real(Y, s.y);
-}
 
 const BlockRegistration reg{with_state<State, reset, step>({
     .name = "PT2",
@@ -49,7 +21,9 @@ const BlockRegistration reg{with_state<State, reset, step>({
              in("SV", DataType::REAL, 0, "", "setting value"),
              in("S", DataType::BOOL, 0, "", "set: 1 sets Y = SV"), out("Y", DataType::REAL, "", "output")},
     .states = {{"y", offsetof(State, y)}, {"v", offsetof(State, v)}},
+    .native = {{step_with<State, step>, "blocks/pt2.hpp",
+                "fbc::step_with<fbc::blocks::pt2::State, fbc::blocks::pt2::step>"}},
 })};
 
 }  // namespace
-}  // namespace fbc::blocks
+}  // namespace fbc::blocks::pt2

@@ -1,42 +1,8 @@
-// RGE: ramp-function generator.
-#include <algorithm>
-#include <limits>
+// RGE: ramp-function generator (the algorithm is in rge.hpp).
+#include "blocks/rge.hpp"
 
-#include "blocks/real_guard.hpp"
-#include "engine/block_type.hpp"
-
-namespace fbc::blocks {
+namespace fbc::blocks::rge {
 namespace {
-
-enum : int { X, TU, TD, SV, S, Y, QE };
-
-struct State {
-  float y;
-};
-
-void reset(BlockIo&, State& s) { s.y = 0.0f; }
-
-// Largest change per cycle for a ramp time t (for a change of 1.0); t = 0: no ramp.
-float max_step(float ta, float t) { return t > 0.0f ? ta / t : std::numeric_limits<float>::infinity(); }
-
-void step(BlockIo& io, State& s) {
-  const float x = io.real(X);
-  float y = s.y;
-  if (io.boolean(S)) {
-    y = io.real(SV);
-  } else if (x != y) {
-    const bool rising = x > y;
-    // Ramp-up moves Y away from 0, ramp-down towards 0 (and only as far as 0 per cycle).
-    const bool up = rising ? y >= 0.0f : y <= 0.0f;
-    const float step = max_step(io.ta(), io.real(up ? TU : TD));
-    float target = x;
-    if (!up) target = rising ? std::min(x, 0.0f) : std::max(x, 0.0f);
-    y = rising ? std::min(target, y + step) : std::max(target, y - step);
-  }
-  s.y = finite(y);
-  io.set_real(Y, s.y);
-  io.set_bool(QE, s.y == x);
-}
 
 const BlockRegistration reg{with_state<State, reset, step>({
     .name = "RGE",
@@ -57,7 +23,9 @@ const BlockRegistration reg{with_state<State, reset, step>({
              in("S", DataType::BOOL, 0, "", "set: 1 sets Y = SV"), out("Y", DataType::REAL, "", "output"),
              out("QE", DataType::BOOL, "", "Y has reached X")},
     .states = {{"y", offsetof(State, y)}},
+    .native = {{step_with<State, step>, "blocks/rge.hpp",
+                "fbc::step_with<fbc::blocks::rge::State, fbc::blocks::rge::step>"}},
 })};
 
 }  // namespace
-}  // namespace fbc::blocks
+}  // namespace fbc::blocks::rge

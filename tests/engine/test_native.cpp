@@ -458,7 +458,7 @@ TEST_CASE("native: SIN, COS, TAN, ATAN and EXP of literals: the C library's valu
 TEST_CASE("native: the DCC free block types native code calls through their step are these, no more", "[native]") {
   // Issue 19 asks for every one inlinable; those left (state machines, logic, the PIC and the filters
   // beyond PT1) are listed so that none is added to them unnoticed, and one made inlinable is struck off.
-  const std::string left = "DEZ, DIF, DT1, LN, LVM, PIC, PLI20, PT2, RGE, SQR";
+  const std::string left = "LN, PIC, PLI20, SQR";
   std::string called;
   for (const BlockType* t : BlockRegistry::global().all())
     if (t->dcc_standard && t->native.empty()) called += std::string(called.empty() ? "" : ", ") + std::string(t->name);
