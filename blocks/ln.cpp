@@ -1,20 +1,8 @@
-// LN: natural logarithm.
-#include <cmath>
+// LN: natural logarithm (the algorithm is in ln.hpp).
+#include "blocks/ln.hpp"
 
-#include "blocks/real_guard.hpp"
-#include "engine/block_type.hpp"
-
-namespace fbc::blocks {
+namespace fbc::blocks::ln {
 namespace {
-
-enum : int { X, Y, QF };
-
-void step(BlockIo& io) {
-  const float x = io.real(X);
-  const bool bad = !(x > 0.0f);
-  io.set_real(Y, bad ? -std::numeric_limits<float>::max() : std::log(x));
-  io.set_bool(QF, bad);
-}
 
 const BlockRegistration reg{stateless<step>({
     .name = "LN",
@@ -25,7 +13,8 @@ const BlockRegistration reg{stateless<step>({
                  "flag output QF.",
     .pins = {in("X", DataType::REAL, 1, "", "input, X > 0"), out("Y", DataType::REAL, "", "ln(X)"),
              out("QF", DataType::BOOL, "", "X <= 0: Y is the substitute value")},
+    .native = {{step, "blocks/ln.hpp", "fbc::blocks::ln::step"}},
 })};
 
 }  // namespace
-}  // namespace fbc::blocks
+}  // namespace fbc::blocks::ln

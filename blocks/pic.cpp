@@ -1,56 +1,8 @@
-// PIC: PI controller with limits, setting, integrator hold and I-only switch.
-#include <algorithm>
+// PIC: PI controller with limits, setting, integrator hold and I-only switch (the algorithm is in pic.hpp).
+#include "blocks/pic.hpp"
 
-#include "blocks/limit.hpp"
-#include "blocks/real_guard.hpp"
-#include "engine/block_type.hpp"
-
-namespace fbc::blocks {
+namespace fbc::blocks::pic {
 namespace {
-
-enum : int { W1, W2, X1, X2, KP, TN, WP, LU, LL, S, SV, HI, IC, EN, Y, YE, YI, QU, QL };
-
-struct State {
-  float yi;
-};
-
-void reset(BlockIo&, State& s) { s.yi = 0.0f; }
-
-void step(BlockIo& io, State& s) {
-  const float ta = io.ta();
-  const float tn = std::max(io.real(TN), ta);  // TN >= TA internally
-  const float ye = finite((io.real(W1) + io.real(W2)) - (io.real(X1) + io.real(X2)));
-  io.set_real(YE, ye);
-  if (!io.boolean(EN)) {  // disabled: output 0, integrator cleared
-    s.yi = 0.0f;
-    io.set_real(Y, 0.0f);
-    io.set_real(YI, 0.0f);
-    io.set_bool(QU, false);
-    io.set_bool(QL, false);
-    return;
-  }
-  const float kpye = finite(io.real(KP) * ye);
-  const float p = io.boolean(IC) ? 0.0f : kpye;  // IC = 1: I-only
-  const float wp = io.real(WP), lu = io.real(LU), ll = io.real(LL);
-  const bool set = io.boolean(S);
-  float yi = set ? io.real(SV) : io.boolean(HI) ? s.yi : finite(s.yi + (ta / tn) * kpye);
-  const auto r = limit(finite(p + yi + wp), lu, ll);
-  if (!set) {
-    // Anti-windup: at a limit the integrator may move only until Y reaches it,
-    // and is never pushed back; with crossed limits it holds.
-    if (r.qu && r.ql)
-      yi = s.yi;
-    else if (r.qu && yi > s.yi)
-      yi = std::max(s.yi, finite(lu - p - wp));
-    else if (r.ql && yi < s.yi)
-      yi = std::min(s.yi, finite(ll - p - wp));
-  }
-  s.yi = yi;
-  io.set_real(Y, r.y);
-  io.set_real(YI, yi);
-  io.set_bool(QU, r.qu);
-  io.set_bool(QL, r.ql);
-}
 
 const BlockRegistration reg{with_state<State, reset, step>({
     .name = "PIC",
@@ -85,7 +37,9 @@ const BlockRegistration reg{with_state<State, reset, step>({
              out("QU", DataType::BOOL, "", "Y is at the upper limit"),
              out("QL", DataType::BOOL, "", "Y is at the lower limit")},
     .states = {{"yi", offsetof(State, yi)}},
+    .native = {{step_with<State, step>, "blocks/pic.hpp",
+                "fbc::step_with<fbc::blocks::pic::State, fbc::blocks::pic::step>"}},
 })};
 
 }  // namespace
-}  // namespace fbc::blocks
+}  // namespace fbc::blocks::pic

@@ -1,14 +1,10 @@
-// PLI20: polyline (characteristic) with 20 interpolation points.
+// PLI20: polyline (characteristic) with 20 interpolation points (the algorithm is in pli20.hpp).
 #include <array>
 
-#include "blocks/real_guard.hpp"
-#include "engine/block_type.hpp"
+#include "blocks/pli20.hpp"
 
-namespace fbc::blocks {
+namespace fbc::blocks::pli20 {
 namespace {
-
-constexpr int kPoints = 20;
-enum : int { X = 0, A1 = 1, B1 = A1 + kPoints, Y = B1 + kPoints };
 
 constexpr std::array<std::string_view, kPoints> kA = {"A1",  "A2",  "A3",  "A4",  "A5",  "A6",  "A7",
                                                       "A8",  "A9",  "A10", "A11", "A12", "A13", "A14",
@@ -16,26 +12,6 @@ constexpr std::array<std::string_view, kPoints> kA = {"A1",  "A2",  "A3",  "A4",
 constexpr std::array<std::string_view, kPoints> kB = {"B1",  "B2",  "B3",  "B4",  "B5",  "B6",  "B7",
                                                       "B8",  "B9",  "B10", "B11", "B12", "B13", "B14",
                                                       "B15", "B16", "B17", "B18", "B19", "B20"};
-
-void step(BlockIo& io) {
-  const float x = io.real(X);
-  float y = io.real(B1 + kPoints - 1);  // beyond the last point: hold B20
-  if (x <= io.real(A1)) {
-    y = io.real(B1);
-  } else {
-    for (int k = 0; k + 1 < kPoints; ++k) {
-      const float a0 = io.real(A1 + k), a1 = io.real(A1 + k + 1);
-      if (x < a1) {
-        // Halves keep the differences finite when the points span the whole REAL range;
-        // the weighted form keeps the result between B(k) and B(k+1).
-        const float t = (x * 0.5f - a0 * 0.5f) / (a1 * 0.5f - a0 * 0.5f);
-        y = io.real(B1 + k) * (1.0f - t) + io.real(B1 + k + 1) * t;
-        break;
-      }
-    }
-  }
-  io.set_real(Y, finite(y));
-}
 
 std::vector<PinSpec> pins() {
   std::vector<PinSpec> p{in("X", DataType::REAL, 0, "", "input")};
@@ -59,7 +35,8 @@ const BlockRegistration reg{stateless<step>({
                     "its points A0/B0 ... A19/B19; DCC numbers connector arrays from 1 (Description of the DCC "
                     "standard blocks 07/2016, 2.3), so A1/B1 ... A20/B20 here is assumed",
     .pins = pins(),
+    .native = {{step, "blocks/pli20.hpp", "fbc::blocks::pli20::step"}},
 })};
 
 }  // namespace
-}  // namespace fbc::blocks
+}  // namespace fbc::blocks::pli20

@@ -1,18 +1,8 @@
-// SQR: square root, 0 for a negative input.
-#include <cmath>
+// SQR: square root, 0 for a negative input (the algorithm is in sqr.hpp).
+#include "blocks/sqr.hpp"
 
-#include "blocks/real_guard.hpp"
-#include "engine/block_type.hpp"
-
-namespace fbc::blocks {
+namespace fbc::blocks::sqr {
 namespace {
-
-enum : int { X, Y };
-
-void step(BlockIo& io) {
-  const float x = io.real(X);
-  io.set_real(Y, x > 0.0f ? std::sqrt(x) : 0.0f);
-}
 
 const BlockRegistration reg{stateless<step>({
     .name = "SQR",
@@ -21,7 +11,8 @@ const BlockRegistration reg{stateless<step>({
     .algorithm = "Y = √X in REAL (float32, correctly rounded). X < 0 gives the substitute value Y = 0 (DCC rule: "
                  "no result is NaN).",
     .pins = {in("X", DataType::REAL, 0, "", "radicand"), out("Y", DataType::REAL, "", "square root")},
+    .native = {{step, "blocks/sqr.hpp", "fbc::blocks::sqr::step"}},
 })};
 
 }  // namespace
-}  // namespace fbc::blocks
+}  // namespace fbc::blocks::sqr

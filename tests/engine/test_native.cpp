@@ -439,12 +439,14 @@ TEST_CASE("native: every registered native step names a header of the source tre
   CHECK(n >= 19);
 }
 
-TEST_CASE("native: SIN, COS, TAN, ATAN and EXP of literals: the C library's values, not the compiler's folding",
-          "[native]") {
+namespace {
+
+// Blocks of each type with input X at each literal, natively built: all inlined, the interpreter's bits.
+void expect_literals_as_interpreted(std::initializer_list<const char*> types, std::initializer_list<const char*> xs) {
   std::string blocks;
   int n = 0;
-  for (const char* type : {"SIN", "COS", "TAN", "ATAN", "EXP"})
-    for (const char* x : {"0.7", "-2.5", "1e-5", "33.3", "88.5", "3.14159274", "1e30"})
+  for (const char* type : types)
+    for (const char* x : xs)
       blocks += fmt::format("<block type=\"{}\" name=\"b{}\"><pin name=\"X\" value=\"{}\"/></block>\n", type, n++, x);
   const auto chart = must_compile("<chart name=\"lits\" baseClock=\"1ms\"><runtimeGroups><group number=\"1\" "
                                   "sampling=\"1ms\"/></runtimeGroups><blocks>" + blocks + "</blocks></chart>");
@@ -455,10 +457,28 @@ TEST_CASE("native: SIN, COS, TAN, ATAN and EXP of literals: the C library's valu
   expect_same_run(interp, native, 3, [](int, std::size_t) { return 0.0; });
 }
 
+}  // namespace
+
+TEST_CASE("native: SIN, COS, TAN, ATAN and EXP of literals: the C library's values, not the compiler's folding",
+          "[native]") {
+  expect_literals_as_interpreted({"SIN", "COS", "TAN", "ATAN", "EXP"},
+                                 {"0.7", "-2.5", "1e-5", "33.3", "88.5", "3.14159274", "1e30"});
+}
+
+TEST_CASE("native: LN of literals: the C library's logf, not the compiler's folding, and SQR's sqrtf folded exactly",
+          "[native]") {
+  // The first four: Debian 12's logf (glibc 2.36) is one ulp off the correctly rounded logarithm
+  // that the compiler folds a literal's to, so LN passes only with opaque(). sqrtf is correctly
+  // rounded, folded or not: SQR needs no opaque(). Then 0, -0 and a negative (the substitute),
+  // a subnormal, the largest REAL.
+  expect_literals_as_interpreted({"LN", "SQR"}, {"0.3497", "0.7254", "0.1026", "0.001317", "0", "-0", "-2.5",
+                                                 "1e-40", "3.4028234e38", "1", "2", "0.7"});
+}
+
 TEST_CASE("native: the DCC free block types native code calls through their step are these, no more", "[native]") {
-  // Issue 19 asks for every one inlinable; those left (state machines, logic, the PIC and the filters
-  // beyond PT1) are listed so that none is added to them unnoticed, and one made inlinable is struck off.
-  const std::string left = "LN, PIC, PLI20, SQR";
+  // Issue 19 asks for every one inlinable, and none is left: a DCC type added without a native step
+  // (or one that loses it) is caught here. The drive, plant and stimulus models stay called.
+  const std::string left = "";
   std::string called;
   for (const BlockType* t : BlockRegistry::global().all())
     if (t->dcc_standard && t->native.empty()) called += std::string(called.empty() ? "" : ", ") + std::string(t->name);
