@@ -126,6 +126,163 @@ TEST_CASE("native: every native step type, mixed with called blocks, gives the i
   CHECK(limited);
 }
 
+namespace {
+
+// Every DCC type that was called until issue 19 made it inlinable, each typed form, several of
+// them twice (literal and wired parameters): fed from interface inputs of every type that sweep
+// zero, −0, subnormal, huge, saturating and boundary integer values, a smooth REAL and BOOLs
+// that toggle in runs of 1 to 30 cycles, with timers, delays and filters set so that their
+// branches happen within the run (a pulse, a delay run out, a ramp, a hysteresis band, a PI at
+// its limits with the integrator held or set). Some run in a 4 ms group.
+std::string every_type_chart() {
+  std::string a, b;  // PLI20 pl's points: a step at -0.8 and at 0 (equal abscissas)
+  constexpr double kA[20] = {-1.9, -1.5, -1.2, -1, -0.8, -0.8, -0.5, -0.3, -0.1, 0,
+                             0,    0.1,  0.2,  0.4, 0.6, 0.9,  1.1,  1.3,  1.45, 1.6};
+  for (int k = 0; k < 20; ++k) {
+    a += fmt::format("<pin name=\"A{}\" value=\"{}\"/>", k + 1, kA[k]);
+    b += fmt::format("<pin name=\"B{}\" value=\"{}\"/>", k + 1, (k % 3 - 1) * 0.7 + k * 0.05);
+  }
+  std::string wide;  // pl2's points span the whole REAL range, ordinates too
+  constexpr double kWide[20] = {-3e38, -1e30, -1e3, -10, -1, -0.5, -1e-3, -1e-40, 0, 0,
+                                1e-40, 1e-3,  0.5,  1,   10, 1e3,  1e30,  2e38,   3e38, 3.4e38};
+  for (int k = 0; k < 20; ++k)
+    wide += fmt::format("<pin name=\"A{}\" value=\"{}\"/><pin name=\"B{}\" value=\"{}\"/>", k + 1, kWide[k], k + 1,
+                        k % 2 ? kWide[19 - k] : kWide[k]);
+  return R"(<chart name="every" baseClock="1ms">
+  <runtimeGroups><group number="1" sampling="1ms"/><group number="2" sampling="4ms"/></runtimeGroups>
+  <interface>
+    <input name="u"/><input name="v"/><input name="w"/>
+    <input name="m" type="INT"/><input name="n" type="INT"/>
+    <input name="p" type="DINT"/><input name="q" type="DINT"/>
+    <input name="x" type="LREAL"/>
+    <input name="a" type="BOOL"/><input name="b" type="BOOL"/><input name="c" type="BOOL"/><input name="d" type="BOOL"/>
+  </interface>
+  <blocks>
+    <block type="LVM" name="lv" group="1"><pin name="X" input="w"/><pin name="L" value="1"/><pin name="HY" value="0.25"/></block>
+    <block type="LVM" name="lv2" group="1"><pin name="X" input="u"/><pin name="M" input="v"/><pin name="L" value="0.5"/><pin name="HY" input="w"/></block>
+    <block type="AND" name="and1" group="1"><pin name="I1" input="a"/><pin name="I2" input="b"/><pin name="I3" from="lv.QM"/></block>
+    <block type="XOR" name="xo" group="1"><pin name="I1" input="a"/><pin name="I2" input="b"/><pin name="I3" input="c"/><pin name="I4" input="d"/></block>
+    <block type="NOT" name="nt" group="1"><pin name="I" from="xo.Q"/></block>
+    <block type="BSW" name="bs" group="1"><pin name="I0" input="a"/><pin name="I1" from="nt.Q"/><pin name="I" input="d"/></block>
+    <block type="RSR" name="rs" group="1"><pin name="S" input="a"/><pin name="R" input="b"/></block>
+    <block type="PDE" name="pde" group="1"><pin name="I" input="a"/><pin name="T" value="5ms"/></block>
+    <block type="OR" name="or1" group="1"><pin name="I1" from="and1.Q"/><pin name="I2" input="c"/><pin name="I3" from="pde.Q"/></block>
+    <block type="PDF" name="pdf" group="1"><pin name="I" input="b"/><pin name="T" value="8ms"/></block>
+    <block type="MFP" name="mf" group="1"><pin name="I" input="c"/><pin name="T" value="6ms"/></block>
+    <block type="DFR" name="df" group="1"><pin name="I" input="c"/><pin name="D" input="b"/><pin name="S" from="and1.Q"/><pin name="R" from="mf.Q"/></block>
+    <block type="DEL" name="dl" group="1"><pin name="X" input="w"/><pin name="N" input="m"/></block>
+    <block type="DEL" name="dl2" group="1"><pin name="X" input="u"/><pin name="N" value="3"/></block>
+    <block type="DIF" name="di" group="1"><pin name="X" input="w"/><pin name="TD" value="3ms"/></block>
+    <block type="DIF" name="di2" group="1"><pin name="X" input="u"/><pin name="TD" input="v"/></block>
+    <block type="DT1" name="dt" group="1"><pin name="X" input="w"/><pin name="TD" value="2ms"/><pin name="T1" value="5ms"/></block>
+    <block type="DT1" name="dt2" group="1"><pin name="X" input="u"/><pin name="TD" input="v"/><pin name="T1" input="w"/></block>
+    <block type="PT2" name="p2" group="1"><pin name="X" input="w"/><pin name="T" value="10ms"/><pin name="D" value="0.3"/><pin name="SV" input="v"/><pin name="S" from="pdf.Q"/></block>
+    <block type="PT2" name="p2b" group="1"><pin name="X" input="u"/><pin name="T" input="v"/><pin name="D" input="w"/></block>
+    <block type="DEL" name="dl3" group="1"><pin name="X" from="p2.Y"/><pin name="N" value="0"/></block>
+    <block type="RGE" name="rg" group="1"><pin name="X" input="u"/><pin name="TU" value="20ms"/><pin name="TD" value="10ms"/><pin name="SV" input="v"/><pin name="S" from="and1.Q"/></block>
+    <block type="RGE" name="rg2" group="1"><pin name="X" from="dl.Y"/><pin name="TD" value="50ms"/></block>
+    <block type="DEZ" name="dz" group="1"><pin name="X" input="w"/><pin name="TH" value="0.5"/></block>
+    <block type="DEZ" name="dz2" group="1"><pin name="X" input="u"/><pin name="TH" input="v"/></block>
+    <block type="PIC" name="pc" group="1"><pin name="W1" input="w"/><pin name="X1" from="p2.Y"/><pin name="KP" value="2"/><pin name="TN" value="10ms"/><pin name="LU" value="1"/><pin name="LL" value="-1"/><pin name="S" from="mf.Q"/><pin name="SV" value="0.25"/><pin name="HI" from="rs.Q"/><pin name="IC" from="bs.Q"/><pin name="EN" from="df.QN"/></block>
+    <block type="PIC" name="pc2" group="1"><pin name="W1" input="u"/><pin name="W2" input="v"/><pin name="X1" input="w"/><pin name="X2" from="pc.Y"/><pin name="KP" input="w"/><pin name="TN" input="v"/><pin name="WP" from="dz.Y"/><pin name="LU" input="w"/><pin name="LL" from="dz.Y"/><pin name="S" input="c"/><pin name="HI" input="b"/><pin name="IC" input="a"/><pin name="EN" input="d"/></block>
+    <block type="PLI20" name="pl" group="1"><pin name="X" input="w"/>)" + a + b + R"(</block>
+    <block type="PLI20" name="pl2" group="1"><pin name="X" input="u"/>)" + wide + R"(</block>
+    <block type="SQR" name="sq" group="1"><pin name="X" input="u"/></block>
+    <block type="SQR" name="sq2" group="1"><pin name="X" input="w"/></block>
+    <block type="LN" name="ln" group="1"><pin name="X" input="u"/></block>
+    <block type="LN" name="ln2" group="1"><pin name="X" input="w"/></block>
+    <block type="R_LR" name="rl" group="1"><pin name="X" input="u"/></block>
+    <block type="LR_R" name="lr" group="1"><pin name="X" input="x"/></block>
+    <block type="LR_R" name="lr2" group="1"><pin name="X" from="rl.Y"/></block>
+    <block type="MAS" name="ms" group="1"><pin name="X1" input="u"/><pin name="X2" input="v"/><pin name="X3" input="w"/></block>
+    <block type="MIS" name="mi" group="1"><pin name="X1" input="u"/><pin name="X2" input="v"/><pin name="X3" input="w"/><pin name="X4" value="0.5"/></block>
+    <block type="MAS_I" name="msi" group="1"><pin name="X1" input="m"/><pin name="X2" input="n"/><pin name="X3" value="-7"/></block>
+    <block type="MIS_I" name="mii" group="1"><pin name="X1" input="m"/><pin name="X2" input="n"/></block>
+    <block type="MAS_D" name="msd" group="2"><pin name="X1" input="p"/><pin name="X2" input="q"/></block>
+    <block type="MIS_D" name="mid" group="2"><pin name="X1" input="p"/><pin name="X2" input="q"/><pin name="X3" value="-5"/></block>
+    <block type="PDE" name="pde2" group="2"><pin name="I" input="b"/><pin name="T" value="10ms"/></block>
+    <block type="PDF" name="pdf2" group="2"><pin name="I" input="d"/><pin name="T" input="u"/></block>
+    <block type="MFP" name="mf2" group="2"><pin name="I" input="a"/></block>
+    <block type="RGE" name="rg3" group="2"><pin name="X" input="u"/><pin name="TU" input="v"/><pin name="TD" input="w"/></block>
+  </blocks>
+</chart>)";
+}
+
+// Input j of the chart at a tick, by its type: REAL u and v and INT, DINT, LREAL sweep their
+// tables in different orders, REAL w is a slow sine with a table value every 37th tick, a BOOL
+// toggles in runs of 1 to 30 cycles, each from another place in the runs.
+double every_type_input(DataType t, int tick, std::size_t j) {
+  static const double kReal[] = {0.0, -0.0, 1e-40, -1e-40, -3.5, 2.25, 3e38, -3e38, 1.0, 0.1, -1e-3, 0.5, -0.75, 7.0};
+  static const double kInt[] = {0, -1, 1, 32767, -32768, 3, 128, 129, -5, 7, 200};
+  static const double kDint[] = {0, -1, 1, 2147483647.0, -2147483648.0, 46341, -46341, 99};
+  static const double kLreal[] = {0.0, -0.0, 1e-310, 3.4028234663852886e38, 3.4028235677973366e38, 1e300, -1e300,
+                                  0.1, 1.0 + 0x1p-30, std::numeric_limits<double>::quiet_NaN(), -7.25};
+  static const int kRuns[] = {1, 1, 2, 9, 3, 14, 1, 4, 22, 2, 6, 1, 30, 5};
+  const std::size_t k = static_cast<std::size_t>(tick) * (j + 3) + j;
+  switch (t) {
+    case DataType::BOOL: {
+      int at = static_cast<int>((static_cast<std::size_t>(tick) + 11 * j) % 101), run = 0;  // 101: the runs' sum
+      for (; at >= kRuns[run]; ++run) at -= kRuns[run];
+      return run % 2;
+    }
+    case DataType::INT: return kInt[k % std::size(kInt)];
+    case DataType::DINT: return kDint[k % std::size(kDint)];
+    case DataType::LREAL: return kLreal[k % std::size(kLreal)];
+    case DataType::REAL:
+      if (j == 2 && tick % 37 != 0) return 1.5 * std::sin(0.031 * tick);
+      return kReal[k % std::size(kReal)];
+  }
+  return 0;
+}
+
+}  // namespace
+
+TEST_CASE("native: every type that was called is inlined, with the interpreter's bits over its branches",
+          "[native]") {
+  const auto chart = must_compile(every_type_chart());
+  std::vector<DataType> types;
+  for (const SignalInfo& s : chart->inputs) types.push_back(s.slot.type);
+  const auto inputs = [&](int tick, std::size_t j) { return every_type_input(types[j], tick, j); };
+  SECTION("everything computed; every BOOL output both 0 and 1 in the run") {
+    Context interp(chart), native(chart);
+    NativeOptions o;
+    o.blocks_per_function = 7;  // chunk boundaries inside both groups
+    const auto code = build_native(native, o);
+    native.use_native(code);
+    CHECK(code->inlined() == chart->blocks.size());
+    CHECK(code->called() == 0);
+    // The BOOL outputs that have been 0, and 1, in the interpreter (a branch taken).
+    std::vector<Slot> flags;
+    std::vector<std::string> names;
+    for (const auto& b : chart->blocks)
+      for (std::size_t k = 0; k < b.type->pins.size(); ++k)
+        if (b.type->pins[k].dir == PinDir::Out && b.type->pins[k].type == DataType::BOOL) {
+          flags.push_back(chart->pin_slot(b, static_cast<int>(k)));
+          names.push_back(b.name + "." + std::string(b.type->pins[k].name));
+        }
+    std::vector<int> seen(flags.size());
+    expect_same_run(interp, native, 600, [&](int tick, std::size_t j) {
+      if (j == 0)
+        for (std::size_t f = 0; f < flags.size(); ++f) seen[f] |= interp.read(flags[f]) != 0.0 ? 2 : 1;
+      return inputs(tick, j);
+    });
+    std::string constant;
+    for (std::size_t f = 0; f < flags.size(); ++f)
+      if (seen[f] != 3) constant += names[f] + " ";
+    // R_LR's LREAL is always a REAL; the largest or smallest of integers never overflows
+    CHECK(constant == "lr2.QF msi.QF mii.QF msd.QF mid.QF ");
+  }
+  SECTION("observed nowhere: the outputs no block reads are left out, the rest is the interpreter's") {
+    Context interp(chart), native(chart);
+    NativeOptions o;
+    o.observed.emplace();
+    const auto code = build_native(native, o);
+    native.use_native(code);
+    CHECK_FALSE(code->left_out().empty());
+    expect_same_run(interp, native, 600, inputs, code->left_out());
+  }
+}
+
 // 300 blocks: two functions (256 per function), every block inlined; small enough to build quickly under ASan.
 TEST_CASE("native: the synthetic benchmark chart is inlined whole and matches over 300 cycles", "[native]") {
   const auto chart = must_compile(bench::synthetic_xml(300));
