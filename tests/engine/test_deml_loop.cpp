@@ -82,11 +82,8 @@ TEST_CASE("DEML loop: native code has the hand-written float loop's bits at ever
   Context ctx(deml_loop());
   const auto code = build_native(ctx);
   ctx.use_native(code);
-  // Every block whose type has a native step is inlined; the others are called.
-  std::size_t callable = 0;
-  for (const CompiledBlock& b : ctx.chart().blocks) callable += b.type->native.empty() ? 1 : 0;
-  CHECK(code->called() == callable);
-  CHECK(code->inlined() == ctx.chart().blocks.size() - callable);
+  CHECK(code->called() == 0);  // every free block type is inlinable
+  CHECK(code->inlined() == ctx.chart().blocks.size());
   expect_hand_bits(ctx, kTicks);
   CHECK(expect_hand_bits(ctx, kTicks, 314.159265f).clamped);
 }
