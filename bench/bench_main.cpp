@@ -364,7 +364,7 @@ BENCHMARK(BM_deml_loop_hand)->Name("deml_loop/hand")->Unit(benchmark::kMilliseco
 
 // A trace row: fig13 sampled at every 125 µs tick for 1 s, the rows streamed to a CSV writer
 // (into /dev/null) and to the plot's copy, as `fbchart run` does. Its time less that of the
-// same run without a trace, per row.
+// same run without a trace, per row (us/row).
 void BM_trace_row(benchmark::State& st) {
   if (!std::filesystem::exists(kFig13)) {
     st.SkipWithError("charts/experiments/fig13.xml is not there yet");
@@ -387,17 +387,20 @@ void BM_trace_row(benchmark::State& st) {
     }
     trace.finish();
   };
-  double untraced = 1e300;  // the best of a few, once
-  for (int r = 0; r < 5; ++r) {
+  // Traced and untraced runs one after the other in every iteration, so the host's drift hits both.
+  const auto seconds_of = [&](bool traced) {
     const auto t0 = std::chrono::steady_clock::now();
-    run(false);
-    untraced = std::min(untraced, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    run(traced);
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  double with = 0, without = 0;
+  for (auto _ : st) {
+    without += seconds_of(false);
+    with += seconds_of(true);
   }
-  for (auto _ : st) run(true);
   std::fclose(null);
   st.counters["signals"] = static_cast<double>(signals.size());
-  st.counters["untraced_s"] = untraced;
-  st.counters["rows"] = static_cast<double>(ticks);
+  st.counters["us/row"] = (with - without) / static_cast<double>(st.iterations() * ticks) * 1e6;
 }
 BENCHMARK(BM_trace_row)->Name("trace/row")->Unit(benchmark::kMillisecond);
 
@@ -478,9 +481,7 @@ void summary(const Collector& c) {
                 h, n, n / h, verdict(n > 0 && n / h <= 1.2), i, i / h, verdict(i > 0 && i / h <= 2.5));
   }
   if (const auto it = c.results.find("trace/row"); it != c.results.end()) {
-    const double with = seconds(c, "trace/row"), without = counter(c, "trace/row", "untraced_s");
-    const double rows = counter(c, "trace/row", "rows");
-    const double us = (with - without) / rows * 1e6;
+    const double us = counter(c, "trace/row", "us/row");
     std::printf("  a trace row of fig13's %.0f signals (CSV line and plot copy): %.3f us (target <= 0.1 us: %s)\n",
                 counter(c, "trace/row", "signals"), us, verdict(us <= 0.1));
   }

@@ -1,7 +1,5 @@
 #include "runtime/io/format.hpp"
 
-#include <iterator>
-
 #include <fmt/compile.h>
 #include <fmt/format.h>
 
@@ -17,12 +15,16 @@ void append_seconds(std::string& out, std::int64_t ns) {
   out.append(whole.data(), whole.size());
   std::uint64_t frac = a % 1'000'000'000;
   if (frac == 0) return;
-  char f[10];
+  // Nine decimals less the trailing zeros: 125 µs is "0.000125", the fraction 125 after three leading zeros.
   int digits = 9;
-  for (int k = 8; k >= 0; --k, frac /= 10) f[k] = static_cast<char>('0' + frac % 10);
-  while (f[digits - 1] == '0') --digits;
+  while (frac % 10 == 0) {
+    frac /= 10;
+    --digits;
+  }
+  const fmt::format_int f(frac);
   out += '.';
-  out.append(f, static_cast<std::size_t>(digits));
+  out.append(static_cast<std::size_t>(digits) - f.size(), '0');
+  out.append(f.data(), f.size());
 }
 
 void append_value(std::string& out, double v, DataType t) {
@@ -38,12 +40,12 @@ void append_value(std::string& out, double v, DataType t) {
     // format at every value (a trace writes millions; issue 19's 0.1 µs a row).
     case DataType::REAL: {
       char buf[32];
-      out.append(buf, fmt::format_to(buf, FMT_COMPILE("{}"), static_cast<float>(v)));
+      out.append(buf, static_cast<std::size_t>(fmt::format_to(buf, FMT_COMPILE("{}"), static_cast<float>(v)) - buf));
       return;
     }
     case DataType::LREAL: {
       char buf[32];
-      out.append(buf, fmt::format_to(buf, FMT_COMPILE("{}"), v));
+      out.append(buf, static_cast<std::size_t>(fmt::format_to(buf, FMT_COMPILE("{}"), v) - buf));
       return;
     }
   }
