@@ -22,7 +22,10 @@ struct NativeOptions {
   std::string compiler;         // empty: $FBCHART_CXX, else the compiler fbchart was built with
   std::string flags;            // empty: $FBCHART_NATIVE_FLAGS, else fbchart's own optimisation flags
   std::size_t blocks_per_function = 256;  // keeps the compiler's time linear in the chart's size
-  std::string keep_source;      // non-empty: also write the generated C++ to this file
+  // A chart of more functions than this is written as several C++ files of at most this many
+  // functions each, compiled at once by as many compilers as fbchart may use CPUs, then linked.
+  std::size_t functions_per_file = 8;
+  std::string keep_source;      // non-empty: also write the generated C++ to this file (all files, in order)
   // Where built libraries are kept for the next run with the same source, compiler, flags and
   // fbchart headers. Empty: $FBCHART_NATIVE_CACHE, else $XDG_CACHE_HOME/fbchart/native, else
   // ~/.cache/fbchart/native. "off": build every time. A folder that cannot be written is not used.
@@ -40,7 +43,7 @@ struct NativeBuildError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// The generated C++ of ctx's chart, with the steps ctx bound.
+// The generated C++ of ctx's chart, with the steps ctx bound: its files one after the other.
 std::string native_source(const Context& ctx, const NativeOptions& options = {});
 
 // The outputs native code built with options leaves out (see NativeOptions::observed).

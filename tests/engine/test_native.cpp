@@ -283,6 +283,27 @@ TEST_CASE("native: every type that was called is inlined, with the interpreter's
   }
 }
 
+TEST_CASE("native: a chart of many functions is built from several files, compiled at once, with the same bits",
+          "[native]") {
+  const auto chart = must_compile(kMixed);
+  Context interp(chart), native(chart);
+  NativeOptions o;
+  o.blocks_per_function = 2;  // 11 functions over the two groups ...
+  o.functions_per_file = 3;   // ... in 4 files of chunks and the file of the groups
+  const std::string src = native_source(native, o);
+  CHECK(count_of(src, "// ==== file ") == 5);
+  CHECK(src.find("// ==== file 5 of 5 ====") != std::string::npos);
+  const auto code = build_native(native, o);
+  native.use_native(code);
+  CHECK(code->inlined() == 21);
+  expect_same_run(interp, native, 400, mixed_input);
+  // one function per file is the same code again
+  o.functions_per_file = 1;
+  Context one(chart), again(chart);
+  again.use_native(build_native(again, o));
+  expect_same_run(one, again, 50, mixed_input);
+}
+
 // 300 blocks: two functions (256 per function), every block inlined; small enough to build quickly under ASan.
 TEST_CASE("native: the synthetic benchmark chart is inlined whole and matches over 300 cycles", "[native]") {
   const auto chart = must_compile(bench::synthetic_xml(300));
