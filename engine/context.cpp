@@ -35,7 +35,7 @@ Context::Context(std::shared_ptr<const CompiledChart> chart)
   }
   for (std::size_t k = 0; k < c.groups.size(); ++k) {
     const std::size_t end = k + 1 < c.groups.size() ? begin[k + 1] : exec_.size();
-    groups_.push_back({c.groups[k].period_ticks, 0, exec_.data() + begin[k], exec_.data() + end, 0});
+    groups_.push_back({c.groups[k].period_ticks, 0, exec_.data() + begin[k], exec_.data() + end});
   }
   frame_ = {arrays_, state_.get(), exec_.data()};
   for (const auto& p : c.params) param_values_.push_back(p.value);
@@ -70,7 +70,7 @@ void Context::reset() {
       b.type->init(io);
     }
   }
-  for (auto& g : groups_) g.runs = 0, g.next = 0;
+  for (auto& g : groups_) g.next = 0;
   tick_ = 0;
 }
 
@@ -80,7 +80,7 @@ Context::Snapshot Context::snapshot() const {
   s.signals->assign(memory_);
   s.state.assign(state_.get(), state_.get() + chart_->state_size + 1);
   s.params = param_values_;
-  for (const auto& g : groups_) s.runs.push_back(g.runs);
+  for (std::size_t k = 0; k < groups_.size(); ++k) s.runs.push_back(runs(k));
   s.tick = tick_;
   return s;
 }
@@ -94,7 +94,6 @@ void Context::restore(const Snapshot& s) {
   param_values_ = s.params;
   for (std::size_t k = 0; k < groups_.size(); ++k) {
     GroupRun& g = groups_[k];
-    g.runs = s.runs[k];
     g.next = (s.tick + g.period - 1) / g.period * g.period;  // the first multiple of its period from there
   }
   tick_ = s.tick;

@@ -36,7 +36,6 @@ class Context {
       if (g.native) g.native(frame_);
       else
         for (BoundBlock* e = g.begin; e != g.end; ++e) e->step(e->io);
-      ++g.runs;
     }
     ++tick_;
   }
@@ -46,7 +45,10 @@ class Context {
 
   std::int64_t tick() const { return tick_; }  // ticks executed so far
   double time_s() const { return static_cast<double>(tick_) * base_s_; }  // of the next tick
-  std::uint64_t runs(std::size_t group) const { return groups_[group].runs; }  // by index into chart().groups
+  // Executions of a group so far, by index into chart().groups: it runs at the multiples of its period.
+  std::uint64_t runs(std::size_t group) const {
+    return static_cast<std::uint64_t>(groups_[group].next / groups_[group].period);
+  }
 
   double read(Slot s) const { return memory_.get(s); }
   void write(Slot s, double v) { memory_.set(s, v); }  // e.g. a chart input; holds until written again
@@ -95,7 +97,6 @@ class Context {
     std::int64_t next;  // the tick it runs next: the multiples of period
     BoundBlock* begin;
     BoundBlock* end;
-    std::uint64_t runs;
     NativeGroupFn native = nullptr;  // set: runs the group instead of the loop over begin..end
   };
 
