@@ -432,13 +432,13 @@ std::vector<Slot> left_out_slots(const Plan& plan) {
   return out;
 }
 
-// The generated C++ as the files it is compiled from: one, or (a chart of more functions than
-// options.functions_per_file) a first file with the groups' functions, then the chunk functions
-// in files of that many each, so that several compilers can build them at once.
+// The generated C++ as the files it is compiled from: one, or (more code than
+// options.bytes_per_file) a first file with the groups' functions, then the chunk functions in
+// files of about that size each, so that several compilers can build them at once.
 std::vector<std::string> source_of(const Context& ctx, const Plan& plan, const NativeOptions& options) {
   const CompiledChart& c = plan.chart;
   const std::size_t chunk = std::max<std::size_t>(options.blocks_per_function, 1);
-  const std::size_t per_file = std::max<std::size_t>(options.functions_per_file, 1);
+  const std::size_t per_file = std::max<std::size_t>(options.bytes_per_file, 1);
   std::set<std::string_view> headers;
   for (const NativeStep* n : plan.inlined)
     if (n) headers.insert(n->header);
@@ -459,7 +459,9 @@ std::vector<std::string> source_of(const Context& ctx, const Plan& plan, const N
       chunks[g].push_back(id);
       emit_chunk(bodies.emplace_back(), ctx, plan, g, from, std::min(from + chunk, plan.group_begin[g + 1]), id);
     }
-  const bool split = bodies.size() > per_file;
+  std::size_t bytes = 0;
+  for (const std::string& b : bodies) bytes += b.size();
+  const bool split = bytes > per_file;
   std::vector<std::string> files(1, preamble);
   // Several files: the chunks have external linkage (hidden from the library's users by
   // -fvisibility=hidden) in a namespace of their own, declared where the groups call them.
@@ -470,10 +472,13 @@ std::vector<std::string> source_of(const Context& ctx, const Plan& plan, const N
                      "void chunk{}(const fbc::NativeFrame&, std::uint8_t*, std::int16_t*, std::int32_t*, float*, "
                      "double*, std::byte*);\n",
                      k);
-    for (std::size_t k = 0; k < bodies.size(); k += per_file) {
+    for (std::size_t k = 0; k < bodies.size();) {
       std::string& file = files.emplace_back(preamble);
       file += "namespace fbchart_native {\n\n";
-      for (std::size_t j = k; j < std::min(k + per_file, bodies.size()); ++j) file += bodies[j];
+      for (std::size_t size = 0; k < bodies.size() && (size == 0 || size + bodies[k].size() <= per_file); ++k) {
+        size += bodies[k].size();
+        file += bodies[k];
+      }
       file += "}  // namespace fbchart_native\n";
     }
     files[0] += "\n}  // namespace fbchart_native\n\nusing namespace fbchart_native;\n\n";

@@ -22,9 +22,11 @@ struct NativeOptions {
   std::string compiler;         // empty: $FBCHART_CXX, else the compiler fbchart was built with
   std::string flags;            // empty: $FBCHART_NATIVE_FLAGS, else fbchart's own optimisation flags
   std::size_t blocks_per_function = 256;  // keeps the compiler's time linear in the chart's size
-  // A chart of more functions than this is written as several C++ files of at most this many
-  // functions each, compiled at once by as many compilers as fbchart may use CPUs, then linked.
-  std::size_t functions_per_file = 8;
+  // Generated code of more bytes than this is written as several C++ files of about this size
+  // (whole functions), compiled at once by as many compilers as fbchart may use CPUs, then
+  // linked: a compiler's time goes with the code's size (about 2 s for these 512 KiB, each
+  // file's headers 0.5 s more).
+  std::size_t bytes_per_file = 512 * 1024;
   std::string keep_source;      // non-empty: also write the generated C++ to this file (all files, in order)
   // Where built libraries are kept for the next run with the same source, compiler, flags and
   // fbchart headers. Empty: $FBCHART_NATIVE_CACHE, else $XDG_CACHE_HOME/fbchart/native, else

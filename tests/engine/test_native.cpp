@@ -288,17 +288,22 @@ TEST_CASE("native: a chart of many functions is built from several files, compil
   const auto chart = must_compile(kMixed);
   Context interp(chart), native(chart);
   NativeOptions o;
-  o.blocks_per_function = 2;  // 11 functions over the two groups ...
-  o.functions_per_file = 3;   // ... in 4 files of chunks and the file of the groups
+  o.blocks_per_function = 2;  // 12 functions over the two groups ...
+  const std::string whole = native_source(native, o);
+  REQUIRE(count_of(whole, "[[gnu::flatten, gnu::noinline]] void chunk") == 12);
+  o.bytes_per_file = whole.size() / 4;  // ... in files of about a quarter of the code, and the file of the groups
   const std::string src = native_source(native, o);
-  CHECK(count_of(src, "// ==== file ") == 5);
-  CHECK(src.find("// ==== file 5 of 5 ====") != std::string::npos);
+  const std::size_t files = count_of(src, "// ==== file ");
+  CHECK(files >= 5);
+  CHECK(files <= 7);
+  CHECK(src.find(fmt::format("// ==== file {} of {} ====", files, files)) != std::string::npos);
+  CHECK(count_of(src, "[[gnu::flatten, gnu::noinline]] void chunk") == 12);
   const auto code = build_native(native, o);
   native.use_native(code);
   CHECK(code->inlined() == 21);
   expect_same_run(interp, native, 400, mixed_input);
   // one function per file is the same code again
-  o.functions_per_file = 1;
+  o.bytes_per_file = 1;
   Context one(chart), again(chart);
   again.use_native(build_native(again, o));
   expect_same_run(one, again, 50, mixed_input);
