@@ -361,6 +361,18 @@ void BM_deml_loop_hand(benchmark::State& st) {
   per_tick(st, kDemlTicks);
 }
 BENCHMARK(BM_deml_loop_hand)->Name("deml_loop/hand")->Unit(benchmark::kMillisecond);
+// The same loop as a function called once a tick, its state in memory between the calls, as
+// native code's groups are: what native code can reach without keeping state in registers.
+[[gnu::noinline]] void deml_tick(fbc::bench::DemlLoop& hand) { hand.tick(); }
+void BM_deml_loop_hand_call(benchmark::State& st) {
+  for (auto _ : st) {
+    fbc::bench::DemlLoop hand;
+    for (std::int64_t k = 0; k < kDemlTicks; ++k) deml_tick(hand);
+    benchmark::DoNotOptimize(hand);
+  }
+  per_tick(st, kDemlTicks);
+}
+BENCHMARK(BM_deml_loop_hand_call)->Name("deml_loop/hand_call")->Unit(benchmark::kMillisecond);
 
 // A trace row: fig13 sampled at every 125 µs tick for 1 s, the rows streamed to a CSV writer
 // (into /dev/null) and to the plot's copy, as `fbchart run` does. Its time less that of the
@@ -477,8 +489,10 @@ void summary(const Collector& c) {
   if (const double h = counter(c, "deml_loop/hand", "ns/tick"); h > 0) {
     const double i = counter(c, "deml_loop", "ns/tick"), n = counter(c, "deml_loop/native", "ns/tick");
     std::printf("  DEML loop, per 25 us tick: hand-written %.2f ns; native %.2f ns, ratio %.2f (target <= 1.2: %s); "
-                "interpreted %.2f ns, ratio %.2f (target <= 2.5: %s); matiec-compiled ST was 1.32 (issue 19)\n",
-                h, n, n / h, verdict(n > 0 && n / h <= 1.2), i, i / h, verdict(i > 0 && i / h <= 2.5));
+                "interpreted %.2f ns, ratio %.2f (target <= 2.5: %s); matiec-compiled ST was 1.32 (issue 19); "
+                "the hand-written loop called once a tick %.2f ns\n",
+                h, n, n / h, verdict(n > 0 && n / h <= 1.2), i, i / h, verdict(i > 0 && i / h <= 2.5),
+                counter(c, "deml_loop/hand_call", "ns/tick"));
   }
   if (const auto it = c.results.find("trace/row"); it != c.results.end()) {
     const double us = counter(c, "trace/row", "us/row");
