@@ -1,8 +1,8 @@
 #include "engine/native.hpp"
 
 #include <dlfcn.h>
-#include <sched.h>
 #include <fcntl.h>
+#include <sched.h>
 #include <spawn.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -302,8 +302,7 @@ std::vector<std::string> split_words(const std::string& s) {
   return {std::istream_iterator<std::string>(in), std::istream_iterator<std::string>()};
 }
 
-// Runs argv with stdout and stderr to log; returns the exit status, or -1 if it could not start.
-// Starts argv with its output into `log`: its pid, or -1 if it cannot be run.
+// Starts argv with its stdout and stderr into `log`: its pid, or -1 if it cannot be run.
 pid_t spawn_to_log(const std::vector<std::string>& argv, const std::string& log) {
   std::vector<char*> args;
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
