@@ -388,12 +388,20 @@ int sweep(const SweepArgs& a, std::ostream& out, std::ostream& err) {
   };
 
   // --native: one library per distinct compiled chart, built by the first variant that needs it.
+  // It stores what a variant reads (its metrics, the summary's signals), as run --native stores
+  // what its trace reads; the fault watch reads plant outputs, which native code calls, not inlines.
   std::mutex native_mutex;
   std::map<const CompiledChart*, std::shared_ptr<const NativeCode>> natives;
-  auto native_for = [&](const Context& ctx) {
+  auto native_for = [&](const Context& ctx, const MetricSet& metrics, const ExperimentMeter* meter) {
     std::lock_guard lock(native_mutex);
     auto& code = natives[&ctx.chart()];
-    if (!code) code = build_native(ctx);
+    if (!code) {
+      NativeOptions o;
+      o.observed = metrics.slots();
+      if (meter)
+        for (const Slot& s : meter->slots()) o.observed->push_back(s);
+      code = build_native(ctx, o);
+    }
     return code;
   };
 
@@ -433,10 +441,17 @@ int sweep(const SweepArgs& a, std::ostream& out, std::ostream& err) {
         failed = true;
         break;
       }
+      // As fbchart run: the summary's figures and the fault watch every tick (beside the real load).
+      std::optional<ExperimentMeter> meter;
+      std::optional<Context> real_ctx;
+      if (experiment) {
+        if (real) real_ctx.emplace(real);
+        meter.emplace(*c, ticks, real.get());
+      }
       Context ctx(c);
       if (a.native) {
         try {
-          ctx.use_native(native_for(ctx));
+          ctx.use_native(native_for(ctx, *metrics, meter ? &*meter : nullptr));
         } catch (const NativeBuildError& e) {
           failures[j] = fmt::format("variant {}: {}", k, e.what());
           failed = true;
@@ -446,13 +461,6 @@ int sweep(const SweepArgs& a, std::ostream& out, std::ostream& err) {
       for (std::size_t p = 0; p < varied.size(); ++p)
         if (!varied[p].structural) ctx.set_param(*c->find_param(varied[p].name), varied[p].values[idx[p]].value);
       ctx.reset();
-      // As fbchart run: the summary's figures and the fault watch every tick (beside the real load).
-      std::optional<ExperimentMeter> meter;
-      std::optional<Context> real_ctx;
-      if (experiment) {
-        if (real) real_ctx.emplace(real);
-        meter.emplace(*c, ticks, real.get());
-      }
       const FaultMonitor monitor(*c);
       std::optional<std::string> fault;
       for (std::int64_t t = 0; t < ticks && !fault; ++t) {

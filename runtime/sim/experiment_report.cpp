@@ -140,6 +140,13 @@ std::vector<std::pair<std::string, std::string>> ExperimentMeter::names() const 
   return n;
 }
 
+std::vector<Slot> ExperimentMeter::slots() const {
+  std::vector<Slot> out;
+  for (const Role* r : {&ref_, &actual_, &emulated_, &dut_, &dyno_, &saturated_})
+    if (r->slot) out.push_back(*r->slot);
+  return out;
+}
+
 std::vector<SummaryFigure> ExperimentMeter::figures() const {
   std::vector<SummaryFigure> f;
   const std::string every = fmt::format("every {} tick", format_duration(base_ns_));

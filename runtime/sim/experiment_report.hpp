@@ -46,6 +46,8 @@ class ExperimentMeter {
   std::vector<SummaryFigure> figures() const;
   // Every figure a run may give, name and unit, in order (some only when there is something to say).
   std::vector<std::pair<std::string, std::string>> names() const;
+  // The slots of the chart it reads (not those of the real chart): what native code must store.
+  std::vector<Slot> slots() const;
 
  private:
   struct Role {

@@ -211,6 +211,14 @@ std::vector<double> MetricSet::values(double tick_s) const {
   return v;
 }
 
+std::vector<Slot> MetricSet::slots() const {
+  std::vector<Slot> out;
+  for (const Acc& m : acc_)
+    for (const auto* s : {&m.a, &m.b})
+      if (*s) out.push_back((*s)->slot);
+  return out;
+}
+
 std::vector<std::string> MetricSet::units() const {
   std::vector<std::string> u;
   for (const Acc& m : acc_) u.push_back(m.spec.kind == MetricSpec::Kind::Time ? "s" : m.a->unit);

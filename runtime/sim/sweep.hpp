@@ -67,6 +67,7 @@ class MetricSet {
     }
   }
   std::vector<double> values(double tick_s) const;  // one per spec, after the run
+  std::vector<Slot> slots() const;                  // what sample() reads
   std::vector<std::string> units() const;           // one per spec
   // The type a figure is written in: the signal's where the figure is one of its
   // values (max, min, final of a REAL is a REAL), else LREAL (a mean, a difference).

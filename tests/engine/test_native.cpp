@@ -595,6 +595,30 @@ TEST_CASE("native: fbchart run --native and sweep --native write the interpreter
   CHECK(read_file(dir.file("sweep_interp/sweep.csv")) == read_file(dir.file("sweep_native/sweep.csv")));
 }
 
+TEST_CASE("native: sweep --native stores what its metrics read, and leaves out what nobody reads", "[native][cli]") {
+  // stick.QU (a limiter's flag) is read by no block and is no output of the chart: native code
+  // leaves it out unless a metric reads it.
+  const auto chart = must_compile(read_file(source_dir() + "/bench/deml_loop.xml"));
+  const Slot flag = chart->find_signal("stick.QU")->slot;
+  NativeOptions o;
+  o.observed.emplace();
+  const auto left = unobserved_outputs(Context(chart), o);
+  REQUIRE(std::find(left.begin(), left.end(), flag) != left.end());
+  TempDir dir;
+  const std::string sweep = "sweep bench/deml_loop.xml --vary w_target=100rpm,3000rpm --duration 0.3s --quiet "
+                            "--metric max:stick.QU --metric final:omega_r --out '" + dir.file("");
+  const auto interp = run_fbchart(sweep + "interp'");
+  const auto native = run_fbchart(sweep + "native' --native", "FBCHART_NATIVE_CACHE=off");
+  INFO(interp.err << native.err);
+  REQUIRE(interp.exit_code == 0);
+  REQUIRE(native.exit_code == 0);
+  const std::string table = read_file(dir.file("native/sweep.csv"));
+  CHECK(table == read_file(dir.file("interp/sweep.csv")));
+  const auto rows = csv_lines(table);
+  REQUIRE(rows.size() == 3);
+  for (std::size_t k = 1; k < rows.size(); ++k) CHECK(rows[k].find(",1,") != std::string::npos);  // the flag was set
+}
+
 TEST_CASE("native: a compiler that fails stops fbchart run before any output, exit 1", "[native][cli]") {
   TempDir dir;
   ::setenv("FBCHART_CXX", "false", 1);  // the child inherits it; ctest runs each case in its own process
