@@ -13,11 +13,14 @@
 //   tick3           three runtime groups of one trivial block each: the fixed cost of a tick
 //   trace/row       a trace row of fig13's signals as `fbchart run` streams it: taken after the
 //                   tick, written as a CSV line, kept for the plot
+//   scale/*         steps that must stay linear, at a size and ten times it (issue 16): checking a
+//                   chart of N runtime groups; --trace hints for wrong names over N blocks
 //   deml_loop       the DEML loop of Fig. 1 on the bench (bench/deml_loop.xml, 43 free blocks in
 //                   three groups): interpreted, native, and written by hand (bench/deml_loop.hpp)
 //
 // After the runs, a summary prints the ratios and the issue's targets.
 #include <benchmark/benchmark.h>
+#include <fmt/format.h>
 
 #include <chrono>
 #include <cstdio>
@@ -26,6 +29,7 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 #include <thread>
 #include <string>
@@ -46,6 +50,7 @@
 #include "runtime/io/trace.hpp"
 #include "runtime/io/trace_stream.hpp"
 #include "runtime/sim/host_timing.hpp"
+#include "runtime/sim/simulation.hpp"
 #include "runtime/cli/memory_policy.hpp"
 
 namespace {
@@ -416,6 +421,48 @@ void BM_trace_row(benchmark::State& st) {
 }
 BENCHMARK(BM_trace_row)->Name("trace/row")->Unit(benchmark::kMillisecond);
 
+// Checking (load + compile) a chart of N runtime groups of one block each: once a group walked
+// the whole chart (100 000 groups took 35 s).
+void BM_scale_groups(benchmark::State& st) {
+  const auto n = static_cast<int>(st.range(0));
+  const auto dir = std::filesystem::temp_directory_path() / "fbchart-bench";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / ("groups_" + std::to_string(n) + ".xml")).string();
+  {
+    std::string groups, blocks;
+    for (int k = 1; k <= n; ++k) {
+      groups += "<group number=\"" + std::to_string(k) + "\" sampling=\"1ms\"/>\n";
+      blocks += "<block type=\"ADD\" name=\"a" + std::to_string(k) + "\" group=\"" + std::to_string(k) + "\"/>\n";
+    }
+    std::ofstream(path) << "<chart name=\"groups\" baseClock=\"125us\">\n<runtimeGroups>\n" << groups
+                        << "</runtimeGroups>\n<blocks>\n" << blocks << "</blocks>\n</chart>\n";
+  }
+  for (auto _ : st) benchmark::DoNotOptimize(compile_or_die(path));
+  st.counters["us/item"] = benchmark::Counter(static_cast<double>(st.iterations() * n) * 1e-6,
+                                              benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+// A size and ten times it.
+void ten_times(benchmark::internal::Benchmark* b) {
+  b->ArgName("N")->Arg(10'000)->Arg(100'000)->Unit(benchmark::kMillisecond);
+}
+BENCHMARK(BM_scale_groups)->Name("scale/groups")->Apply(ten_times);
+
+// Planning a run with 10 wrong --trace names (each gets a hint) over the synthetic chart of N blocks:
+// a hint looks at every signal name once, with a bounded edit distance.
+void BM_scale_trace_hints(benchmark::State& st) {
+  const auto n = static_cast<std::size_t>(st.range(0));
+  const auto c = synthetic(n);
+  std::vector<std::string> wrong;
+  for (int k = 0; k < 10; ++k) wrong.push_back("nosuch" + std::to_string(k) + ".Y");
+  for (auto _ : st) {
+    std::ostringstream err;
+    if (fbc::plan_run(*c, "1s", "", wrong, err)) throw std::runtime_error("wrong names were accepted");
+  }
+  const double items = static_cast<double>(st.iterations()) * static_cast<double>(n);
+  st.counters["us/item"] = benchmark::Counter(items * 1e-6, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_scale_trace_hints)->Name("scale/trace_hints")->Apply(ten_times);
+
 // Independent contexts of one compiled chart, one per thread: how a sweep scales with cores.
 void BM_contexts(benchmark::State& st) {
   static const auto c = compile_or_die(source_dir() + "/charts/experiments/ideal_bench.xml");
@@ -498,6 +545,14 @@ void summary(const Collector& c) {
     const double us = counter(c, "trace/row", "us/row");
     std::printf("  a trace row of fig13's %.0f signals (CSV line and plot copy): %.3f us (target <= 0.1 us: %s)\n",
                 counter(c, "trace/row", "signals"), us, verdict(us <= 0.1));
+  }
+  for (const char* what : {"groups", "trace_hints"}) {
+    const double small = counter(c, fmt::format("scale/{}/N:10000", what), "us/item");
+    const double big = counter(c, fmt::format("scale/{}/N:100000", what), "us/item");
+    if (small > 0 && big > 0)
+      std::printf("  scale/%s: %.2f us per item at 10 000, %.2f at 100 000: x%.2f per item at ten times the size "
+                  "(linear: ~1; target <= 2: %s)\n",
+                  what, small, big, big / small, verdict(big / small <= 2));
   }
   for (auto n : kSizes) {
     const std::string a = "engine/N:" + std::to_string(n), b = "hand/N:" + std::to_string(n);
