@@ -84,7 +84,9 @@ std::string block_text(const BlockType& t) {
   out += fmt::format("\nalgorithm:\n  {}\n", t.algorithm);
   out += fmt::format("\nsource: {}\n", source_text(t));
   if (!t.states.empty()) out += fmt::format("\nreal-valued state (fbchart linearize perturbs it):\n  {}\n", state_list(t));
-  if (!t.native.empty()) out += fmt::format("\nnative code (--native): inlined, from {}\n", t.native.front().header);
+  out += t.native.empty()
+             ? std::string("\nnative code (--native): called through its step, as the interpreter calls it\n")
+             : fmt::format("\nnative code (--native): inlined, from {}\n", t.native.front().header);
   return out;
 }
 
@@ -118,8 +120,9 @@ std::string block_reference_markdown() {
       out += fmt::format("\nAlgorithm: {}\n", t->algorithm);
       out += fmt::format("\nSource: {}\n", source_text(*t));
       if (!t->states.empty()) out += fmt::format("\nReal-valued state (perturbed by `fbchart linearize`): {}\n", state_list(*t));
-      if (!t->native.empty())
-        out += fmt::format("\nNative code (`--native`): inlined, from `{}`.\n", t->native.front().header);
+      out += t->native.empty()
+                 ? std::string("\nNative code (`--native`): called through its step, as the interpreter calls it.\n")
+                 : fmt::format("\nNative code (`--native`): inlined, from `{}`.\n", t->native.front().header);
     }
   }
   return out;

@@ -235,6 +235,10 @@ TEST_CASE("blocks: list, describe one, unknown type", "[cli]") {
   r = run_fbchart("blocks INT");
   CHECK(r.exit_code == 0);
   CHECK_THAT(r.out, Catch::Contains("TI") && Catch::Contains("algorithm:") && Catch::Contains("TI >= TA"));
+  // how native code runs it: a free block inlined from its header, a drive model called
+  CHECK_THAT(r.out, Catch::Contains("native code (--native): inlined, from blocks/int.hpp"));
+  CHECK_THAT(run_fbchart("blocks S120_SERVO").out,
+             Catch::Contains("native code (--native): called through its step, as the interpreter calls it"));
   r = run_fbchart("blocks INTX");
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Catch::Contains("no block type 'INTX'; nearest: 'INT'"));
