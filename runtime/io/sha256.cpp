@@ -1,7 +1,15 @@
 #include "runtime/io/sha256.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <array>
+#include <cerrno>
 #include <cstdint>
+#include <cstring>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -49,24 +57,75 @@ void compress(std::array<std::uint32_t, 8>& h, const unsigned char* block) {
 
 }  // namespace
 
-std::string sha256_hex(std::string_view data) {
-  std::array<std::uint32_t, 8> h = {0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a,
-                                    0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19};
+Sha256::Sha256() : h_{0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a, 0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19} {}
+
+void Sha256::update(std::string_view data) {
   const auto* p = reinterpret_cast<const unsigned char*>(data.data());
   std::size_t n = data.size();
-  for (; n >= 64; p += 64, n -= 64) compress(h, p);
+  total_ += n;
+  if (buffered_ > 0) {
+    const std::size_t take = std::min(n, 64 - buffered_);
+    std::memcpy(block_.data() + buffered_, p, take);
+    buffered_ += take, p += take, n -= take;
+    if (buffered_ < 64) return;
+    compress(h_, block_.data());
+    buffered_ = 0;
+  }
+  for (; n >= 64; p += 64, n -= 64) compress(h_, p);
+  std::memcpy(block_.data(), p, n);
+  buffered_ = n;
+}
+
+std::string Sha256::hex() {
   // Padding: 0x80, zeros, then the length in bits, big-endian, to a multiple of 64 bytes.
   std::array<unsigned char, 128> tail{};
-  for (std::size_t k = 0; k < n; ++k) tail[k] = p[k];
-  tail[n] = 0x80;
-  const std::size_t total = n + 9 <= 64 ? 64 : 128;
-  const std::uint64_t bits = static_cast<std::uint64_t>(data.size()) * 8;
-  for (int k = 0; k < 8; ++k) tail[total - 1 - k] = static_cast<unsigned char>(bits >> (8 * k));
-  compress(h, tail.data());
-  if (total == 128) compress(h, tail.data() + 64);
+  std::memcpy(tail.data(), block_.data(), buffered_);
+  tail[buffered_] = 0x80;
+  const std::size_t size = buffered_ + 9 <= 64 ? 64 : 128;
+  const std::uint64_t bits = total_ * 8;
+  for (int k = 0; k < 8; ++k) tail[size - 1 - k] = static_cast<unsigned char>(bits >> (8 * k));
+  compress(h_, tail.data());
+  if (size == 128) compress(h_, tail.data() + 64);
   std::string out;
-  for (std::uint32_t v : h) out += fmt::format("{:08x}", v);
+  for (std::uint32_t v : h_) out += fmt::format("{:08x}", v);
   return out;
+}
+
+std::string sha256_hex(std::string_view data) {
+  Sha256 h;
+  h.update(data);
+  return h.hex();
+}
+
+bool sha256_of_file(const std::string& path, std::string* hex, std::string* why) {
+  // Non-blocking, so that a FIFO planted under the name is refused rather than waited on.
+  const int fd = open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC | O_NONBLOCK);
+  if (fd < 0) {
+    *why = fmt::format("cannot read '{}': {}", path, errno == ELOOP ? "it is a symbolic link" : std::strerror(errno));
+    return false;
+  }
+  struct stat st {};
+  if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    *why = fmt::format("cannot read '{}': not a regular file", path);
+    close(fd);
+    return false;
+  }
+  Sha256 h;
+  std::vector<char> buf(1 << 20);
+  for (;;) {
+    const ssize_t n = read(fd, buf.data(), buf.size());
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      *why = fmt::format("cannot read '{}': {}", path, std::strerror(errno));
+      close(fd);
+      return false;
+    }
+    if (n == 0) break;
+    h.update(std::string_view(buf.data(), static_cast<std::size_t>(n)));
+  }
+  close(fd);
+  *hex = h.hex();
+  return true;
 }
 
 }  // namespace fbc
