@@ -108,9 +108,22 @@ int experiments_report(const ReportArgs& a, std::ostream& out, std::ostream& err
   std::vector<std::string> names, columns;
   std::map<std::string, std::string> units;
   std::map<std::pair<std::string, std::string>, double> value;  // (figure, experiment)
-  const fs::path tmp = fs::temp_directory_path() / fmt::format("fbchart-report-{}", getpid());
-  for (const auto& f : files) {
-    const std::string col = fs::path(f).stem().string(), dir = (tmp / col).string();
+  // Each run in a folder of its own in a private temporary folder (random name, mode 0700).
+  std::string why;
+  const auto tmp = TemporaryFolder::make("fbchart-report", &why);
+  if (!tmp) {
+    err << "error: " << why << '\n';
+    return kExitFailure;
+  }
+  for (std::size_t k = 0; k < files.size(); ++k) {
+    const std::string& f = files[k];
+    const std::string col = fs::path(f).stem().string(), dir = (fs::path(tmp->path()) / std::to_string(k)).string();
+    if (std::find(columns.begin(), columns.end(), col) != columns.end()) {
+      err << fmt::format("error: {}: a second experiment named '{}'; a column names its experiment by its file name: "
+                         "rename one of them\n",
+                         f, col);
+      return kExitInvalid;
+    }
     const SelfRun r = run_self({"run", f, "--out", dir, "--force"});
     const auto figs = read_summary(dir + "/summary.csv");
     if (r.exit_code != 0 || !figs) {
@@ -125,8 +138,6 @@ int experiments_report(const ReportArgs& a, std::ostream& out, std::ostream& err
       value[{x.name, col}] = x.value;
     }
   }
-  std::error_code ec;
-  fs::remove_all(tmp, ec);
   if (!ok) return kExitFailure;
   const auto cell = [&](const std::string& n, const std::string& c) {
     const auto it = value.find({n, c});

@@ -85,3 +85,12 @@ TEST_CASE("report --docs: a stale region fails --check and is rewritten without 
   CHECK(bad.exit_code == 2);
   CHECK(bad.err.find(open + ":2: a generated region without its closing") != std::string::npos);
 }
+
+TEST_CASE("fbchart report: two experiments of one file name are refused, not tabulated as one column", "[cli][report]") {
+  TempDir tmp;
+  const std::string fig13 = source_dir() + "/charts/experiments/fig13.xml";
+  fs::copy(source_dir() + "/charts", tmp.path() / "a", fs::copy_options::recursive);  // with its sub-charts
+  const auto r = run_fbchart("report '" + fig13 + "' '" + tmp.file("a/experiments/fig13.xml") + "'");
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("a second experiment named 'fig13'; a column names its experiment by its file name"));
+}
