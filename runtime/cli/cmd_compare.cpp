@@ -9,6 +9,7 @@
 #include "engine/text.hpp"
 #include "engine/units.hpp"
 #include "runtime/cli/command.hpp"
+#include "runtime/io/manifest.hpp"
 #include "runtime/io/output.hpp"
 #include "runtime/io/plot.hpp"
 #include "runtime/io/trace_table.hpp"
@@ -69,6 +70,7 @@ int compare(const CompareArgs& a, std::ostream& out, std::ostream& err) {
       err << fmt::format("error: cannot read trace '{}'\n", path);
       return kExitInvalid;
     }
+    if (const std::string w = set_mismatch(path, *text); !w.empty()) err << "warning: " << w << '\n';
     std::string why;
     tables[k] = read_trace_csv(*text, path, &why);
     if (!tables[k]) {
@@ -89,7 +91,7 @@ int compare(const CompareArgs& a, std::ostream& out, std::ostream& err) {
   std::unique_ptr<OutputSet> set;
   if (!a.out_dir.empty()) {
     std::string why;
-    if (!(set = OutputSet::open(a.out_dir, {"compare.svg"}, a.force, &why))) {
+    if (!(set = OutputSet::open(a.out_dir, {"compare.manifest", {"compare.svg"}}, a.force, &why))) {
       err << "error: " << why << '\n';
       return kExitFailure;
     }

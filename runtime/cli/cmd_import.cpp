@@ -102,11 +102,14 @@ int import_chart(const ImportArgs& a, std::ostream& out, std::ostream& err) {
   }
   const fs::path dir = fs::path(a.out).parent_path().empty() ? fs::path(".") : fs::path(a.out).parent_path();
   std::string why;
-  if (!write_output_set(dir.string(), r.files, a.force, &why)) {
+  // The set's manifest is named after its chart: two charts imported into one folder keep theirs apart.
+  const std::string manifest = fs::path(a.out).stem().string() + ".manifest";
+  if (!write_output_set(dir.string(), manifest, r.files, a.force, &why)) {
     err << fmt::format("error: {}\n", why);
     return kExitFailure;
   }
   for (const auto& f : r.files) err << fmt::format("wrote {}\n", (dir / f.first).string());
+  err << fmt::format("wrote {} (the set's manifest, docs/hardening.md)\n", (dir / manifest).string());
   return kExitOk;
 }
 

@@ -168,7 +168,7 @@ int linearize_cmd(const LinearizeArgs& a, std::ostream& out, std::ostream& err) 
     freqs = *f;
   }
   std::unique_ptr<OutputSet> set;
-  if (!a.out.empty() && !(set = OutputSet::open(a.out, {"poles.csv", "response.csv"}, a.force, &why))) {
+  if (!a.out.empty() && !(set = OutputSet::open(a.out, {"linearize.manifest", {"poles.csv", "response.csv"}}, a.force, &why))) {
     err << "error: " << why << '\n';
     return kExitFailure;
   }

@@ -7,6 +7,8 @@
 #include "engine/text.hpp"
 #include "runtime/cli/command.hpp"
 #include "runtime/sim/experiment_report.hpp"
+#include "runtime/sim/simulation.hpp"
+#include "runtime/io/manifest.hpp"
 #include "runtime/io/output.hpp"
 #include "runtime/io/plot.hpp"
 #include "runtime/io/provenance.hpp"
@@ -28,6 +30,9 @@ int plot_trace(const PlotArgs& a, std::ostream& out, std::ostream& err) {
     err << fmt::format("error: cannot read trace '{}'\n", a.trace);
     return kExitInvalid;
   }
+  // A trace of a set that is not the one its manifest lists: say so, and leave the manifest be.
+  const std::string mismatch = set_mismatch(a.trace, *text);
+  if (!mismatch.empty()) err << "warning: " << mismatch << '\n';
   std::string why;
   const auto table = read_trace_csv(*text, a.trace, &why);
   if (!table) {
@@ -57,8 +62,25 @@ int plot_trace(const PlotArgs& a, std::ostream& out, std::ostream& err) {
     err << "error: " << why << '\n';
     return kExitFailure;
   }
-  out << fmt::format("plot: {} ({} signal(s), {} rows{})\n", path, table->names.size(), table->time.size(),
-                     roles.empty() ? "" : ", experiment panels");
+  // Redrawn as the plot.svg of a run's whole set, beside its trace, the plot is of that set: its manifest says so.
+  // A plot under another name is the user's file, not the run's.
+  const OutputFamily run = run_output_family();
+  const std::string manifest = manifest_listing(a.trace);
+  const std::string plot_name = std::filesystem::path(path).filename().string();
+  const auto folder = [](const std::string& p) {
+    const auto d = std::filesystem::path(p).parent_path();
+    return d.empty() ? std::filesystem::path(".") : d;
+  };
+  std::error_code ec2;
+  const bool in_set = !manifest.empty() && mismatch.empty() &&
+                      std::filesystem::path(manifest).filename() == run.manifest && plot_name == "plot.svg" &&
+                      std::filesystem::equivalent(folder(path), folder(manifest), ec2);
+  if (in_set && !update_manifest(manifest, plot_name, svg, &why)) {
+    err << fmt::format("error: the plot is written, but {}: {} no longer lists it whole\n", why, manifest);
+    return kExitFailure;
+  }
+  out << fmt::format("plot: {} ({} signal(s), {} rows{}{})\n", path, table->names.size(), table->time.size(),
+                     roles.empty() ? "" : ", experiment panels", in_set ? ", in " + manifest : "");
   return kExitOk;
 }
 

@@ -22,6 +22,7 @@
 #include "runtime/cli/chart_args.hpp"
 #include "runtime/cli/command.hpp"
 #include "runtime/cli/progress.hpp"
+#include "runtime/io/manifest.hpp"
 #include "runtime/io/output.hpp"
 #include "runtime/sim/experiment_report.hpp"
 #include "runtime/io/plot.hpp"
@@ -38,7 +39,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kCsv = "sweep.csv", kSvg = "sweep.svg", kShard = "shard.txt", kPartial = "sweep.partial.csv";
+const std::string kCsv = "sweep.csv", kSvg = "sweep.svg", kShard = "shard.txt", kPartial = "sweep.partial.csv",
+                  kManifest = "sweep.manifest";
 // The line that marks the journal as unfinished ("partial:", not part of the sweep's identity).
 constexpr const char* kPartialNote = "partial: the rows of the variants finished so far; the same command with --resume "
                                      "completes the sweep";
@@ -310,7 +312,7 @@ int sweep(const SweepArgs& a, std::ostream& out, std::ostream& err) {
     return kExitInvalid;
   }
   // Both shapes of the folder are one family: a sweep into a folder of a sharded one replaces it whole.
-  const auto set = OutputSet::open(a.out, {kCsv, kShard, kSvg, kPartial}, a.force || a.resume, &why);
+  const auto set = OutputSet::open(a.out, {kManifest, {kCsv, kShard, kSvg, kPartial}}, a.force || a.resume, &why);
   if (!set) {
     err << "error: " << why << '\n';
     return kExitFailure;
@@ -570,7 +572,13 @@ int merge(const MergeArgs& a, std::ostream& out, std::ostream& err) {
   std::vector<bool> seen;
   for (const auto& dir : a.shards) {
     const std::string meta_path = (fs::path(dir) / kShard).string(), csv_path = (fs::path(dir) / kCsv).string();
-    std::ifstream meta_in(meta_path);
+    // Each file checked against the shard's manifest, so that a shard being published is not merged half old.
+    const auto meta_text = read_file(meta_path);
+    if (const std::string w = meta_text ? set_mismatch(meta_path, *meta_text) : std::string(); !w.empty()) {
+      err << "error: " << w << "; nothing merged\n";
+      return kExitInvalid;
+    }
+    std::istringstream meta_in(meta_text.value_or(""));
     std::string line, word;
     std::size_t i = 0, n = 0, k = 0, p = 0;
     bool header = false;
@@ -607,11 +615,13 @@ int merge(const MergeArgs& a, std::ostream& out, std::ostream& err) {
       return kExitInvalid;
     }
     seen[i - 1] = true;
-    std::ifstream csv_in(csv_path, std::ios::binary);
-    std::ostringstream text;
-    text << csv_in.rdbuf();
-    auto t = csv_in ? parse_sweep_csv(text.str(), params, csv_path, &why) : std::nullopt;
-    if (!csv_in) why = "cannot read " + csv_path;
+    const auto csv_text = read_file(csv_path);
+    auto t = csv_text ? parse_sweep_csv(*csv_text, params, csv_path, &why) : std::nullopt;
+    if (!csv_text) why = "cannot read " + csv_path;
+    if (const std::string w = csv_text ? set_mismatch(csv_path, *csv_text) : std::string(); !w.empty()) {
+      t.reset();
+      why = w + "; nothing merged";
+    }
     if (!t) {
       err << "error: " << why << '\n';
       return kExitInvalid;
@@ -658,7 +668,7 @@ int merge(const MergeArgs& a, std::ostream& out, std::ostream& err) {
     return kExitInvalid;
   }
   const std::string head = comment_head(first_identity);
-  const auto set = OutputSet::open(a.out, {kCsv, kShard, kSvg, kPartial}, a.force, &why);
+  const auto set = OutputSet::open(a.out, {kManifest, {kCsv, kShard, kSvg, kPartial}}, a.force, &why);
   if (!set || !set->add(kCsv, head + merged->csv(), &why) ||
       !set->add(kSvg, with_metadata(plot_table(*merged, chart_name), head), &why) || !set->publish(&why)) {
     err << "error: " << why << '\n';

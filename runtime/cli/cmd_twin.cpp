@@ -60,7 +60,8 @@ int twin(const TwinArgs& a, std::ostream& out, std::ostream& err) {
     err << "error: " << why << '\n';
     return kExitInvalid;
   }
-  const auto set = OutputSet::open(a.out, {"twin.csv", "twin.mat", "twin_summary.csv", "twin.svg"}, a.force, &why);
+  const auto set = OutputSet::open(a.out, {"twin.manifest", {"twin.csv", "twin.mat", "twin_summary.csv", "twin.svg"}}, a.force,
+                                   &why);
   if (!set) {
     err << "error: " << why << '\n';
     return kExitFailure;

@@ -17,6 +17,9 @@
 
 #include <fmt/format.h>
 
+#include "runtime/io/manifest.hpp"
+#include "runtime/io/sha256.hpp"
+
 namespace fbc {
 
 namespace fs = std::filesystem;
@@ -231,11 +234,13 @@ void set_stop_note(const std::string& note) {
   g_stop_note_set.store(true);
 }
 
-std::unique_ptr<OutputSet> OutputSet::open(const std::string& dir_arg, std::vector<std::string> family, bool force,
+std::unique_ptr<OutputSet> OutputSet::open(const std::string& dir_arg, const OutputFamily& family, bool force,
                                            std::string* why) {
   std::unique_ptr<OutputSet> s(new OutputSet);
   s->dir_ = normal_dir(dir_arg);
-  s->family_ = std::move(family);
+  s->manifest_ = family.manifest;
+  s->family_ = family.files;
+  s->family_.push_back(family.manifest);
   s->force_ = force;
   const std::string& dir = s->dir_;
   switch (kind_of(dir)) {
@@ -336,6 +341,14 @@ std::FILE* OutputSet::scratch(const std::string& name, std::string* why) { retur
 
 bool OutputSet::publish(std::string* why) {
   for (const auto& f : scratch_) unlink(staging_path(f).c_str());
+  // The manifest, from what was staged (read back: a trace is written as a stream), before signals are held.
+  std::vector<ManifestEntry> entries;
+  for (const auto& f : staged_) {
+    entries.push_back({f, ""});
+    if (!sha256_of_file(staging_path(f), &entries.back().sha256, why)) return false;
+  }
+  if (!add(manifest_, manifest_text(entries), why)) return false;
+  staged_.pop_back();  // published last, on its own
   const HoldStops hold;
   const fs::path p(dir_);
   FolderLock lock(p.has_parent_path() ? p.parent_path().string() : ".");
@@ -392,15 +405,29 @@ bool OutputSet::publish(std::string* why) {
     unregister_temporary(registration_);
     return true;
   }
-  // The user's things beside the set: file by file, the old set's leftovers removed after.
+  // The user's things beside the set: the old manifest goes first (the old set
+  // is no longer whole), then file by file, the old set's leftovers, and the
+  // new manifest last (the new set is whole).
+  if (unlink(path(manifest_).c_str()) != 0 && errno != ENOENT) {
+    *why = fmt::format("cannot publish into '{}': cannot remove the old '{}': {}", dir_, path(manifest_), error_text());
+    return false;
+  }
   for (const auto& f : staged_)
     if (rename((fs::path(stage_) / f).c_str(), path(f).c_str()) != 0) {
-      *why = fmt::format("cannot publish '{}': {}", path(f), error_text());
+      *why = fmt::format("cannot publish '{}': {}; the folder holds part of this run's files and no '{}', so no "
+                         "reader takes them for a whole set",
+                         path(f), error_text(), manifest_);
       return false;
     }
   for (const auto& f : family_)
-    if (std::find(staged_.begin(), staged_.end(), f) == staged_.end() && exists_no_follow(path(f)))
+    if (f != manifest_ && std::find(staged_.begin(), staged_.end(), f) == staged_.end() && exists_no_follow(path(f)))
       fs::remove(path(f), ec);
+  if (rename(staging_path(manifest_).c_str(), path(manifest_).c_str()) != 0) {
+    *why = fmt::format("cannot publish '{}': {}; the folder holds this run's files but no manifest, so no reader takes "
+                       "them for a whole set",
+                       path(manifest_), error_text());
+    return false;
+  }
   published_ = true;
   rmdir(stage_.c_str());
   unregister_temporary(registration_);
@@ -426,10 +453,11 @@ TemporaryFolder::~TemporaryFolder() {
   unregister_temporary(registration_);
 }
 
-bool write_output_set(const std::string& dir, const OutputFiles& files, bool force, std::string* why) {
+bool write_output_set(const std::string& dir, const std::string& manifest, const OutputFiles& files, bool force,
+                      std::string* why) {
   std::vector<std::string> names;
   for (const auto& f : files) names.push_back(f.first);
-  auto set = OutputSet::open(dir, names, force, why);
+  auto set = OutputSet::open(dir, {manifest, names}, force, why);
   if (!set) return false;
   for (const auto& [name, content] : files)
     if (!set->add(name, content, why)) return false;

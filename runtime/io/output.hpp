@@ -30,19 +30,27 @@ void set_stop_note(const std::string& note);
 // The files of one result, by name, with their contents.
 using OutputFiles = std::vector<std::pair<std::string, std::string>>;
 
+// What one command writes into an output folder: every name it may write, and
+// its manifest's name (runtime/io/manifest.hpp), which is added to the names.
+struct OutputFamily {
+  std::string manifest;            // "run.manifest"
+  std::vector<std::string> files;  // "trace.csv", ...
+};
+
 // One command's files in one folder, staged in a private temporary folder and
-// published together. Where the folder is new, or holds nothing but files of
-// this command (its `family`), publishing is one rename of the whole folder:
-// a reader sees the old set or the new one, never a mix. Where it holds other
-// things of the user's (say `--out .`), the files are renamed in one by one
-// (each whole, each with its run's provenance): concurrent runs are kept apart
-// by a lock, but a reader may see a new file beside an old one for that moment.
+// published together, the manifest last. Where the folder is new, or holds
+// nothing but files of this command (its family), publishing is one rename of
+// the whole folder: a reader sees the old set or the new one, never a mix.
+// Where it holds other things of the user's (say `--out .`), the old manifest
+// is removed, the files are renamed in one by one, and the new manifest comes
+// last: a reader that checks what it read against the manifest never takes a
+// mix (concurrent runs are kept apart by a lock).
 class OutputSet {
  public:
-  // `family`: every name the command may write into `dir`. Fails (with why)
-  // when `dir` is a file or a link, cannot be made or written, or holds one of
-  // `family` and !force. Nothing is created in `dir` itself before publish().
-  static std::unique_ptr<OutputSet> open(const std::string& dir, std::vector<std::string> family, bool force,
+  // Fails (with why) when `dir` is a file or a link, cannot be made or written,
+  // or holds one of `family` and !force. Nothing is created in `dir` itself
+  // before publish().
+  static std::unique_ptr<OutputSet> open(const std::string& dir, const OutputFamily& family, bool force,
                                          std::string* why);
   ~OutputSet();  // unpublished: the staged files are removed
   OutputSet(const OutputSet&) = delete;
@@ -62,7 +70,7 @@ class OutputSet {
   // it runs (a Journal): not taken for another run's, removed when the set is published.
   void keep_in_place(const std::string& name) { in_place_.push_back(name); }
 
-  // Publishes the staged files and removes the family's files not among them.
+  // Publishes the staged files with their manifest and removes the family's files not among them.
   // Under --force the last set published wins whole; without it, a set that
   // another run published meanwhile is kept and this one is refused.
   bool publish(std::string* why);
@@ -71,6 +79,7 @@ class OutputSet {
   OutputSet() = default;
   std::FILE* open_new(const std::string& name, bool scratch, std::string* why);
   std::string dir_, stage_;
+  std::string manifest_;
   std::vector<std::string> family_, staged_, scratch_, in_place_;
   bool force_ = false, inside_ = false, published_ = false;
   int registration_ = -1;
@@ -118,8 +127,9 @@ class TemporaryFolder {
   int registration_ = -1;
 };
 
-// Stages and publishes `files` as one set (OutputSet::open, add, publish).
-bool write_output_set(const std::string& dir, const OutputFiles& files, bool force, std::string* why);
+// Stages and publishes `files` as one set with its manifest (OutputSet::open, add, publish).
+bool write_output_set(const std::string& dir, const std::string& manifest, const OutputFiles& files, bool force,
+                      std::string* why);
 
 // One file, written beside `path` under a random name and renamed into place:
 // never a truncated file, never through a link planted at `path`. Without

@@ -300,7 +300,7 @@ bool TraceRecording::write_csv(OutputSet& set, const std::string& head, std::str
   return ok || failed(e ? e : EIO);
 }
 
-std::vector<std::string> run_output_family() { return {"trace.csv", "trace.mat", "summary.csv", "plot.svg"}; }
+OutputFamily run_output_family() { return {"run.manifest", {"trace.csv", "trace.mat", "summary.csv", "plot.svg"}}; }
 
 std::string status_line(const RunResult& r) {
   return r.fault ? "status: incomplete: " + *r.fault : "status: complete";

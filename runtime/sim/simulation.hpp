@@ -17,6 +17,7 @@
 #include "engine/compiled_chart.hpp"
 #include "runtime/sim/experiment_report.hpp"
 #include "runtime/sim/replay.hpp"
+#include "runtime/io/output.hpp"
 #include "runtime/io/trace.hpp"
 #include "runtime/io/trace_mat.hpp"
 #include "runtime/io/trace_stream.hpp"
@@ -110,8 +111,8 @@ struct RunOutputs {
   bool summary = false;  // summary.csv (experiments)
   bool plot = false;     // plot.svg
 };
-// Every file a run may write: a run replaces them all, so no file of an earlier run stays beside its set.
-std::vector<std::string> run_output_family();
+// Every file a run may write, and its manifest: a run replaces them all, so no file of an earlier run stays beside its set.
+OutputFamily run_output_family();
 
 // Stages the trace (trace.csv and/or trace.mat, as `trace` was started) and,
 // as asked, summary.csv and plot.svg, each carrying the provenance and the

@@ -29,6 +29,7 @@ const std::map<std::string, std::string> kMissingInput = {
     {"export", "export --to plcopen /nowhere/c.xml"},
     {"import", "import plcopen /nowhere/p.xml"},
     {"draw", "draw /nowhere/c.xml"},
+    {"verify", "verify /nowhere/out"},
 };
 
 std::vector<std::string> commands_in_help() {

@@ -57,14 +57,14 @@ TEST_CASE("output set: published whole into a new folder, nothing left beside it
   const fs::path dir = tmp.path() / "out";
   std::string why;
   {
-    auto set = OutputSet::open(dir.string(), {"a.csv", "b.svg"}, false, &why);
+    auto set = OutputSet::open(dir.string(), {"m.manifest", {"a.csv", "b.svg"}}, false, &why);
     REQUIRE(set);
     CHECK(set->add("a.csv", "1\n", &why));
     CHECK(!fs::exists(dir));  // nothing visible before publish
     CHECK(set->add("b.svg", "<svg/>", &why));
     REQUIRE(set->publish(&why));
   }
-  CHECK(listing(dir) == "a.csv b.svg ");
+  CHECK(listing(dir) == "a.csv b.svg m.manifest ");
   CHECK(listing(tmp.path()) == "out ");  // no staging folder left
   CHECK(read_file((dir / "a.csv").string()) == "1\n");
   CHECK((fs::status(dir).permissions() & fs::perms::others_read) != fs::perms::none);  // not mkdtemp's 0700
@@ -75,7 +75,7 @@ TEST_CASE("output set: a set never published leaves nothing, not even its folder
   const fs::path dir = tmp.path() / "new" / "out";
   std::string why;
   {
-    auto set = OutputSet::open(dir.string(), {"a.csv"}, false, &why);
+    auto set = OutputSet::open(dir.string(), {"m.manifest", {"a.csv"}}, false, &why);
     REQUIRE(set);
     CHECK(set->add("a.csv", "half", &why));
   }  // a failed run: destroyed unpublished
@@ -87,15 +87,15 @@ TEST_CASE("output set: --force replaces the family whole; without it a file of t
   TempDir tmp;
   const fs::path dir = tmp.path() / "out";
   std::string why;
-  REQUIRE(write_output_set(dir.string(), {{"trace.csv", "old"}, {"plot.svg", "old plot"}}, false, &why));
-  CHECK(!OutputSet::open(dir.string(), {"trace.csv", "plot.svg"}, false, &why));
+  REQUIRE(write_output_set(dir.string(), "run.manifest", {{"trace.csv", "old"}, {"plot.svg", "old plot"}}, false, &why));
+  CHECK(!OutputSet::open(dir.string(), {"run.manifest", {"trace.csv", "plot.svg"}}, false, &why));
   CHECK(why == "'" + (dir / "trace.csv").string() + "' already exists; pass --force to overwrite it, or choose another --out");
-  auto set = OutputSet::open(dir.string(), {"trace.csv", "plot.svg"}, true, &why);
+  auto set = OutputSet::open(dir.string(), {"run.manifest", {"trace.csv", "plot.svg"}}, true, &why);
   REQUIRE(set);
   CHECK(set->add("trace.csv", "new", &why));
   REQUIRE(set->publish(&why));
   // The old plot is of the old run: it does not stay beside the new trace.
-  CHECK(listing(dir) == "trace.csv ");
+  CHECK(listing(dir) == "run.manifest trace.csv ");
   CHECK(read_file((dir / "trace.csv").string()) == "new");
   CHECK(listing(tmp.path()) == "out ");
 }
@@ -108,11 +108,11 @@ TEST_CASE("output set: the user's own files in the folder are kept", "[output]")
   tmp.write("out/trace.csv", "old");
   tmp.write("out/plot.svg", "old plot");
   std::string why;
-  auto set = OutputSet::open(dir.string(), {"trace.csv", "plot.svg"}, true, &why);
+  auto set = OutputSet::open(dir.string(), {"run.manifest", {"trace.csv", "plot.svg"}}, true, &why);
   REQUIRE(set);
   CHECK(set->add("trace.csv", "new", &why));
   REQUIRE(set->publish(&why));
-  CHECK(listing(dir) == "notes readme.txt trace.csv ");
+  CHECK(listing(dir) == "notes readme.txt run.manifest trace.csv ");
   CHECK(read_file((dir / "readme.txt").string()) == "mine");
   CHECK(read_file((dir / "trace.csv").string()) == "new");
 }
@@ -124,8 +124,8 @@ TEST_CASE("output set: two sets into one folder: without --force the second is r
   std::string why;
   for (const bool force : {false, true}) {
     fs::remove_all(dir);
-    auto a = OutputSet::open(dir.string(), {"x", "y"}, force, &why);
-    auto b = OutputSet::open(dir.string(), {"x", "y"}, force, &why);  // both opened before either publishes
+    auto a = OutputSet::open(dir.string(), {"m.manifest", {"x", "y"}}, force, &why);
+    auto b = OutputSet::open(dir.string(), {"m.manifest", {"x", "y"}}, force, &why);  // both opened before either publishes
     REQUIRE(a);
     REQUIRE(b);
     CHECK(a->add("x", "a", &why));
@@ -135,7 +135,7 @@ TEST_CASE("output set: two sets into one folder: without --force the second is r
     CHECK(b->publish(&why) == force);
     if (!force) CHECK(why.find("appeared while this run ran") != std::string::npos);
     b.reset();
-    CHECK(listing(dir) == (force ? "x " : "x y "));
+    CHECK(listing(dir) == (force ? "m.manifest x " : "m.manifest x y "));
     CHECK(read_file((dir / "x").string()) == (force ? "b" : "a"));
     CHECK(listing(tmp.path()) == "out ");
   }
@@ -149,15 +149,15 @@ TEST_CASE("output set: links are never written through", "[output]") {
   fs::create_symlink(victim, dir / "trace.csv");
   std::string why;
   // A link under a result's name counts as that result: refused without --force.
-  CHECK(!OutputSet::open(dir.string(), {"trace.csv"}, false, &why));
-  REQUIRE(write_output_set(dir.string(), {{"trace.csv", "new"}}, true, &why));
+  CHECK(!OutputSet::open(dir.string(), {"run.manifest", {"trace.csv"}}, false, &why));
+  REQUIRE(write_output_set(dir.string(), "run.manifest", {{"trace.csv", "new"}}, true, &why));
   CHECK(read_file(victim) == "precious");
   CHECK(!fs::is_symlink(dir / "trace.csv"));
   CHECK(read_file((dir / "trace.csv").string()) == "new");
 
   // The output folder itself a link: refused, with what to do.
   fs::create_directory_symlink(dir, tmp.path() / "link");
-  CHECK(!OutputSet::open((tmp.path() / "link").string(), {"trace.csv"}, true, &why));
+  CHECK(!OutputSet::open((tmp.path() / "link").string(), {"run.manifest", {"trace.csv"}}, true, &why));
   CHECK(why.find("is a symbolic link; fbchart does not write through links") != std::string::npos);
 
   // One file: a link at its place is replaced, not followed.
@@ -189,7 +189,7 @@ TEST_CASE("fbchart run: two runs at once into one --out: never both without --fo
       CHECK(codes == "a=0\nb=0\n");
     else
       CHECK((codes == "a=0\nb=1\n" || codes == "a=1\nb=0\n"));
-    CHECK(listing(out) == "plot.svg trace.csv ");
+    CHECK(listing(out) == "plot.svg run.manifest trace.csv ");
     const std::string s = set_line(out + "/trace.csv");
     CHECK((s == "rate=3" || s == "rate=5"));
     CHECK(set_line(out + "/plot.svg") == s);  // one run's set

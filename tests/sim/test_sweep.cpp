@@ -1,6 +1,7 @@
 // fbchart sweep: variants, figures against hand computation, results
 // independent of the job count, shards merged into the single run's table.
 #include <catch2/catch.hpp>
+#include <filesystem>
 #include <fstream>
 
 #include <cmath>
@@ -13,6 +14,7 @@
 
 using namespace fbc;
 using namespace fbc::testing;
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -245,6 +247,12 @@ TEST_CASE("sweep: the table is the same whatever the job count, and merged shard
     std::ofstream(dir.file("s2/shard.txt"), std::ios::trunc) << t;
     return run_fbchart("sweep-merge" + shards + " --out '" + dir.file("m3") + "'");
   };
+  // A shard.txt that is not the one its manifest lists is refused first.
+  m = doctored("variants 6", "variants 7");
+  CHECK(m.exit_code == 2);
+  CHECK_THAT(m.err, Catch::Contains("s2/shard.txt' is not the file " + dir.file("s2/sweep.manifest") + " lists"));
+  // Without manifests (shards written by hand, or by an fbchart older than manifests) the counts are checked.
+  for (int i = 1; i <= 4; ++i) fs::remove(dir.file("s" + std::to_string(i) + "/sweep.manifest"));
   m = doctored("variants 6", "variants 1000000000000000");
   CHECK(m.exit_code == 2);
   CHECK_THAT(m.err, Catch::Contains("says 1000000000000000 variants; a sweep has at most 10000000"));

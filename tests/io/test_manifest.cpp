@@ -1,0 +1,151 @@
+// The manifest of an output set: written last, in sha256sum's format, so that
+// a reader that checks what it read never takes a mix of two runs (issue 16).
+#include <catch2/catch.hpp>
+#include <atomic>
+#include <filesystem>
+#include <optional>
+#include <thread>
+
+#include "engine/text.hpp"
+#include "runtime/io/manifest.hpp"
+#include "runtime/io/output.hpp"
+#include "runtime/io/sha256.hpp"
+#include "tests/support/chart_fixture.hpp"
+
+using namespace fbc;
+using namespace fbc::testing;
+namespace fs = std::filesystem;
+
+
+TEST_CASE("manifest: its text is sha256sum's, sorted, with escaped names read back as they were", "[output][manifest]") {
+  const std::string a(64, 'a'), b(64, 'b'), c(64, 'c');
+  const std::string text = manifest_text({{"trace.csv", a}, {"plot.svg", b}, {"odd\\na\nme", c}});
+  CHECK(text == "\\" + c + "  odd\\\\na\\nme\n" + b + "  plot.svg\n" + a + "  trace.csv\n");
+  std::string why;
+  const auto back = parse_manifest(text, "m", &why);
+  REQUIRE(back);
+  REQUIRE(back->size() == 3);
+  CHECK((*back)[0].name == "odd\\na\nme");
+  CHECK((*back)[0].sha256 == c);
+  CHECK((*back)[2].name == "trace.csv");
+  // Binary mode's '*' is the same on Linux.
+  CHECK(parse_manifest(a + " *trace.csv\n", "m", &why));
+}
+
+TEST_CASE("manifest: a line that is not one is refused at its line, and so is a name with a path", "[output][manifest]") {
+  const std::string a(64, 'a');
+  std::string why;
+  CHECK(!parse_manifest(a + "  x\n" + a.substr(1) + "  y\n", "out/run.manifest", &why));
+  CHECK(why.rfind("out/run.manifest:2: not a manifest line", 0) == 0);
+  CHECK(!parse_manifest(std::string(64, 'A') + "  x\n", "m", &why));  // sha256sum writes lowercase
+  CHECK(!parse_manifest(a + " x\n", "m", &why));
+  CHECK(!parse_manifest(a + "  ../trace.csv\n", "m", &why));
+  CHECK(why == "m:1: '../trace.csv' is not a file of this folder: a manifest lists names without a path");
+  CHECK(!parse_manifest(a + "  ..\n", "m", &why));
+}
+
+TEST_CASE("output set: its manifest, written last, lists each file with its SHA-256, and sha256sum -c agrees",
+          "[output][manifest]") {
+  TempDir tmp;
+  const fs::path dir = tmp.path() / "out";
+  std::string why;
+  const std::string big(3 * 1024 * 1024 + 17, 'x');  // more than the hash's read buffer
+  REQUIRE(write_output_set(dir.string(), "run.manifest", {{"trace.csv", big}, {"summary.csv", "s\n"}}, false, &why));
+  // Independently: the FIPS vector of "abc" hashed by the same code as the chart files, and the digests here.
+  CHECK(testing::read_file((dir / "run.manifest").string()) ==
+        sha256_hex("s\n") + "  summary.csv\n" + sha256_hex(big) + "  trace.csv\n");
+  std::string hex;
+  REQUIRE(sha256_of_file((dir / "summary.csv").string(), &hex, &why));
+  CHECK(hex == sha256_hex("s\n"));
+  const auto r = run_command("cd '" + dir.string() + "' && sha256sum --strict -c run.manifest");
+  CHECK(r.exit_code == 0);
+  CHECK(r.out == "summary.csv: OK\ntrace.csv: OK\n");
+  std::vector<std::string> names;
+  CHECK(check_manifest((dir / "run.manifest").string(), &names).empty());
+  CHECK(names == std::vector<std::string>{"summary.csv", "trace.csv"});
+}
+
+TEST_CASE("manifest: a changed, missing or linked file of a set is named, with why", "[output][manifest]") {
+  TempDir tmp;
+  const fs::path dir = tmp.path() / "out";
+  std::string why;
+  REQUIRE(write_output_set(dir.string(), "run.manifest", {{"a", "1"}, {"b", "2"}, {"c", "3"}}, false, &why));
+  tmp.write("out/a", "changed");
+  fs::remove(dir / "b");
+  fs::remove(dir / "c");
+  fs::create_symlink(tmp.write("elsewhere", "3"), dir / "c");
+  std::vector<std::string> names;
+  const auto problems = check_manifest((dir / "run.manifest").string(), &names);
+  REQUIRE(problems.size() == 3);
+  CHECK(problems[0] == "'" + (dir / "a").string() + "' is not the file the manifest lists (its SHA-256 is " +
+                           sha256_hex("changed") + ", the manifest's " + sha256_hex("1") + ")");
+  CHECK(problems[1] == "cannot read '" + (dir / "b").string() + "': No such file or directory");
+  CHECK(problems[2] == "cannot read '" + (dir / "c").string() + "': it is a symbolic link");
+  CHECK(set_mismatch((dir / "a").string(), "changed") ==
+        "'" + (dir / "a").string() + "' is not the file " + (dir / "run.manifest").string() +
+            " lists: it was changed since, or another run is publishing into its folder now (then read it again)");
+  CHECK(set_mismatch((dir / "a").string(), "1").empty());
+  CHECK(set_mismatch((dir / "elsewhere").string(), "x").empty());  // no manifest lists it
+}
+
+TEST_CASE("output set beside the user's files: a publish cut half-way leaves no manifest, old or new",
+          "[output][manifest]") {
+  TempDir tmp;
+  const fs::path dir = tmp.path() / "out";
+  std::string why;
+  tmp.write("out/mine.txt", "the user's");
+  REQUIRE(write_output_set(dir.string(), "run.manifest", {{"a.csv", "old"}, {"b.csv", "old"}}, false, &why));
+  // b.csv becomes a folder holding a file: renaming the new b.csv onto it fails, after a.csv is in place.
+  fs::remove(dir / "b.csv");
+  tmp.write("out/b.csv/inside", "x");
+  CHECK(!write_output_set(dir.string(), "run.manifest", {{"a.csv", "new"}, {"b.csv", "new"}}, true, &why));
+  CHECK(why.find("no 'run.manifest', so no reader takes them for a whole set") != std::string::npos);
+  CHECK(testing::read_file((dir / "a.csv").string()) == "new");
+  CHECK(!fs::exists(dir / "run.manifest"));  // the old one went first: it no longer speaks for the folder
+  std::vector<std::string> names;
+  CHECK(check_manifest((dir / "run.manifest").string(), &names) ==
+        std::vector<std::string>{(dir / "run.manifest").string() + ": there is no manifest"});
+}
+
+TEST_CASE("output set beside the user's files: a reader that checks the manifest never takes a mix of two runs",
+          "[output][manifest]") {
+  TempDir tmp;
+  const fs::path dir = tmp.path() / "out";
+  tmp.write("out/mine.txt", "the user's");  // so each set is published file by file
+  const std::vector<std::string> files = {"a.csv", "b.csv", "c.csv"};
+  std::atomic<bool> done{false};
+  std::atomic<int> published{0};
+  std::thread writer([&] {
+    for (int run = 0; run < 300; ++run) {
+      OutputFiles set;
+      for (const auto& f : files) set.push_back({f, "run " + std::to_string(run) + " " + std::string(run % 7 * 100, '.')});
+      std::string why;
+      if (write_output_set(dir.string(), "run.manifest", set, true, &why)) ++published;
+    }
+    done = true;
+  });
+  // The reader's protocol (docs/hardening.md): the manifest, then the files, each checked against it.
+  int taken = 0, mixed = 0;
+  auto read_set = [&] {
+    const auto m = fbc::read_file((dir / "run.manifest").string());
+    std::string why;
+    const auto entries = m ? parse_manifest(*m, "m", &why) : std::nullopt;
+    if (!entries || entries->size() != files.size()) return;
+    std::vector<std::string> contents;
+    for (const auto& e : *entries) {
+      const auto c = fbc::read_file((dir / e.name).string());
+      if (!c || sha256_hex(*c) != e.sha256) return;  // not whole now: read again
+      contents.push_back(c->substr(0, c->find(' ', 4)));
+    }
+    ++taken;
+    if (contents[0] != contents[1] || contents[1] != contents[2]) ++mixed;
+  };
+  while (!done) read_set();
+  writer.join();
+  read_set();
+  CHECK(published == 300);
+  CHECK(taken >= 1);  // the last set, at least, is whole
+  CHECK(mixed == 0);
+  std::vector<std::string> names;
+  CHECK(check_manifest((dir / "run.manifest").string(), &names).empty());
+}
