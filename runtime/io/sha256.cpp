@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <array>
 #include <cerrno>
 #include <cstdint>
@@ -12,6 +13,10 @@
 #include <vector>
 
 #include <fmt/format.h>
+
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
 
 namespace fbc {
 
@@ -55,6 +60,66 @@ void compress(std::array<std::uint32_t, 8>& h, const unsigned char* block) {
   h[0] += a, h[1] += b, h[2] += c, h[3] += d, h[4] += e, h[5] += f, h[6] += g, h[7] += hh;
 }
 
+void compress_portable(std::array<std::uint32_t, 8>& h, const unsigned char* p, std::size_t blocks) {
+  for (; blocks > 0; --blocks, p += 64) compress(h, p);
+}
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+// The x86 SHA extensions: four rounds an instruction pair, some eight times the
+// portable code's speed, so hashing a set's files at publish costs little next
+// to writing them. Their state is held as ABEF and CDGH.
+__attribute__((target("sha,sse4.1,ssse3"))) void compress_sha_ni(std::array<std::uint32_t, 8>& h,
+                                                                 const unsigned char* p, std::size_t blocks) {
+  const __m128i big_endian = _mm_set_epi64x(0x0c0d0e0f08090a0bLL, 0x0405060700010203LL);
+  __m128i dcba = _mm_loadu_si128(reinterpret_cast<const __m128i*>(&h[0]));
+  __m128i hgfe = _mm_loadu_si128(reinterpret_cast<const __m128i*>(&h[4]));
+  const __m128i cdab = _mm_shuffle_epi32(dcba, 0xB1);
+  const __m128i efgh = _mm_shuffle_epi32(hgfe, 0x1B);
+  __m128i abef = _mm_alignr_epi8(cdab, efgh, 8);
+  __m128i cdgh = _mm_blend_epi16(efgh, cdab, 0xF0);
+  for (; blocks > 0; --blocks, p += 64) {
+    const __m128i abef_in = abef, cdgh_in = cdgh;
+    __m128i w[4];  // w[g % 4]: the schedule's words 4g .. 4g+3
+#pragma GCC unroll 16
+    for (int g = 0; g < 16; ++g) {
+      if (g < 4) {
+        w[g] = _mm_shuffle_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p + 16 * g)), big_endian);
+      } else {  // W[t] = s1(W[t-2]) + W[t-7] + s0(W[t-15]) + W[t-16], four at once
+        __m128i x = _mm_sha256msg1_epu32(w[g % 4], w[(g + 1) % 4]);
+        x = _mm_add_epi32(x, _mm_alignr_epi8(w[(g + 3) % 4], w[(g + 2) % 4], 4));
+        w[g % 4] = _mm_sha256msg2_epu32(x, w[(g + 3) % 4]);
+      }
+      const __m128i wk = _mm_add_epi32(w[g % 4], _mm_loadu_si128(reinterpret_cast<const __m128i*>(&kK[4 * g])));
+      cdgh = _mm_sha256rnds2_epu32(cdgh, abef, wk);
+      abef = _mm_sha256rnds2_epu32(abef, cdgh, _mm_shuffle_epi32(wk, 0x0E));
+    }
+    abef = _mm_add_epi32(abef, abef_in);
+    cdgh = _mm_add_epi32(cdgh, cdgh_in);
+  }
+  const __m128i feba = _mm_shuffle_epi32(abef, 0x1B);
+  const __m128i dchg = _mm_shuffle_epi32(cdgh, 0xB1);
+  dcba = _mm_blend_epi16(feba, dchg, 0xF0);
+  hgfe = _mm_alignr_epi8(dchg, feba, 8);
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(&h[0]), dcba);
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(&h[4]), hgfe);
+}
+#endif
+
+using Compress = void (*)(std::array<std::uint32_t, 8>&, const unsigned char*, std::size_t);
+
+// Chosen once, by what the CPU has (FBCHART_SHA256=portable forces the portable code, for its test).
+Compress chosen_compress() {
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+  const char* force = std::getenv("FBCHART_SHA256");
+  if (!(force && std::string_view(force) == "portable") && __builtin_cpu_supports("sha") &&
+      __builtin_cpu_supports("sse4.1") && __builtin_cpu_supports("ssse3"))
+    return compress_sha_ni;
+#endif
+  return compress_portable;
+}
+
+const Compress g_compress = chosen_compress();
+
 }  // namespace
 
 Sha256::Sha256() : h_{0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a, 0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19} {}
@@ -68,10 +133,12 @@ void Sha256::update(std::string_view data) {
     std::memcpy(block_.data() + buffered_, p, take);
     buffered_ += take, p += take, n -= take;
     if (buffered_ < 64) return;
-    compress(h_, block_.data());
+    g_compress(h_, block_.data(), 1);
     buffered_ = 0;
   }
-  for (; n >= 64; p += 64, n -= 64) compress(h_, p);
+  g_compress(h_, p, n / 64);
+  p += n / 64 * 64;
+  n %= 64;
   std::memcpy(block_.data(), p, n);
   buffered_ = n;
 }
@@ -84,8 +151,7 @@ std::string Sha256::hex() {
   const std::size_t size = buffered_ + 9 <= 64 ? 64 : 128;
   const std::uint64_t bits = total_ * 8;
   for (int k = 0; k < 8; ++k) tail[size - 1 - k] = static_cast<unsigned char>(bits >> (8 * k));
-  compress(h_, tail.data());
-  if (size == 128) compress(h_, tail.data() + 64);
+  g_compress(h_, tail.data(), size / 64);
   std::string out;
   for (std::uint32_t v : h_) out += fmt::format("{:08x}", v);
   return out;

@@ -10,6 +10,8 @@
 namespace fbc {
 
 // A hash fed in pieces, so that a file of any size is hashed in a fixed buffer.
+// On x86-64 with the SHA extensions it uses them (FBCHART_SHA256=portable in
+// the environment forces the portable code).
 class Sha256 {
  public:
   Sha256();

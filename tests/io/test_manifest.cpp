@@ -149,3 +149,43 @@ TEST_CASE("output set beside the user's files: a reader that checks the manifest
   std::vector<std::string> names;
   CHECK(check_manifest((dir / "run.manifest").string(), &names).empty());
 }
+
+TEST_CASE("SHA-256 of files of random bytes and lengths: the same as coreutils' sha256sum, by either implementation",
+          "[output][manifest][sha256]") {
+  // sha256sum is an implementation of its own: the x86 SHA extensions' code (where the CPU has them)
+  // and the portable code (FBCHART_SHA256=portable) are both held to it.
+  TempDir tmp;
+  std::uint64_t x = 88172645463325252ull;  // xorshift64: the same bytes every run
+  OutputFiles files;
+  for (std::size_t size : {0u, 1u, 55u, 56u, 64u, 119u, 1000u, 65537u, 3u * 1024u * 1024u + 5u}) {
+    std::string bytes(size, '\0');
+    for (auto& c : bytes) {
+      x ^= x << 13, x ^= x >> 7, x ^= x << 17;
+      c = static_cast<char>(x >> 56);
+    }
+    files.push_back({"f" + std::to_string(size), bytes});
+  }
+  std::string why;
+  REQUIRE(write_output_set(tmp.file("set"), "r.manifest", files, false, &why));
+  std::string expected;
+  for (const auto& [name, bytes] : files) {
+    const auto r = run_command("sha256sum '" + tmp.file("set/" + name) + "'");
+    REQUIRE(r.exit_code == 0);
+    INFO(name);
+    CHECK(sha256_hex(bytes) == r.out.substr(0, 64));
+  }
+  CHECK(run_command("cd '" + tmp.file("set") + "' && sha256sum --strict --quiet -c r.manifest").exit_code == 0);
+  for (const std::string env : {"", "FBCHART_SHA256=portable"}) {
+    INFO(env);
+    const auto r = run_fbchart("verify '" + tmp.file("set") + "'", env);
+    CHECK(r.exit_code == 0);
+    CHECK_THAT(r.out, Catch::StartsWith("ok: "));
+  }
+  // One byte changed in the large file: both find it.
+  tmp.write("set/f3145733", files.back().second.substr(0, 1000) + "x" + files.back().second.substr(1001));
+  for (const std::string env : {"", "FBCHART_SHA256=portable"}) {
+    const auto r = run_fbchart("verify '" + tmp.file("set") + "'", env);
+    CHECK(r.exit_code == 1);
+    CHECK_THAT(r.err, Catch::Contains("f3145733' is not the file the manifest lists"));
+  }
+}
