@@ -1,5 +1,7 @@
 #include "engine/context.hpp"
 
+#include <algorithm>
+
 #include <cstring>
 #include <new>
 #include <stdexcept>
@@ -53,6 +55,16 @@ Context::Context(std::shared_ptr<const CompiledChart> chart)
       for (std::size_t k = 0; k < values.size(); ++k) values[k] = memory_.get(c.pin_slot(b, static_cast<int>(k)));
       if (const BlockFn f = b.type->specialize(FixedInputs(c.pin_fixed.data() + b.pin_begin, values.data()))) e.step = f;
     }
+}
+
+// Aligned, so that the loop's placement (and with it its speed) is the same in every build.
+__attribute__((aligned(64))) void Context::run_ticks(std::int64_t n) {
+  // The groups and the tick in registers: a block's step cannot touch them.
+  GroupRun* const groups = groups_.data();
+  const std::size_t count = groups_.size();
+  const std::int64_t first = tick_, end = tick_ + std::max<std::int64_t>(n, 0);
+  for (std::int64_t k = first; k < end; ++k) run_due(groups, count, k, frame_);
+  tick_ = end;
 }
 
 void Context::reset() {

@@ -29,19 +29,12 @@ class Context {
   // Executes the tick at time tick()·base clock: every runtime group due then,
   // faster groups first, each block in its run sequence. Then advances one tick.
   void step() {
-    const std::int64_t k = tick_;
-    for (auto& g : groups_) {
-      if (k != g.next) continue;  // a comparison, not a division per group and tick
-      g.next += g.period;
-      if (g.native) g.native(frame_);
-      else
-        for (BoundBlock* e = g.begin; e != g.end; ++e) e->step(e->io);
-    }
+    run_due(groups_.data(), groups_.size(), tick_, frame_);
     ++tick_;
   }
-  void run_ticks(std::int64_t n) {
-    for (std::int64_t k = 0; k < n; ++k) step();
-  }
+  // n ticks. Out of line and aligned, so that the hot loop's placement, and
+  // with it its speed, does not move with whatever code a caller is built in.
+  void run_ticks(std::int64_t n);
 
   std::int64_t tick() const { return tick_; }  // ticks executed so far
   double time_s() const { return static_cast<double>(tick_) * base_s_; }  // of the next tick
@@ -99,6 +92,18 @@ class Context {
     BoundBlock* end;
     NativeGroupFn native = nullptr;  // set: runs the group instead of the loop over begin..end
   };
+
+  // The groups due at tick k, faster first: a comparison per group, not a division.
+  static void run_due(GroupRun* groups, std::size_t count, std::int64_t k, const NativeFrame& frame) {
+    for (std::size_t i = 0; i < count; ++i) {
+      GroupRun& g = groups[i];
+      if (k != g.next) continue;
+      g.next += g.period;
+      if (g.native) g.native(frame);
+      else
+        for (BoundBlock* e = g.begin; e != g.end; ++e) e->step(e->io);
+    }
+  }
 
   std::shared_ptr<const CompiledChart> chart_;
   SignalMemory memory_;
