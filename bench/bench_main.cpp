@@ -260,19 +260,20 @@ BENCHMARK(BM_ideal_bench_native)->Name("ideal_bench/native")->Unit(benchmark::kM
 
 const std::string kFig13 = source_dir() + "/charts/experiments/fig13.xml";
 
+// A benchmark of fig13 skips itself, saying why, where the chart is not there.
+bool fig13_missing(benchmark::State& st) {
+  if (std::filesystem::exists(kFig13)) return false;
+  st.SkipWithError("charts/experiments/fig13.xml is not there yet");
+  return true;
+}
+
 void BM_fig13(benchmark::State& st) {
-  if (!std::filesystem::exists(kFig13)) {
-    st.SkipWithError("charts/experiments/fig13.xml is not there yet");
-    return;
-  }
+  if (fig13_missing(st)) return;
   run_seconds(st, kFig13);
 }
 BENCHMARK(BM_fig13)->Name("fig13")->Unit(benchmark::kMillisecond);
 void BM_fig13_native(benchmark::State& st) {
-  if (!std::filesystem::exists(kFig13)) {
-    st.SkipWithError("charts/experiments/fig13.xml is not there yet");
-    return;
-  }
+  if (fig13_missing(st)) return;
   run_seconds(st, kFig13, "fig13/native");
 }
 BENCHMARK(BM_fig13_native)->Name("fig13/native")->Unit(benchmark::kMillisecond);
@@ -383,10 +384,7 @@ BENCHMARK(BM_deml_loop_hand_call)->Name("deml_loop/hand_call")->Unit(benchmark::
 // (into /dev/null) and to the plot's copy, as `fbchart run` does. Its time less that of the
 // same run without a trace, per row (us/row).
 void BM_trace_row(benchmark::State& st) {
-  if (!std::filesystem::exists(kFig13)) {
-    st.SkipWithError("charts/experiments/fig13.xml is not there yet");
-    return;
-  }
+  if (fig13_missing(st)) return;
   static const auto c = compile_or_die(kFig13);
   std::vector<fbc::SignalInfo> signals = c->outputs;
   const std::int64_t ticks = 1'000'000'000 / c->base_clock_ns;
