@@ -1,5 +1,8 @@
 #include "runtime/io/format.hpp"
 
+#include <algorithm>
+#include <array>
+
 #include <fmt/compile.h>
 #include <fmt/format.h>
 
@@ -7,48 +10,73 @@
 
 namespace fbc {
 
-void append_seconds(std::string& out, std::int64_t ns) {
+namespace {
+
+// "00" .. "99": two digits a step.
+constexpr auto kPairs = [] {
+  std::array<char, 200> t{};
+  for (int k = 0; k < 100; ++k) t[2 * k] = static_cast<char>('0' + k / 10), t[2 * k + 1] = static_cast<char>('0' + k % 10);
+  return t;
+}();
+
+char* put_pair(char* p, std::uint32_t v) { return std::copy_n(&kPairs[2 * v], 2, p); }
+
+}  // namespace
+
+char* put_seconds(char* p, std::int64_t ns) {
   const bool neg = ns < 0;
-  const std::uint64_t a = neg ? static_cast<std::uint64_t>(-ns) : static_cast<std::uint64_t>(ns);
-  if (neg) out += '-';
-  const fmt::format_int whole(a / 1'000'000'000);
-  out.append(whole.data(), whole.size());
-  std::uint64_t frac = a % 1'000'000'000;
-  if (frac == 0) return;
-  // Nine decimals less the trailing zeros: 125 µs is "0.000125", the fraction 125 after three leading zeros.
-  int digits = 9;
-  while (frac % 10 == 0) {
-    frac /= 10;
-    --digits;
+  const std::uint64_t a = neg ? 0 - static_cast<std::uint64_t>(ns) : static_cast<std::uint64_t>(ns);
+  if (neg) *p++ = '-';
+  const std::uint64_t whole = a / 1'000'000'000;
+  if (whole < 10) {
+    *p++ = static_cast<char>('0' + whole);
+  } else {
+    const fmt::format_int w(whole);
+    p = std::copy_n(w.data(), w.size(), p);
   }
-  const fmt::format_int f(frac);
-  out += '.';
-  out.append(static_cast<std::size_t>(digits) - f.size(), '0');
-  out.append(f.data(), f.size());
+  std::uint32_t f = static_cast<std::uint32_t>(a % 1'000'000'000);
+  if (f == 0) return p;
+  // Nine decimals, then the trailing zeros taken off: 125 µs is "0.000125".
+  *p++ = '.';
+  char* const digits = p;
+  *p++ = static_cast<char>('0' + f / 100'000'000);
+  f %= 100'000'000;
+  p = put_pair(p, f / 1'000'000);
+  f %= 1'000'000;
+  p = put_pair(p, f / 10'000);
+  f %= 10'000;
+  p = put_pair(p, f / 100);
+  p = put_pair(p, f % 100);
+  while (p > digits && p[-1] == '0') --p;
+  return p;
 }
 
-void append_value(std::string& out, double v, DataType t) {
+// Compiled formats: the same text as "{}", without parsing the format at every
+// value (a trace writes millions; issue 19's 0.1 µs a row).
+char* put_value(char* p, double v, DataType t) {
   switch (t) {
     case DataType::BOOL:
     case DataType::INT:
     case DataType::DINT: {
       const fmt::format_int i(static_cast<std::int64_t>(v));
-      out.append(i.data(), i.size());
-      return;
+      return std::copy_n(i.data(), i.size(), p);
     }
-    // Compiled formats into a buffer on the stack: the same text as "{}", without parsing the
-    // format at every value (a trace writes millions; issue 19's 0.1 µs a row).
-    case DataType::REAL: {
-      char buf[32];
-      out.append(buf, static_cast<std::size_t>(fmt::format_to(buf, FMT_COMPILE("{}"), static_cast<float>(v)) - buf));
-      return;
-    }
-    case DataType::LREAL: {
-      char buf[32];
-      out.append(buf, static_cast<std::size_t>(fmt::format_to(buf, FMT_COMPILE("{}"), v) - buf));
-      return;
-    }
+    case DataType::REAL:
+      return fmt::format_to(p, FMT_COMPILE("{}"), static_cast<float>(v));
+    case DataType::LREAL:
+      return fmt::format_to(p, FMT_COMPILE("{}"), v);
   }
+  return p;
+}
+
+void append_seconds(std::string& out, std::int64_t ns) {
+  char buf[kMaxNumberChars];
+  out.append(buf, static_cast<std::size_t>(put_seconds(buf, ns) - buf));
+}
+
+void append_value(std::string& out, double v, DataType t) {
+  char buf[kMaxNumberChars];
+  out.append(buf, static_cast<std::size_t>(put_value(buf, v, t) - buf));
 }
 
 std::string format_seconds(std::int64_t ns) {

@@ -15,9 +15,15 @@ std::string format_seconds(std::int64_t ns);
 // A value as the converter holds it: REAL with float precision, integers as integers.
 std::string format_value(double v, DataType t);
 
-// The same, appended to `out` without a string of their own (a trace's rows).
+// The same, appended to `out` without a string of their own.
 void append_seconds(std::string& out, std::int64_t ns);
 void append_value(std::string& out, double v, DataType t);
+
+// The same, written at `p`, returning the end: at most kMaxNumberChars each
+// (a trace's rows are put together in a buffer and appended a block at a time).
+inline constexpr std::size_t kMaxNumberChars = 32;
+char* put_seconds(char* p, std::int64_t ns);
+char* put_value(char* p, double v, DataType t);
 
 // "group 2 (4 ms)"
 std::string group_label(const CompiledGroup& g);

@@ -51,15 +51,28 @@ std::string Trace::csv(std::int64_t base_clock_ns) const {
 
 void append_csv_rows(std::string& out, const std::vector<SignalInfo>& signals, std::int64_t base_clock_ns,
                      const std::int64_t* ticks, const double* values, std::size_t n) {
+  // Put together in a buffer on the stack, appended a block at a time: no capacity check per number.
   const std::size_t w = signals.size();
+  constexpr std::size_t kRoom = kMaxNumberChars + 2;  // a number, its comma or the newline
+  char buf[8192];
+  char* p = buf;
+  const auto room = [&] {
+    if (static_cast<std::size_t>(buf + sizeof buf - p) >= kRoom) return;
+    out.append(buf, static_cast<std::size_t>(p - buf));
+    p = buf;
+  };
   for (std::size_t r = 0; r < n; ++r) {
-    append_seconds(out, ticks[r] * base_clock_ns);
+    room();
+    p = put_seconds(p, ticks[r] * base_clock_ns);
+    const double* row = values + r * w;
     for (std::size_t c = 0; c < w; ++c) {
-      out += ',';
-      append_value(out, values[r * w + c], signals[c].slot.type);
+      room();
+      *p++ = ',';
+      p = put_value(p, row[c], signals[c].slot.type);
     }
-    out += '\n';
+    *p++ = '\n';
   }
+  out.append(buf, static_cast<std::size_t>(p - buf));
 }
 
 }  // namespace fbc
