@@ -9,17 +9,6 @@ SignalMemory::SignalMemory(const std::uint32_t (&counts)[kDataTypeCount])
   arrays_ = {b_.data(), i_.data(), d_.data(), r_.data(), lr_.data()};
 }
 
-double SignalMemory::get(Slot s) const {
-  switch (s.type) {
-    case DataType::BOOL: return b_[s.index];
-    case DataType::INT: return i_[s.index];
-    case DataType::DINT: return d_[s.index];
-    case DataType::REAL: return r_[s.index];
-    case DataType::LREAL: return lr_[s.index];
-  }
-  return 0;
-}
-
 void SignalMemory::set(Slot s, double v) {
   switch (s.type) {
     case DataType::BOOL: b_[s.index] = v != 0 ? 1 : 0; break;

@@ -36,7 +36,17 @@ class SignalMemory {
   SignalMemory& operator=(const SignalMemory&) = delete;
 
   const SignalArrays& arrays() const { return arrays_; }
-  double get(Slot s) const;   // any type, widened to double (exact for all five)
+  // Any type, widened to double (exact for all five). Inline: a trace reads a few every row.
+  double get(Slot s) const {
+    switch (s.type) {
+      case DataType::BOOL: return b_[s.index];
+      case DataType::INT: return i_[s.index];
+      case DataType::DINT: return d_[s.index];
+      case DataType::REAL: return r_[s.index];
+      case DataType::LREAL: return lr_[s.index];
+    }
+    return 0;
+  }
   void set(Slot s, double v); // caller has range-checked v for the slot's type
   // Every value from o, which has the same sizes; the base pointers stay.
   void assign(const SignalMemory& o);
