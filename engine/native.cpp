@@ -452,18 +452,29 @@ std::vector<std::string> source_of(const Context& ctx, const Plan& plan, const N
   // The chunk functions, each a text of its own, in run order.
   std::vector<std::vector<std::size_t>> chunks(c.groups.size());
   std::vector<std::string> bodies;
+  // A chunk of up to `chunk` blocks, halved until its code is at most bytes_per_function: the
+  // compiler's alias walks grow faster than a function's size, while runs of like blocks (a loop
+  // each) stay whole in a chunk of many blocks.
+  const std::size_t per_function = std::max<std::size_t>(options.bytes_per_function, 1);
   for (std::size_t g = 0; g < c.groups.size(); ++g)
-    for (std::size_t from = plan.group_begin[g]; from < plan.group_begin[g + 1]; from += chunk) {
+    for (std::size_t from = plan.group_begin[g], n = chunk; from < plan.group_begin[g + 1]; from += n) {
       const std::size_t id = bodies.size();
       chunks[g].push_back(id);
-      emit_chunk(bodies.emplace_back(), ctx, plan, g, from, std::min(from + chunk, plan.group_begin[g + 1]), id);
+      std::string& body = bodies.emplace_back();
+      for (n = chunk;; n = std::max<std::size_t>(n / 2, 1)) {
+        body.clear();
+        emit_chunk(body, ctx, plan, g, from, std::min(from + n, plan.group_begin[g + 1]), id);
+        if (body.size() <= per_function || n == 1) break;
+      }
     }
   std::size_t bytes = 0;
   for (const std::string& b : bodies) bytes += b.size();
   const bool split = bytes > per_file;
   std::vector<std::string> files(1, preamble);
   // Several files: the chunks have external linkage (hidden from the library's users by
-  // -fvisibility=hidden) in a namespace of their own, declared where the groups call them.
+  // -fvisibility=hidden) in a namespace of their own, declared where the groups call them. As many
+  // files as compilers may run at once (or more, of at most per_file each), of equal shares: each
+  // file costs its headers once more, and the build takes as long as its largest file.
   files[0] += split ? "namespace fbchart_native {\n\n" : "namespace {\n\n";
   if (split) {
     for (std::size_t k = 0; k < bodies.size(); ++k)
@@ -471,16 +482,19 @@ std::vector<std::string> source_of(const Context& ctx, const Plan& plan, const N
                      "void chunk{}(const fbc::NativeFrame&, std::uint8_t*, std::int16_t*, std::int32_t*, float*, "
                      "double*, std::byte*);\n",
                      k);
-    for (std::size_t k = 0; k < bodies.size();) {
-      std::string& file = files.emplace_back(preamble);
-      file += "namespace fbchart_native {\n\n";
-      for (std::size_t size = 0; k < bodies.size() && (size == 0 || size + bodies[k].size() <= per_file); ++k) {
-        size += bodies[k].size();
-        file += bodies[k];
-      }
-      file += "}  // namespace fbchart_native\n";
+    const std::size_t jobs = options.jobs ? options.jobs : usable_cpus();
+    const std::size_t count = std::max((bytes + per_file - 1) / per_file, jobs);
+    // The groups' functions stay in a file of their own: beside the chunks they call, the compiler
+    // took a third longer. A chunk goes to the file its first byte falls in, of `count` equal shares.
+    std::size_t at = 0;
+    for (const std::string& body : bodies) {
+      const std::size_t file = 1 + std::min(count - 1, at * count / bytes);
+      if (file == files.size()) files.emplace_back(preamble) += "namespace fbchart_native {\n\n";
+      files.back() += body;
+      at += body.size();
     }
-    files[0] += "\n}  // namespace fbchart_native\n\nusing namespace fbchart_native;\n\n";
+    for (std::size_t k = 1; k < files.size(); ++k) files[k] += "}  // namespace fbchart_native\n";
+    files[0] += "}  // namespace fbchart_native\n\nusing namespace fbchart_native;\n\n";
   } else {
     for (const std::string& b : bodies) files[0] += b;
     files[0] += "}  // namespace\n\n";
@@ -638,7 +652,7 @@ std::shared_ptr<const NativeCode> build_native(const Context& ctx, const NativeO
   if (code->from_cache_) {
     load = cached_lib;
   } else {
-    compile(argv, cmd, srcs, lib, usable_cpus());
+    compile(argv, cmd, srcs, lib, options.jobs ? options.jobs : usable_cpus());
     if (!cache.empty()) {
       const fs::path key_file = dir / "chart.key";
       fs::create_directories(cache, ec);

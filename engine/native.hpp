@@ -21,12 +21,17 @@ namespace fbc {
 struct NativeOptions {
   std::string compiler;         // empty: $FBCHART_CXX, else the compiler fbchart was built with
   std::string flags;            // empty: $FBCHART_NATIVE_FLAGS, else fbchart's own optimisation flags
-  std::size_t blocks_per_function = 256;  // keeps the compiler's time linear in the chart's size
-  // Generated code of more bytes than this is written as several C++ files of about this size
-  // (whole functions), compiled at once by as many compilers as fbchart may use CPUs, then
-  // linked: a compiler's time goes with the code's size (about 2 s for these 512 KiB, each
-  // file's headers 0.5 s more).
-  std::size_t bytes_per_file = 512 * 1024;
+  std::size_t blocks_per_function = 256;  // at most, in one function: keeps the compiler's time linear
+  // A function of more code than this gets half as many blocks, until it fits: the compiler's
+  // time per block grows with a function's size (32 straight-line blocks are about 10 KiB; a run
+  // of like blocks, one loop, stays whole).
+  std::size_t bytes_per_function = 10 * 1024;
+  // Generated code of more bytes than this is written as several C++ files of equal shares
+  // (whole functions), one per compiler that may run at once (`jobs`), or more files of at most
+  // this size each (a compiler's memory goes with its file), compiled at once, then linked: a
+  // compiler's time goes with its file's size, and each file costs its headers (0.7 s) again.
+  std::size_t bytes_per_file = 2 * 1024 * 1024;
+  std::size_t jobs = 0;  // compilers at once; 0: as many as fbchart may use CPUs (its affinity mask)
   std::string keep_source;      // non-empty: also write the generated C++ to this file (all files, in order)
   // Where built libraries are kept for the next run with the same source, compiler, flags and
   // fbchart headers. Empty: $FBCHART_NATIVE_CACHE, else $XDG_CACHE_HOME/fbchart/native, else

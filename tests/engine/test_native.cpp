@@ -309,6 +309,47 @@ TEST_CASE("native: a chart of many functions is built from several files, compil
   expect_same_run(one, again, 50, mixed_input);
 }
 
+TEST_CASE("native: a function of straight-line blocks is halved until its code fits; the files are equal shares, one "
+          "per compiler",
+          "[native]") {
+  const auto chart = must_compile(kMixed);
+  Context ctx(chart);
+  NativeOptions o;
+  const std::string whole = native_source(ctx, o);
+  const std::size_t one = count_of(whole, "[[gnu::flatten, gnu::noinline]] void chunk");
+  o.bytes_per_function = 1500;
+  const std::string halved = native_source(ctx, o);
+  // Every function holds at most 1500 bytes of code, or a single block.
+  std::size_t chunks = 0;
+  for (std::size_t at = halved.find("[[gnu::flatten"); at != std::string::npos; at = halved.find("[[gnu::flatten", at + 1)) {
+    const std::size_t end = halved.find("\n}\n", at);
+    const std::string body = halved.substr(at, end - at);
+    const std::size_t blocks = count_of(body, "fbc::BlockIo io(");
+    INFO(body.substr(0, 200));
+    CHECK((body.size() <= 1500 + 700 || blocks == 1));  // 700: the function's own head, its parameters
+    ++chunks;
+  }
+  CHECK(chunks > one);
+  // Files: as many as compilers at once, of about equal shares, and the file of the groups.
+  o = NativeOptions{};
+  o.blocks_per_function = 1;
+  o.jobs = 3;
+  o.bytes_per_file = native_source(ctx, o).size() / 2;
+  const std::string src = native_source(ctx, o);
+  REQUIRE(count_of(src, "// ==== file ") == 4);
+  std::vector<std::size_t> sizes;
+  for (int k = 2; k <= 4; ++k) {
+    const std::size_t at = src.find(fmt::format("// ==== file {} of 4 ====", k));
+    const std::size_t end = k == 4 ? src.size() : src.find(fmt::format("// ==== file {} of 4 ====", k + 1));
+    sizes.push_back(end - at);
+  }
+  const auto [lo, hi] = std::minmax_element(sizes.begin(), sizes.end());
+  CHECK(static_cast<double>(*hi) < 1.6 * static_cast<double>(*lo));  // a chunk's size apart, at most
+  Context interp(chart), native(chart);
+  native.use_native(build_native(native, o));
+  expect_same_run(interp, native, 100, mixed_input);
+}
+
 // 300 blocks: two functions (256 per function), every block inlined; small enough to build quickly under ASan.
 TEST_CASE("native: the synthetic benchmark chart is inlined whole and matches over 300 cycles", "[native]") {
   const auto chart = must_compile(bench::synthetic_xml(300));
