@@ -2,6 +2,7 @@
 //
 //   engine/N        block evaluations per second on the synthetic chart of N blocks
 //   native/N        the same, its groups compiled to native code (engine/native.hpp)
+//   native/build_nonrepeating  the compiler's time for 10 000 blocks that do not repeat, once
 //   hand/N          the same chart written by hand in C++ (the baseline)
 //   compile/N       load + compile of the synthetic chart from its file, in this process
 //                   (its memory comes back from earlier runs); the summary adds a fresh
@@ -136,6 +137,28 @@ std::shared_ptr<const fbc::NativeCode> native_code(const Context& ctx, const std
   }
   return code;
 }
+
+// The native build of 10 000 blocks that do not repeat (bench/synthetic.hpp): once, the cache off.
+constexpr std::size_t kNonRepeating = 10'000;
+void BM_native_build(benchmark::State& st) {
+  const auto dir = std::filesystem::temp_directory_path() / "fbchart-bench";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "nonrepeating.xml").string();
+  std::ofstream(path) << fbc::bench::nonrepeating_xml(kNonRepeating);
+  const auto c = compile_or_die(path);
+  Context ctx(c);
+  double seconds = 0;
+  for (auto _ : st) {
+    fbc::NativeOptions o;
+    o.cache_dir = "off";
+    o.observed.emplace();  // as `fbchart run --native` builds it: what blocks read (the chart has no outputs)
+    const auto code = fbc::build_native(ctx, o);
+    if (code->inlined() != kNonRepeating) throw std::runtime_error("native build: not every block inlined");
+    seconds += code->build_seconds();
+  }
+  st.counters["ms/block"] = seconds / static_cast<double>(st.iterations() * kNonRepeating) * 1e3;
+}
+BENCHMARK(BM_native_build)->Name("native/build_nonrepeating")->Iterations(1)->Unit(benchmark::kSecond);
 
 void BM_native(benchmark::State& st) {
   const auto n = static_cast<std::size_t>(st.range(0));
@@ -544,6 +567,10 @@ void summary(const Collector& c) {
     std::printf("  a trace row of fig13's %.0f signals (CSV line and plot copy): %.3f us (target <= 0.1 us: %s)\n",
                 counter(c, "trace/row", "signals"), us, verdict(us <= 0.1));
   }
+  if (const double ms = counter(c, "native/build_nonrepeating/iterations:1", "ms/block"); ms > 0)
+    std::printf("  native build, %zu non-repeating blocks (9 types, random literals and wires): %.1f s, %.2f ms a "
+                "block (target < 1 ms: %s)\n",
+                kNonRepeating, ms * kNonRepeating / 1e3, ms, verdict(ms < 1));
   for (const char* what : {"groups", "trace_hints"}) {
     const double small = counter(c, fmt::format("scale/{}/N:10000", what), "us/item");
     const double big = counter(c, fmt::format("scale/{}/N:100000", what), "us/item");

@@ -17,9 +17,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <vector>
+
+#include <fmt/format.h>
 
 #include "blocks/real_guard.hpp"
 
@@ -52,6 +55,42 @@ inline std::string synthetic_xml(std::size_t n) {
         x += "<block type=\"PT1\" name=\"" + name + "\"><pin name=\"X\" " + prev +
              "/><pin name=\"T\" value=\"10ms\"/></block>\n";
     }
+  }
+  return x + "</blocks>\n</chart>\n";
+}
+
+// N blocks that do not repeat, for the native build's time (issue 19): one 1 ms
+// group of nine DCC types in a random order, each input a random literal or,
+// three times in five, the output of one of the 50 blocks before it. The same
+// chart every time (a fixed linear congruential sequence).
+inline std::string nonrepeating_xml(std::size_t n) {
+  static const char* const kTypes[] = {"ADD", "SUB", "MUL", "LIM", "PT1", "INT", "AVA", "MAS", "MIS"};
+  std::uint64_t seed = 12345;
+  const auto next = [&seed](std::uint64_t m) {
+    seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+    return (seed >> 33) % m;
+  };
+  const auto literal = [&](double lo, double hi) {
+    return std::to_string(lo + (hi - lo) * static_cast<double>(next(1'000'000)) / 1e6);
+  };
+  std::string x = "<chart name=\"nonrepeating\" baseClock=\"1ms\">\n<runtimeGroups><group number=\"1\" "
+                  "sampling=\"1ms\"/></runtimeGroups>\n<blocks>\n";
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::string type = kTypes[next(9)];
+    const auto input = [&](const char* pin) {
+      if (k > 0 && next(5) < 3)
+        return fmt::format("<pin name=\"{}\" from=\"b{}.Y\"/>", pin, k - 1 - next(std::min<std::size_t>(k, 50)));
+      return fmt::format("<pin name=\"{}\" value=\"{}\"/>", pin, literal(-10, 10));
+    };
+    std::string pins;
+    if (type == "LIM")
+      pins = input("X") + "<pin name=\"LU\" value=\"" + literal(1, 11) + "\"/><pin name=\"LL\" value=\"" +
+             literal(-11, -1) + "\"/>";
+    else if (type == "PT1" || type == "INT" || type == "AVA")
+      pins = input("X");
+    else
+      pins = input("X1") + input("X2");
+    x += fmt::format("<block type=\"{}\" name=\"b{}\">{}</block>\n", type, k, pins);
   }
   return x + "</blocks>\n</chart>\n";
 }

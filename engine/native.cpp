@@ -484,8 +484,8 @@ std::vector<std::string> source_of(const Context& ctx, const Plan& plan, const N
                      k);
     const std::size_t jobs = options.jobs ? options.jobs : usable_cpus();
     const std::size_t count = std::max((bytes + per_file - 1) / per_file, jobs);
-    // The groups' functions stay in a file of their own: beside the chunks they call, the compiler
-    // took a third longer. A chunk goes to the file its first byte falls in, of `count` equal shares.
+    // The groups' functions stay in the first file, small; a chunk goes to the file its first byte
+    // falls in, of `count` equal shares of the chunks' code.
     std::size_t at = 0;
     for (const std::string& body : bodies) {
       const std::size_t file = 1 + std::min(count - 1, at * count / bytes);

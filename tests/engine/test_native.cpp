@@ -350,6 +350,19 @@ TEST_CASE("native: a function of straight-line blocks is halved until its code f
   expect_same_run(interp, native, 100, mixed_input);
 }
 
+TEST_CASE("native: the bench's chart of blocks that do not repeat is inlined whole, with the same bits", "[native]") {
+  const std::string xml = bench::nonrepeating_xml(400);
+  for (const char* type : {"ADD", "SUB", "MUL", "LIM", "PT1", "INT", "AVA", "MAS", "MIS"})
+    CHECK(count_of(xml, fmt::format("type=\"{}\"", type)) >= 20);  // all nine, none rare
+  CHECK(count_of(xml, "from=\"b") > 200);
+  const auto chart = must_compile(xml);
+  Context interp(chart), native(chart);
+  const auto code = build_native(native);
+  native.use_native(code);
+  CHECK(code->inlined() == 400);
+  expect_same_run(interp, native, 200, [](int, std::size_t) { return 0.0; });
+}
+
 // 300 blocks: two functions (256 per function), every block inlined; small enough to build quickly under ASan.
 TEST_CASE("native: the synthetic benchmark chart is inlined whole and matches over 300 cycles", "[native]") {
   const auto chart = must_compile(bench::synthetic_xml(300));
