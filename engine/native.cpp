@@ -469,7 +469,9 @@ std::vector<std::string> source_of(const Context& ctx, const Plan& plan, const N
     }
   std::size_t bytes = 0;
   for (const std::string& b : bodies) bytes += b.size();
-  const bool split = bytes > per_file;
+  // Below 512 KiB one compiler is about as quick as several, each with its headers (0.7 s).
+  constexpr std::size_t kSplitAbove = 512 * 1024;
+  const bool split = bytes > std::min(per_file, kSplitAbove);
   std::vector<std::string> files(1, preamble);
   // Several files: the chunks have external linkage (hidden from the library's users by
   // -fvisibility=hidden) in a namespace of their own, declared where the groups call them. As many

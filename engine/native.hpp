@@ -26,10 +26,11 @@ struct NativeOptions {
   // time per block grows with a function's size (32 straight-line blocks are about 10 KiB; a run
   // of like blocks, one loop, stays whole).
   std::size_t bytes_per_function = 10 * 1024;
-  // Generated code of more bytes than this is written as several C++ files of equal shares
-  // (whole functions), one per compiler that may run at once (`jobs`), or more files of at most
-  // this size each (a compiler's memory goes with its file), compiled at once, then linked: a
-  // compiler's time goes with its file's size, and each file costs its headers (0.7 s) again.
+  // Generated code of more than 512 KiB (or of more than this) is written as several C++ files
+  // of equal shares (whole functions), one per compiler that may run at once (`jobs`), or more
+  // files of at most this size each (a compiler's memory goes with its file), compiled at once,
+  // then linked: a compiler's time goes with its file's size, and each file costs its headers
+  // (0.7 s) again.
   std::size_t bytes_per_file = 2 * 1024 * 1024;
   std::size_t jobs = 0;  // compilers at once; 0: as many as fbchart may use CPUs (its affinity mask)
   std::string keep_source;      // non-empty: also write the generated C++ to this file (all files, in order)
