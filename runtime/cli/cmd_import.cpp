@@ -103,7 +103,8 @@ int import_chart(const ImportArgs& a, std::ostream& out, std::ostream& err) {
   const fs::path dir = fs::path(a.out).parent_path().empty() ? fs::path(".") : fs::path(a.out).parent_path();
   std::string why;
   // The set's manifest is named after its chart: two charts imported into one folder keep theirs apart.
-  const std::string manifest = fs::path(a.out).stem().string() + ".manifest";
+  // ".import.manifest": never the name of a command's manifest (an import into a run's folder as run.xml).
+  const std::string manifest = fs::path(a.out).stem().string() + ".import.manifest";
   if (!write_output_set(dir.string(), manifest, r.files, a.force, &why)) {
     err << fmt::format("error: {}\n", why);
     return kExitFailure;

@@ -31,8 +31,9 @@ int plot_trace(const PlotArgs& a, std::ostream& out, std::ostream& err) {
     return kExitInvalid;
   }
   // A trace of a set that is not the one its manifest lists: say so, and leave the manifest be.
-  const std::string mismatch = set_mismatch(a.trace, *text);
-  if (!mismatch.empty()) err << "warning: " << mismatch << '\n';
+  const auto set = manifest_for(a.trace);
+  const std::string wrong = set ? mismatch(*set, a.trace, *text) : std::string();
+  if (!wrong.empty()) err << "warning: " << wrong << '\n';
   std::string why;
   const auto table = read_trace_csv(*text, a.trace, &why);
   if (!table) {
@@ -58,29 +59,24 @@ int plot_trace(const PlotArgs& a, std::ostream& out, std::ostream& err) {
   const plot::Figure fig = roles.empty() ? trace_plot(*table, title, subtitle)
                                          : experiment_plot(parse_roles_line(roles), *table, title, subtitle);
   const std::string svg = with_metadata(plot::render_svg(fig), comment_head(table->comments));
-  if (!write_file_atomic(path, svg, &why, a.force)) {
-    err << "error: " << why << '\n';
-    return kExitFailure;
-  }
-  // Redrawn as the plot.svg of a run's whole set, beside its trace, the plot is of that set: its manifest says so.
-  // A plot under another name is the user's file, not the run's.
-  const OutputFamily run = run_output_family();
-  const std::string manifest = manifest_listing(a.trace);
-  const std::string plot_name = std::filesystem::path(path).filename().string();
+  // Redrawn as the plot.svg of a run's whole set, beside its trace, the plot is of that set: it
+  // joins the set's manifest, unless another run published there meanwhile. A plot under another
+  // name is the user's file, not the run's.
   const auto folder = [](const std::string& p) {
     const auto d = std::filesystem::path(p).parent_path();
     return d.empty() ? std::filesystem::path(".") : d;
   };
+  const std::string plot_name = std::filesystem::path(path).filename().string();
   std::error_code ec2;
-  const bool in_set = !manifest.empty() && mismatch.empty() &&
-                      std::filesystem::path(manifest).filename() == run.manifest && plot_name == "plot.svg" &&
-                      std::filesystem::equivalent(folder(path), folder(manifest), ec2);
-  if (in_set && !update_manifest(manifest, plot_name, svg, &why)) {
-    err << fmt::format("error: the plot is written, but {}: {} no longer lists it whole\n", why, manifest);
+  const bool in_set = set && wrong.empty() && std::filesystem::path(set->path).filename() == run_output_family().manifest &&
+                      plot_name == "plot.svg" && std::filesystem::equivalent(folder(path), folder(set->path), ec2);
+  if (!(in_set ? write_into_set(*set, std::filesystem::path(a.trace).filename().string(), plot_name, svg, a.force, &why)
+               : write_file_atomic(path, svg, &why, a.force))) {
+    err << "error: " << why << '\n';
     return kExitFailure;
   }
   out << fmt::format("plot: {} ({} signal(s), {} rows{}{})\n", path, table->names.size(), table->time.size(),
-                     roles.empty() ? "" : ", experiment panels", in_set ? ", in " + manifest : "");
+                     roles.empty() ? "" : ", experiment panels", in_set ? ", in " + set->path : "");
   return kExitOk;
 }
 

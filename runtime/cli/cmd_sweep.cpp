@@ -573,8 +573,12 @@ int merge(const MergeArgs& a, std::ostream& out, std::ostream& err) {
   for (const auto& dir : a.shards) {
     const std::string meta_path = (fs::path(dir) / kShard).string(), csv_path = (fs::path(dir) / kCsv).string();
     // Each file checked against the shard's manifest, so that a shard being published is not merged half old.
+    // The shard's manifest read once, both its files checked against it: a shard being published
+    // as it is read is not merged half old. A shard without one (written by an fbchart before
+    // manifests) is kept apart from others by its identity below.
+    const auto set = manifest_for(meta_path);
     const auto meta_text = read_file(meta_path);
-    if (const std::string w = meta_text ? set_mismatch(meta_path, *meta_text) : std::string(); !w.empty()) {
+    if (const std::string w = set && meta_text ? mismatch(*set, meta_path, *meta_text) : std::string(); !w.empty()) {
       err << "error: " << w << "; nothing merged\n";
       return kExitInvalid;
     }
@@ -618,7 +622,7 @@ int merge(const MergeArgs& a, std::ostream& out, std::ostream& err) {
     const auto csv_text = read_file(csv_path);
     auto t = csv_text ? parse_sweep_csv(*csv_text, params, csv_path, &why) : std::nullopt;
     if (!csv_text) why = "cannot read " + csv_path;
-    if (const std::string w = csv_text ? set_mismatch(csv_path, *csv_text) : std::string(); !w.empty()) {
+    if (const std::string w = set && csv_text ? mismatch(*set, csv_path, *csv_text) : std::string(); !w.empty()) {
       t.reset();
       why = w + "; nothing merged";
     }

@@ -34,19 +34,26 @@ int verify(const VerifyArgs& a, std::ostream& out, std::ostream& err) {
     if (lstat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) {
       err << fmt::format("error: '{}' is not a folder{}; name an output folder (--out of run, sweep, twin, ...)\n", dir,
                          S_ISLNK(st.st_mode) ? " but a symbolic link" : "");
-      return kExitInvalid;
+      rc = kExitInvalid;
+      continue;
     }
     std::vector<std::string> manifests;
     std::error_code ec;
-    for (const auto& e : fs::directory_iterator(dir, ec))
-      if (e.path().extension() == ".manifest" && !e.is_symlink(ec)) manifests.push_back(e.path().string());
+    const fs::directory_iterator end;
+    for (auto it = fs::directory_iterator(dir, ec); !ec && it != end; it.increment(ec))
+      if (it->path().extension() == ".manifest" && !it->is_symlink(ec)) manifests.push_back(it->path().string());
+    if (ec) {
+      err << fmt::format("error: cannot read folder '{}': {}\n", dir, ec.message());
+      rc = kExitFailure;
+      continue;
+    }
     std::sort(manifests.begin(), manifests.end());
     if (manifests.empty()) {
       err << fmt::format("error: '{}' holds no manifest (*.manifest): no whole output set is there; a run may be "
                          "publishing into it now (try again), or its files were written by an fbchart older than "
                          "manifests\n",
                          dir);
-      rc = kExitFailure;
+      rc = std::max(rc, kExitFailure);
       continue;
     }
     for (const auto& m : manifests) {
@@ -60,7 +67,7 @@ int verify(const VerifyArgs& a, std::ostream& out, std::ostream& err) {
       err << fmt::format("{}: not a whole set ({} problem(s)); a run may be publishing into the folder now (try "
                          "again), or its files were changed since\n",
                          m, problems.size());
-      rc = kExitFailure;
+      rc = std::max(rc, kExitFailure);
     }
   }
   return rc;

@@ -8,7 +8,6 @@
 #include <fmt/format.h>
 
 #include "engine/text.hpp"
-#include "runtime/io/output.hpp"
 #include "runtime/io/sha256.hpp"
 
 namespace fbc {
@@ -53,6 +52,7 @@ std::optional<std::vector<ManifestEntry>> parse_manifest(std::string_view text, 
     std::string_view line = text.substr(at, end - at);
     at = end + 1;
     ++line_no;
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);  // a manifest copied through Windows
     const bool escaped = !line.empty() && line[0] == '\\';
     if (escaped) line.remove_prefix(1);
     // "<digest>  <name>" (text mode) or "<digest> *<name>" (binary mode): the same on Linux.
@@ -72,6 +72,10 @@ std::optional<std::vector<ManifestEntry>> parse_manifest(std::string_view text, 
           continue;
         }
         const char c = e.name[++k];
+        if (c != 'n' && c != 'r' && c != '\\') {
+          *why = fmt::format("{}:{}: '\\{}' in a name: sha256sum escapes only \\\\, \\n and \\r", shown, line_no, c);
+          return std::nullopt;
+        }
         name += c == 'n' ? '\n' : c == 'r' ? '\r' : c;
       }
       e.name = name;
@@ -81,6 +85,11 @@ std::optional<std::vector<ManifestEntry>> parse_manifest(std::string_view text, 
                          line_no, e.name);
       return std::nullopt;
     }
+    for (const auto& before : entries)
+      if (before.name == e.name) {
+        *why = fmt::format("{}:{}: '{}' is listed twice", shown, line_no, e.name);
+        return std::nullopt;
+      }
     entries.push_back(std::move(e));
   }
   return entries;
@@ -111,58 +120,53 @@ std::vector<std::string> check_manifest(const std::string& manifest_path, std::v
   return problems;
 }
 
-namespace {
+const ManifestEntry* ManifestRead::find(std::string_view name) const {
+  for (const auto& e : entries)
+    if (e.name == name) return &e;
+  return nullptr;
+}
 
-// The manifest beside `path` that lists it, with its entry for it.
-std::optional<std::pair<std::string, ManifestEntry>> listed(const std::string& path) {
+std::optional<ManifestRead> manifest_for(const std::string& path) {
   const fs::path p(path);
   const fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
   const std::string name = p.filename().string();
   std::error_code ec;
   std::vector<std::string> manifests;
-  for (const auto& e : fs::directory_iterator(dir, ec))
-    if (e.path().extension() == ".manifest" && !e.is_symlink(ec) && e.is_regular_file(ec))
-      manifests.push_back(e.path().string());
+  const fs::directory_iterator end;
+  for (auto it = fs::directory_iterator(dir, ec); !ec && it != end; it.increment(ec))
+    if (it->path().extension() == ".manifest" && !it->is_symlink(ec) && it->is_regular_file(ec))
+      manifests.push_back(it->path().string());
   std::sort(manifests.begin(), manifests.end());
+  std::optional<ManifestRead> broken;
   for (const auto& m : manifests) {
+    ManifestRead r{m, {}, {}};
     const auto text = read_file(m);
-    std::string why;
-    const auto entries = text ? parse_manifest(*text, m, &why) : std::nullopt;
-    if (!entries) continue;
-    for (const auto& e : *entries)
-      if (e.name == name) return std::make_pair(m, e);
+    auto entries = text ? parse_manifest(*text, m, &r.error) : std::nullopt;
+    if (!text) r.error = "it cannot be read";
+    if (!entries) {
+      if (!broken) broken = std::move(r);
+      continue;
+    }
+    r.entries = std::move(*entries);
+    if (r.find(name)) return r;
   }
-  return std::nullopt;
+  return broken;
 }
 
-}  // namespace
-
-std::string set_mismatch(const std::string& path, std::string_view content) {
-  const auto m = listed(path);
-  if (!m || m->second.sha256 == sha256_hex(content)) return {};
+std::string mismatch(const ManifestRead& m, const std::string& path, std::string_view content) {
+  if (!m.error.empty())
+    return fmt::format("'{}' cannot be checked: '{}' beside it is no manifest ({})", path, m.path, m.error);
+  const ManifestEntry* e = m.find(fs::path(path).filename().string());
+  if (!e) return fmt::format("'{}' is not among the files {} lists", path, m.path);
+  if (e->sha256 == sha256_hex(content)) return {};
   return fmt::format("'{}' is not the file {} lists: it was changed since, or another run is publishing into its "
                      "folder now (then read it again)",
-                     path, m->first);
+                     path, m.path);
 }
 
-std::string manifest_listing(const std::string& path) {
-  const auto m = listed(path);
-  return m ? m->first : std::string();
-}
-
-bool update_manifest(const std::string& manifest_path, const std::string& name, std::string_view content,
-                     std::string* why) {
-  const auto text = read_file(manifest_path);
-  if (!text) {
-    *why = fmt::format("cannot read '{}'", manifest_path);
-    return false;
-  }
-  auto entries = parse_manifest(*text, manifest_path, why);
-  if (!entries) return false;
-  entries->erase(std::remove_if(entries->begin(), entries->end(), [&](const auto& e) { return e.name == name; }),
-                 entries->end());
-  entries->push_back({name, sha256_hex(content)});
-  return write_file_atomic(manifest_path, manifest_text(*entries), why, true);
+std::string set_mismatch(const std::string& path, std::string_view content) {
+  const auto m = manifest_for(path);
+  return m ? mismatch(*m, path, content) : std::string();
 }
 
 }  // namespace fbc

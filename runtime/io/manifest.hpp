@@ -31,18 +31,24 @@ std::optional<std::vector<ManifestEntry>> parse_manifest(std::string_view text, 
 // that is not, saying why. `names`: the files listed, for the caller's report.
 std::vector<std::string> check_manifest(const std::string& manifest_path, std::vector<std::string>* names);
 
-// Where a manifest beside `path` lists that file and `content` (what was read
-// from it) is not what it lists: the warning to give (another run is
-// publishing there, or the file was changed since). Empty otherwise.
+// A manifest as read once, by a reader that checks the files it reads against
+// it: read the manifest once, then check every file against what it held then.
+struct ManifestRead {
+  std::string path;                   // the manifest
+  std::vector<ManifestEntry> entries;
+  std::string error;                  // set: the file is no manifest (why); entries empty
+  const ManifestEntry* find(std::string_view name) const;
+};
+
+// The manifest beside `path` that lists that file, read now; else one beside
+// it that cannot be read as a manifest (its error set); else nullopt (no set
+// speaks for the file: written before manifests, or being published now).
+std::optional<ManifestRead> manifest_for(const std::string& path);
+
+// Whether `content`, as read from `path`, is the file `m` lists: empty when it
+// is, else what is wrong (another run publishing there, or the file changed).
+std::string mismatch(const ManifestRead& m, const std::string& path, std::string_view content);
+
+// manifest_for and mismatch at once, for a reader of one file: empty where no manifest lists it.
 std::string set_mismatch(const std::string& path, std::string_view content);
-
-// The manifest beside `path` that lists it: its path, or empty where none does.
-std::string manifest_listing(const std::string& path);
-
-// Adds `name` to the manifest at `manifest_path`, or gives it its new hash:
-// for a file a command writes into a set it belongs to (plot.svg redrawn from
-// the set's trace.csv). The manifest is replaced whole.
-bool update_manifest(const std::string& manifest_path, const std::string& name, std::string_view content,
-                     std::string* why);
-
 }  // namespace fbc

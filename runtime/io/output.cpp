@@ -17,6 +17,7 @@
 
 #include <fmt/format.h>
 
+#include "engine/text.hpp"
 #include "runtime/io/manifest.hpp"
 #include "runtime/io/sha256.hpp"
 
@@ -420,8 +421,13 @@ bool OutputSet::publish(std::string* why) {
       return false;
     }
   for (const auto& f : family_)
-    if (f != manifest_ && std::find(staged_.begin(), staged_.end(), f) == staged_.end() && exists_no_follow(path(f)))
-      fs::remove(path(f), ec);
+    if (f != manifest_ && std::find(staged_.begin(), staged_.end(), f) == staged_.end() && exists_no_follow(path(f)) &&
+        !fs::remove(path(f), ec)) {
+      *why = fmt::format("cannot remove '{}' of the previous set: {}; the folder holds this run's files but no '{}', "
+                         "so no reader takes them for a whole set",
+                         path(f), ec.message(), manifest_);
+      return false;
+    }
   if (rename(staging_path(manifest_).c_str(), path(manifest_).c_str()) != 0) {
     *why = fmt::format("cannot publish '{}': {}; the folder holds this run's files but no manifest, so no reader takes "
                        "them for a whole set",
@@ -462,6 +468,32 @@ bool write_output_set(const std::string& dir, const std::string& manifest, const
   for (const auto& [name, content] : files)
     if (!set->add(name, content, why)) return false;
   return set->publish(why);
+}
+
+bool write_into_set(const ManifestRead& m, const std::string& member, const std::string& name,
+                    std::string_view content, bool replace, std::string* why) {
+  const fs::path dir = fs::path(m.path).parent_path().empty() ? fs::path(".") : fs::path(m.path).parent_path();
+  const ManifestEntry* was = m.find(member);
+  if (!was || !m.error.empty()) {
+    *why = fmt::format("'{}' does not list '{}'", m.path, member);
+    return false;
+  }
+  const HoldStops hold;
+  FolderLock lock(dir.has_parent_path() ? dir.parent_path().string() : ".");
+  const auto text = read_file(m.path);
+  auto now = text ? parse_manifest(*text, m.path, why) : std::nullopt;
+  const bool same = now && std::any_of(now->begin(), now->end(), [&](const ManifestEntry& e) {
+                      return e.name == member && e.sha256 == was->sha256;
+                    });
+  if (!same) {
+    *why = fmt::format("another run published into '{}' while this one read '{}'; nothing written", dir.string(),
+                       member);
+    return false;
+  }
+  if (!write_file_atomic((dir / name).string(), content, why, replace)) return false;
+  now->erase(std::remove_if(now->begin(), now->end(), [&](const auto& e) { return e.name == name; }), now->end());
+  now->push_back({name, sha256_hex(content)});
+  return write_file_atomic(m.path, manifest_text(*now), why, true);
 }
 
 bool write_file_atomic(const std::string& path, std::string_view content, std::string* why, bool replace) {

@@ -131,6 +131,15 @@ class TemporaryFolder {
 bool write_output_set(const std::string& dir, const std::string& manifest, const OutputFiles& files, bool force,
                       std::string* why);
 
+struct ManifestRead;
+
+// A file written into a published set that it belongs to (plot.svg redrawn from
+// the set's trace.csv), and added to the set's manifest, both under the lock
+// publishing takes: refused, nothing written, when the manifest no longer lists
+// `member` as it was when `m` was read (another run published there meanwhile).
+bool write_into_set(const ManifestRead& m, const std::string& member, const std::string& name,
+                    std::string_view content, bool replace, std::string* why);
+
 // One file, written beside `path` under a random name and renamed into place:
 // never a truncated file, never through a link planted at `path`. Without
 // `replace` an existing `path` is an error, even one that appears meanwhile.

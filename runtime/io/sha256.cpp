@@ -110,6 +110,7 @@ using Compress = void (*)(std::array<std::uint32_t, 8>&, const unsigned char*, s
 // Chosen once, by what the CPU has (FBCHART_SHA256=portable forces the portable code, for its test).
 Compress chosen_compress() {
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+  __builtin_cpu_init();  // may run before libgcc's own constructor has
   const char* force = std::getenv("FBCHART_SHA256");
   if (!(force && std::string_view(force) == "portable") && __builtin_cpu_supports("sha") &&
       __builtin_cpu_supports("sse4.1") && __builtin_cpu_supports("ssse3"))
@@ -118,7 +119,11 @@ Compress chosen_compress() {
   return compress_portable;
 }
 
-const Compress g_compress = chosen_compress();
+// Chosen at the first hash, whatever the order of static initialisation.
+void g_compress(std::array<std::uint32_t, 8>& h, const unsigned char* p, std::size_t blocks) {
+  static const Compress chosen = chosen_compress();
+  chosen(h, p, blocks);
+}
 
 }  // namespace
 
@@ -130,7 +135,7 @@ void Sha256::update(std::string_view data) {
   total_ += n;
   if (buffered_ > 0) {
     const std::size_t take = std::min(n, 64 - buffered_);
-    std::memcpy(block_.data() + buffered_, p, take);
+    if (take) std::memcpy(block_.data() + buffered_, p, take);
     buffered_ += take, p += take, n -= take;
     if (buffered_ < 64) return;
     g_compress(h_, block_.data(), 1);
@@ -139,7 +144,7 @@ void Sha256::update(std::string_view data) {
   g_compress(h_, p, n / 64);
   p += n / 64 * 64;
   n %= 64;
-  std::memcpy(block_.data(), p, n);
+  if (n) std::memcpy(block_.data(), p, n);  // never memcpy from the null of an empty view
   buffered_ = n;
 }
 

@@ -67,13 +67,13 @@ TEST_CASE("fbchart verify: every command's output set carries its manifest", "[c
                       tmp.file("cmp") + "'").exit_code == 0);
   r = run_fbchart("import plcopen '" + source_dir() + "/tests/port/plcopen/beremiz_pi.xml' -o '" + tmp.file("imp/pi.xml") + "'");
   REQUIRE(r.exit_code == 0);
-  CHECK_THAT(r.err, Catch::EndsWith("wrote " + tmp.file("imp/pi.manifest") + " (the set's manifest, docs/hardening.md)\n"));
+  CHECK_THAT(r.err, Catch::EndsWith("wrote " + tmp.file("imp/pi.import.manifest") + " (the set's manifest, docs/hardening.md)\n"));
   r = run_fbchart("verify '" + tmp.file("lin") + "' '" + tmp.file("twin") + "' '" + tmp.file("cmp") + "' '" + tmp.file("imp") + "'");
   CHECK(r.exit_code == 0);
   CHECK(r.out == "ok: " + tmp.file("lin/linearize.manifest") + ": 1 file(s), one whole set: poles.csv\n" +
                      "ok: " + tmp.file("twin/twin.manifest") + ": 3 file(s), one whole set: twin.csv, twin.svg, twin_summary.csv\n" +
                      "ok: " + tmp.file("cmp/compare.manifest") + ": 1 file(s), one whole set: compare.svg\n" +
-                     "ok: " + tmp.file("imp/pi.manifest") + ": 1 file(s), one whole set: pi.xml\n");
+                     "ok: " + tmp.file("imp/pi.import.manifest") + ": 1 file(s), one whole set: pi.xml\n");
 }
 
 TEST_CASE("fbchart plot: a redrawn plot.svg joins its run's manifest; a trace its manifest does not list is warned of",

@@ -37,7 +37,10 @@ TEST_CASE("format_seconds: exact decimal seconds, trailing zeros cut, at every d
   CHECK(format_seconds(-250000) == "-0.00025");
   std::vector<std::int64_t> cases = {1, 9, 10, 999'999'999, 1'000'000'000, 1'000'000'001, 9'999'999'999, 10'000'000'000,
                                      std::numeric_limits<std::int64_t>::max(), std::numeric_limits<std::int64_t>::min()};
-  for (std::int64_t p = 1; p <= 1'000'000'000'000'000'000; p *= 10) cases.push_back(p), cases.push_back(p * 7 + 3);
+  for (std::int64_t p = 1;; p *= 10) {  // 1, 10, ... 10^18, and 7 times each plus 3
+    cases.push_back(p), cases.push_back(p * 7 + 3);
+    if (p > std::numeric_limits<std::int64_t>::max() / 10) break;
+  }
   std::mt19937_64 rng(7);
   for (int k = 0; k < 200000; ++k) {
     const std::int64_t v = static_cast<std::int64_t>(rng());

@@ -42,6 +42,57 @@ TEST_CASE("manifest: a line that is not one is refused at its line, and so is a 
   CHECK(!parse_manifest(a + "  ../trace.csv\n", "m", &why));
   CHECK(why == "m:1: '../trace.csv' is not a file of this folder: a manifest lists names without a path");
   CHECK(!parse_manifest(a + "  ..\n", "m", &why));
+  CHECK(!parse_manifest(a + "  x\n" + std::string(64, 'b') + "  x\n", "m", &why));
+  CHECK(why == "m:2: 'x' is listed twice");
+  CHECK(!parse_manifest("\\" + a + "  a\\qb\n", "m", &why));
+  CHECK(why == "m:1: '\\q' in a name: sha256sum escapes only \\\\, \\n and \\r");
+  const auto crlf = parse_manifest(a + "  x\r\n", "m", &why);  // copied through Windows
+  REQUIRE(crlf);
+  CHECK((*crlf)[0].name == "x");
+}
+
+TEST_CASE("manifest: a reader's one reading of it; a file beside a manifest that is none cannot be checked",
+          "[output][manifest]") {
+  TempDir tmp;
+  std::string why;
+  REQUIRE(write_output_set(tmp.file("out"), "run.manifest", {{"trace.csv", "1"}, {"plot.svg", "2"}}, false, &why));
+  const auto m = manifest_for(tmp.file("out/trace.csv"));
+  REQUIRE(m);
+  CHECK(m->path == tmp.file("out/run.manifest"));
+  CHECK(mismatch(*m, tmp.file("out/trace.csv"), "1").empty());
+  CHECK(mismatch(*m, tmp.file("out/other.csv"), "1") ==
+        "'" + tmp.file("out/other.csv") + "' is not among the files " + m->path + " lists");
+  CHECK(!manifest_for(tmp.file("out/other.csv")));  // no manifest lists it: nothing to check against
+  tmp.write("out/odd.manifest", "not a manifest\n");
+  const auto broken = manifest_for(tmp.file("out/other.csv"));
+  REQUIRE(broken);
+  CHECK(mismatch(*broken, tmp.file("out/other.csv"), "x") ==
+        "'" + tmp.file("out/other.csv") + "' cannot be checked: '" + tmp.file("out/odd.manifest") +
+            "' beside it is no manifest (" + tmp.file("out/odd.manifest") +
+            ":1: not a manifest line: expected a SHA-256 in 64 lowercase hex digits, two spaces and a file name, as "
+            "sha256sum writes it)");
+}
+
+TEST_CASE("write_into_set: a file joins the set it was drawn from, and not the one another run published meanwhile",
+          "[output][manifest]") {
+  TempDir tmp;
+  const std::string out = tmp.file("out");
+  std::string why;
+  REQUIRE(write_output_set(out, "run.manifest", {{"trace.csv", "run 1"}}, false, &why));
+  const auto m = manifest_for(out + "/trace.csv");
+  REQUIRE(m);
+  REQUIRE(write_into_set(*m, "trace.csv", "plot.svg", "plot of run 1", false, &why));
+  CHECK(testing::read_file(out + "/run.manifest") ==
+        sha256_hex("plot of run 1") + "  plot.svg\n" + sha256_hex("run 1") + "  trace.csv\n");
+  // Read by a plot, then a second run publishes: the plot of run 1 is not written into run 2's set.
+  const auto before = manifest_for(out + "/trace.csv");
+  REQUIRE(write_output_set(out, "run.manifest", {{"trace.csv", "run 2"}}, true, &why));
+  CHECK(!write_into_set(*before, "trace.csv", "plot.svg", "plot of run 1, again", true, &why));
+  CHECK(why == "another run published into '" + out + "' while this one read 'trace.csv'; nothing written");
+  CHECK(testing::read_file(out + "/plot.svg") == "plot of run 1");  // not written again
+  CHECK(testing::read_file(out + "/run.manifest") == sha256_hex("run 2") + "  trace.csv\n");  // nor added
+  std::vector<std::string> names;
+  CHECK(check_manifest(out + "/run.manifest", &names).empty());
 }
 
 TEST_CASE("output set: its manifest, written last, lists each file with its SHA-256, and sha256sum -c agrees",
