@@ -37,17 +37,13 @@ int verify(const VerifyArgs& a, std::ostream& out, std::ostream& err) {
       rc = kExitInvalid;
       continue;
     }
-    std::vector<std::string> manifests;
     std::error_code ec;
-    const fs::directory_iterator end;
-    for (auto it = fs::directory_iterator(dir, ec); !ec && it != end; it.increment(ec))
-      if (it->path().extension() == ".manifest" && !it->is_symlink(ec)) manifests.push_back(it->path().string());
+    const std::vector<std::string> manifests = manifests_in(dir, ec);
     if (ec) {
       err << fmt::format("error: cannot read folder '{}': {}\n", dir, ec.message());
       rc = kExitFailure;
       continue;
     }
-    std::sort(manifests.begin(), manifests.end());
     if (manifests.empty()) {
       err << fmt::format("error: '{}' holds no manifest (*.manifest): no whole output set is there; a run may be "
                          "publishing into it now (try again), or its files were written by an fbchart older than "

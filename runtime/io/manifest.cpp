@@ -126,28 +126,37 @@ const ManifestEntry* ManifestRead::find(std::string_view name) const {
   return nullptr;
 }
 
-std::optional<ManifestRead> manifest_for(const std::string& path) {
-  const fs::path p(path);
-  const fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
-  const std::string name = p.filename().string();
-  std::error_code ec;
+ManifestRead read_manifest(const std::string& path) {
+  ManifestRead r{path, {}, {}};
+  const auto text = read_file(path);
+  auto entries = text ? parse_manifest(*text, path, &r.error) : std::nullopt;
+  if (!text) r.error = "it cannot be read";
+  if (entries) r.entries = std::move(*entries);
+  return r;
+}
+
+std::vector<std::string> manifests_in(const std::string& dir, std::error_code& ec) {
   std::vector<std::string> manifests;
   const fs::directory_iterator end;
   for (auto it = fs::directory_iterator(dir, ec); !ec && it != end; it.increment(ec))
-    if (it->path().extension() == ".manifest" && !it->is_symlink(ec) && it->is_regular_file(ec))
-      manifests.push_back(it->path().string());
+    if (it->path().extension() == ".manifest" && !it->is_symlink(ec)) manifests.push_back(it->path().string());
   std::sort(manifests.begin(), manifests.end());
+  return manifests;
+}
+
+std::optional<ManifestRead> manifest_for(const std::string& path) {
+  const fs::path p(path);
+  const std::string dir = p.parent_path().empty() ? "." : p.parent_path().string();
+  const std::string name = p.filename().string();
+  std::error_code ec;
   std::optional<ManifestRead> broken;
-  for (const auto& m : manifests) {
-    ManifestRead r{m, {}, {}};
-    const auto text = read_file(m);
-    auto entries = text ? parse_manifest(*text, m, &r.error) : std::nullopt;
-    if (!text) r.error = "it cannot be read";
-    if (!entries) {
+  for (const auto& m : manifests_in(dir, ec)) {
+    if (!fs::is_regular_file(fs::symlink_status(m, ec))) continue;
+    ManifestRead r = read_manifest(m);
+    if (!r.error.empty()) {
       if (!broken) broken = std::move(r);
       continue;
     }
-    r.entries = std::move(*entries);
     if (r.find(name)) return r;
   }
   return broken;

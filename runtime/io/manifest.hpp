@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <system_error>
 #include <vector>
 
 namespace fbc {
@@ -39,6 +40,12 @@ struct ManifestRead {
   std::string error;                  // set: the file is no manifest (why); entries empty
   const ManifestEntry* find(std::string_view name) const;
 };
+
+// A manifest read now: its entries, or why it is not one.
+ManifestRead read_manifest(const std::string& path);
+
+// The *.manifest entries of `dir` that are not links, sorted; ec set where the folder cannot be read.
+std::vector<std::string> manifests_in(const std::string& dir, std::error_code& ec);
 
 // The manifest beside `path` that lists that file, read now; else one beside
 // it that cannot be read as a manifest (its error set); else nullopt (no set

@@ -17,7 +17,6 @@
 
 #include <fmt/format.h>
 
-#include "engine/text.hpp"
 #include "runtime/io/manifest.hpp"
 #include "runtime/io/sha256.hpp"
 
@@ -480,20 +479,19 @@ bool write_into_set(const ManifestRead& m, const std::string& member, const std:
   }
   const HoldStops hold;
   FolderLock lock(dir.has_parent_path() ? dir.parent_path().string() : ".");
-  const auto text = read_file(m.path);
-  auto now = text ? parse_manifest(*text, m.path, why) : std::nullopt;
-  const bool same = now && std::any_of(now->begin(), now->end(), [&](const ManifestEntry& e) {
-                      return e.name == member && e.sha256 == was->sha256;
-                    });
-  if (!same) {
+  ManifestRead now = read_manifest(m.path);
+  const ManifestEntry* is = now.find(member);
+  if (!now.error.empty() || !is || is->sha256 != was->sha256) {
     *why = fmt::format("another run published into '{}' while this one read '{}'; nothing written", dir.string(),
                        member);
     return false;
   }
   if (!write_file_atomic((dir / name).string(), content, why, replace)) return false;
-  now->erase(std::remove_if(now->begin(), now->end(), [&](const auto& e) { return e.name == name; }), now->end());
-  now->push_back({name, sha256_hex(content)});
-  return write_file_atomic(m.path, manifest_text(*now), why, true);
+  auto& entries = now.entries;
+  entries.erase(std::remove_if(entries.begin(), entries.end(), [&](const auto& e) { return e.name == name; }),
+                entries.end());
+  entries.push_back({name, sha256_hex(content)});
+  return write_file_atomic(m.path, manifest_text(entries), why, true);
 }
 
 bool write_file_atomic(const std::string& path, std::string_view content, std::string* why, bool replace) {
