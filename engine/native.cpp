@@ -461,7 +461,9 @@ std::vector<std::string> source_of(const Context& ctx, const Plan& plan, const N
       const std::size_t id = bodies.size();
       chunks[g].push_back(id);
       std::string& body = bodies.emplace_back();
-      for (n = chunk;; n = std::max<std::size_t>(n / 2, 1)) {
+      // From twice the last chunk's size, not from `chunk` each time: straight-line code is then
+      // emitted about three times, not fifteen, and a run of like blocks still grows back to `chunk`.
+      for (n = std::min(chunk, 2 * n);; n = std::max<std::size_t>(n / 2, 1)) {
         body.clear();
         emit_chunk(body, ctx, plan, g, from, std::min(from + n, plan.group_begin[g + 1]), id);
         if (body.size() <= per_function || n == 1) break;
