@@ -40,8 +40,33 @@ string(STRIP "${FBCHART_NATIVE_FLAGS}" FBCHART_NATIVE_FLAGS)
 include(GNUInstallDirs)
 set(FBCHART_INCLUDE_DESTINATION "${CMAKE_INSTALL_DATADIR}/fbchart/include")
 file(RELATIVE_PATH FBCHART_INSTALLED_INCLUDE "/prefix/${CMAKE_INSTALL_BINDIR}" "/prefix/${FBCHART_INCLUDE_DESTINATION}")
+# The flags every compile of native code adds (besides -shared when it links).
+set(FBCHART_NATIVE_FIXED_FLAGS -std=c++20 -fPIC -fvisibility=hidden -fvisibility-inlines-hidden -fno-math-errno)
+list(JOIN FBCHART_NATIVE_FIXED_FLAGS " " FBCHART_NATIVE_FIXED_FLAGS_TEXT)
+# Every header native code may include, precompiled with the compiler and flags it is compiled
+# with: a compile of generated code then reads them in about 0.2 s instead of parsing them in 0.7
+# (each file of a large chart's code, and the whole build of a small one).
+set(FBCHART_PCH_DIR "${CMAKE_CURRENT_BINARY_DIR}/native_pch")
+file(GLOB FBCHART_NATIVE_HEADERS CONFIGURE_DEPENDS blocks/*.hpp)
+set(pch_text "// Every header fbchart's native code may include (CMakeLists.txt): generated, do not edit.\n#include <cstddef>\n#include <cstdint>\n#include \"engine/native_frame.hpp\"\n")
+foreach(h ${FBCHART_NATIVE_HEADERS})
+  file(RELATIVE_PATH h_rel "${CMAKE_CURRENT_SOURCE_DIR}" "${h}")
+  string(APPEND pch_text "#include \"${h_rel}\"\n")
+endforeach()
+file(CONFIGURE OUTPUT "${FBCHART_PCH_DIR}/fbchart_native.hpp" CONTENT "${pch_text}")
+separate_arguments(native_flags_list UNIX_COMMAND "${FBCHART_NATIVE_FLAGS}")
+file(GLOB_RECURSE FBCHART_ALL_HEADERS CONFIGURE_DEPENDS engine/*.hpp blocks/*.hpp)
+add_custom_command(OUTPUT "${FBCHART_PCH_DIR}/fbchart_native.hpp.gch"
+  COMMAND "${CMAKE_CXX_COMPILER}" ${native_flags_list} ${FBCHART_NATIVE_FIXED_FLAGS} "-I${CMAKE_CURRENT_SOURCE_DIR}"
+          -x c++-header fbchart_native.hpp -o fbchart_native.hpp.gch
+  WORKING_DIRECTORY "${FBCHART_PCH_DIR}"
+  DEPENDS "${FBCHART_PCH_DIR}/fbchart_native.hpp" ${FBCHART_ALL_HEADERS}
+  COMMENT "Precompiling the headers of native code" VERBATIM)
+add_custom_target(native_pch ALL DEPENDS "${FBCHART_PCH_DIR}/fbchart_native.hpp.gch")
+add_dependencies(engine native_pch)
 set_property(SOURCE engine/native.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   FBCHART_NATIVE_CXX="${CMAKE_CXX_COMPILER}" FBCHART_NATIVE_FLAGS="${FBCHART_NATIVE_FLAGS}"
+  FBCHART_NATIVE_FIXED_FLAGS="${FBCHART_NATIVE_FIXED_FLAGS_TEXT}" FBCHART_PCH_DIR="${FBCHART_PCH_DIR}"
   FBCHART_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}" FBCHART_INSTALLED_INCLUDE="${FBCHART_INSTALLED_INCLUDE}")
 target_link_libraries(engine PUBLIC ${CMAKE_DL_LIBS})
 
@@ -67,6 +92,8 @@ install(TARGETS fbchart RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 foreach(dir engine blocks)
   install(DIRECTORY ${dir}/ DESTINATION ${FBCHART_INCLUDE_DESTINATION}/${dir} FILES_MATCHING PATTERN "*.hpp")
 endforeach()
+install(FILES "${FBCHART_PCH_DIR}/fbchart_native.hpp" "${FBCHART_PCH_DIR}/fbchart_native.hpp.gch"
+        DESTINATION ${FBCHART_INCLUDE_DESTINATION})
 install(DIRECTORY charts/ DESTINATION ${CMAKE_INSTALL_DATADIR}/fbchart/charts)
 install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})

@@ -349,16 +349,26 @@ void write_file(const std::filesystem::path& p, const std::string& text) {
 // Where the headers the generated code includes are: an installed fbchart's own
 // (<prefix>/bin/fbchart finds <prefix>/share/fbchart/include, so it needs neither
 // the source tree nor the build tree it came from), else the source tree it was built from.
-const std::string& include_root() {
-  static const std::string root = [] {
+struct IncludeRoot {
+  std::string headers;      // -I this
+  std::string precompiled;  // -include this (its .gch beside it), or empty
+};
+
+const IncludeRoot& include_root() {
+  static const IncludeRoot root = [] {
     namespace fs = std::filesystem;
     std::error_code ec;
+    const auto with_pch = [&](const fs::path& headers, const fs::path& pch_dir) {
+      const fs::path pch = pch_dir / "fbchart_native.hpp";
+      const bool there = fs::exists(pch, ec) && fs::exists(pch.string() + ".gch", ec);
+      return IncludeRoot{headers.lexically_normal().string(), there ? pch.lexically_normal().string() : ""};
+    };
     const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
     if (!ec) {
       const fs::path installed = exe.parent_path() / FBCHART_INSTALLED_INCLUDE;
-      if (fs::exists(installed / "engine" / "native_frame.hpp", ec)) return installed.lexically_normal().string();
+      if (fs::exists(installed / "engine" / "native_frame.hpp", ec)) return with_pch(installed, installed);
     }
-    return std::string(FBCHART_SOURCE_DIR);
+    return with_pch(FBCHART_SOURCE_DIR, FBCHART_PCH_DIR);
   }();
   return root;
 }
@@ -383,7 +393,7 @@ const std::string& headers_digest() {
     std::vector<fs::path> files;
     std::error_code ec;
     for (const char* sub : {"engine", "blocks"})
-      for (fs::recursive_directory_iterator it(fs::path(include_root()) / sub, ec), end; !ec && it != end;
+      for (fs::recursive_directory_iterator it(fs::path(include_root().headers) / sub, ec), end; !ec && it != end;
            it.increment(ec))
         if (it->path().extension() == ".hpp") files.push_back(it->path());
     std::sort(files.begin(), files.end());
@@ -478,7 +488,9 @@ std::vector<std::string> source_of(const Context& ctx, const Plan& plan, const N
   // Several files: the chunks have external linkage (hidden from the library's users by
   // -fvisibility=hidden) in a namespace of their own, declared where the groups call them. As many
   // files as compilers may run at once (or more, of at most per_file each), of equal shares: each
-  // file costs its headers once more, and the build takes as long as its largest file.
+  // file costs its headers once more, and the build takes as long as its largest file. The groups'
+  // functions and the declarations share the first file with its share of chunks: a file of their
+  // own would be one more compile of the headers, and on a compiler of its own, one more turn.
   files[0] += split ? "namespace fbchart_native {\n\n" : "namespace {\n\n";
   if (split) {
     for (std::size_t k = 0; k < bodies.size(); ++k)
@@ -487,12 +499,14 @@ std::vector<std::string> source_of(const Context& ctx, const Plan& plan, const N
                      "double*, std::byte*);\n",
                      k);
     const std::size_t jobs = options.jobs ? options.jobs : usable_cpus();
-    const std::size_t count = std::max((bytes + per_file - 1) / per_file, jobs);
-    // The groups' functions stay in the first file, small; a chunk goes to the file its first byte
-    // falls in, of `count` equal shares of the chunks' code.
-    std::size_t at = 0;
+    // The first file's declarations and calls count toward its share.
+    const std::size_t head = files[0].size() - preamble.size() + 100 * bodies.size();
+    const std::size_t total = bytes + head;
+    const std::size_t count = std::max((total + per_file - 1) / per_file, jobs);
+    // A chunk goes to the file its first byte falls in, of `count` equal shares of the code.
+    std::size_t at = head;
     for (const std::string& body : bodies) {
-      const std::size_t file = 1 + std::min(count - 1, at * count / bytes);
+      const std::size_t file = std::min(count - 1, at * count / total);
       if (file == files.size()) files.emplace_back(preamble) += "namespace fbchart_native {\n\n";
       files.back() += body;
       at += body.size();
@@ -626,15 +640,20 @@ std::shared_ptr<const NativeCode> build_native(const Context& ctx, const NativeO
 
   std::vector<std::string> argv{options.compiler.empty() ? default_from("FBCHART_CXX", FBCHART_NATIVE_CXX)
                                                          : options.compiler};
-  for (auto& w : split_words(options.flags.empty() ? default_from("FBCHART_NATIVE_FLAGS", FBCHART_NATIVE_FLAGS)
-                                                   : options.flags))
-    argv.push_back(std::move(w));
-  // -fno-math-errno: no step reads errno, and without it a math call whose result nobody reads
-  // (DIV's remainder, fmodf, where YMOD is left out) stays for its errno; the values are the same.
-  for (const char* a : {"-std=c++20", "-fPIC", "-shared", "-fvisibility=hidden", "-fvisibility-inlines-hidden",
-                        "-fno-math-errno"})
-    argv.emplace_back(a);
-  argv.push_back("-I" + include_root());
+  const std::string flags =
+      options.flags.empty() ? default_from("FBCHART_NATIVE_FLAGS", FBCHART_NATIVE_FLAGS) : options.flags;
+  for (auto& w : split_words(flags)) argv.push_back(std::move(w));
+  // -fno-math-errno (CMakeLists.txt): no step reads errno, and without it a math call whose result
+  // nobody reads (DIV's remainder, fmodf, where YMOD is left out) stays for its errno; the values
+  // are the same.
+  for (auto& w : split_words(FBCHART_NATIVE_FIXED_FLAGS)) argv.push_back(std::move(w));
+  argv.emplace_back("-shared");
+  argv.push_back("-I" + include_root().headers);
+  // The headers precompiled when fbchart was built, with its compiler and flags: another compiler
+  // or other flags parse the headers (a header precompiled otherwise may be refused, or worse).
+  const bool precompiled = !include_root().precompiled.empty() && argv[0] == FBCHART_NATIVE_CXX &&
+                           flags == FBCHART_NATIVE_FLAGS && options.precompiled_headers;
+  if (precompiled) argv.insert(argv.end(), {"-include", include_root().precompiled});
   std::string cmd;
   for (const auto& a : argv) cmd += (cmd.empty() ? "" : " ") + a;
 
@@ -686,6 +705,8 @@ std::shared_ptr<const NativeCode> build_native(const Context& ctx, const NativeO
                                                           [](const NativeStep* n) { return n; }));
   code->called_ = plan.inlined.size() - code->inlined_;
   code->left_out_ = left_out_slots(plan);
+  code->precompiled_ = precompiled;
+  code->command_ = cmd;
   code->build_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return code;
 }

@@ -30,7 +30,7 @@ struct NativeOptions {
   // of equal shares (whole functions), one per compiler that may run at once (`jobs`), or more
   // files of at most this size each (a compiler's memory goes with its file), compiled at once,
   // then linked: a compiler's time goes with its file's size, and each file costs its headers
-  // (0.7 s) again.
+  // again (0.2 s precompiled, 0.7 s parsed).
   std::size_t bytes_per_file = 2 * 1024 * 1024;
   std::size_t jobs = 0;  // compilers at once; 0: as many as fbchart may use CPUs (its affinity mask)
   std::string keep_source;      // non-empty: also write the generated C++ to this file (all files, in order)
@@ -38,6 +38,9 @@ struct NativeOptions {
   // fbchart headers. Empty: $FBCHART_NATIVE_CACHE, else $XDG_CACHE_HOME/fbchart/native, else
   // ~/.cache/fbchart/native. "off": build every time. A folder that cannot be written is not used.
   std::string cache_dir;
+  // With fbchart's own compiler and flags, its headers as precompiled when it was built (by
+  // CMakeLists.txt, beside them when installed): about 0.5 s less a compile. false: parse them.
+  bool precompiled_headers = true;
   // Unset: every signal is computed and stored, as the interpreter does. Set:
   // the signals the run reads (its traces, metrics). An output of an inlined
   // block that no block reads, that is no output of the chart and is not
@@ -73,6 +76,8 @@ class NativeCode {
   const std::vector<Slot>& left_out() const { return left_out_; }  // unobserved_outputs() when built
   double build_seconds() const { return build_s_; }  // generating, and compiling or finding in the cache
   bool from_cache() const { return from_cache_; }      // the library was built by an earlier run
+  bool precompiled_headers() const { return precompiled_; }  // compiled (or to be) with them
+  const std::string& command() const { return command_; }     // the compiler and its flags, no file
   const std::string& library_path() const { return library_path_; }  // in the cache; else removed once loaded
 
  private:
@@ -87,6 +92,8 @@ class NativeCode {
   std::size_t inlined_ = 0, called_ = 0;
   double build_s_ = 0;
   bool from_cache_ = false;
+  bool precompiled_ = false;
+  std::string command_;
   std::string library_path_;
 };
 

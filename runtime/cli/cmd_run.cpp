@@ -122,9 +122,11 @@ int run(const RunArgs& a, std::ostream& out, std::ostream& err) {
       return kExitFailure;
     }
     const NativeCode& n = *plan->native;
-    out << fmt::format("native code: {} block(s) compiled in, {} called through their step; {} {:.1f} s{}\n",
+    out << fmt::format("native code: {} block(s) compiled in, {} called through their step; {} {:.1f} s{}{}\n",
                        n.inlined(), n.called(), n.from_cache() ? "found built in the cache in" : "built in",
-                       n.build_seconds(), n.library_path().empty() ? "" : " (" + n.library_path() + ")");
+                       n.build_seconds(),
+                       !n.from_cache() && n.precompiled_headers() ? " with the precompiled headers" : "",
+                       n.library_path().empty() ? "" : " (" + n.library_path() + ")");
   }
   const RunOutputs outputs{c->experiment.has_value(), c->experiment.has_value() || a.plot};
   std::string why;

@@ -37,7 +37,8 @@ TEST_CASE("cmake --install: the installed fbchart builds native code with its so
   INFO(r.out + r.err);
   REQUIRE(r.exit_code == 0);
   for (const char* f : {"bin/fbchart", "share/fbchart/include/engine/native_frame.hpp",
-                        "share/fbchart/include/blocks/add.hpp", "share/fbchart/charts/experiments/fig13.xml",
+                        "share/fbchart/include/blocks/add.hpp", "share/fbchart/include/fbchart_native.hpp.gch",
+                        "share/fbchart/charts/experiments/fig13.xml",
                         "share/doc/fbchart/README.md", "share/doc/fbchart/sweeps.md"})
     CHECK(fs::exists(fs::path(prefix) / f));
 
@@ -50,6 +51,7 @@ TEST_CASE("cmake --install: the installed fbchart builds native code with its so
   INFO(r.out + r.err);
   REQUIRE(r.exit_code == 0);
   CHECK_THAT(r.out, Catch::Contains("native code: 1 block(s) compiled in"));
+  CHECK_THAT(r.out, Catch::Contains("with the precompiled headers"));  // the installed ones: the trees are gone
   CHECK(csv_lines(read_file(dir.file("native/trace.csv"))) == csv_lines(read_file(dir.file("interp/trace.csv"))));
 
   // The binary alone, without the prefix's headers, cannot: the headers are what the install adds.

@@ -291,11 +291,11 @@ TEST_CASE("native: a chart of many functions is built from several files, compil
   o.blocks_per_function = 2;  // 12 functions over the two groups ...
   const std::string whole = native_source(native, o);
   REQUIRE(count_of(whole, "[[gnu::flatten, gnu::noinline]] void chunk") == 12);
-  o.bytes_per_file = whole.size() / 4;  // ... in files of about a quarter of the code, and the file of the groups
+  o.bytes_per_file = whole.size() / 4;  // ... in files of about a quarter of the code
   const std::string src = native_source(native, o);
   const std::size_t files = count_of(src, "// ==== file ");
-  CHECK(files >= 5);
-  CHECK(files <= 7);
+  CHECK(files >= 4);
+  CHECK(files <= 6);
   CHECK(src.find(fmt::format("// ==== file {} of {} ====", files, files)) != std::string::npos);
   CHECK(count_of(src, "[[gnu::flatten, gnu::noinline]] void chunk") == 12);
   const auto code = build_native(native, o);
@@ -330,19 +330,24 @@ TEST_CASE("native: a function of straight-line blocks is halved until its code f
     ++chunks;
   }
   CHECK(chunks > one);
-  // Files: as many as compilers at once, of about equal shares, and the file of the groups.
+  // Files: as many as compilers at once, of about equal shares; the first also holds the groups'
+  // functions (no file, and no compile of the headers, of their own).
   o = NativeOptions{};
   o.blocks_per_function = 1;
   o.jobs = 3;
   o.bytes_per_file = native_source(ctx, o).size() / 2;
   const std::string src = native_source(ctx, o);
-  REQUIRE(count_of(src, "// ==== file ") == 4);
+  REQUIRE(count_of(src, "// ==== file ") == 3);
   std::vector<std::size_t> sizes;
-  for (int k = 2; k <= 4; ++k) {
-    const std::size_t at = src.find(fmt::format("// ==== file {} of 4 ====", k));
-    const std::size_t end = k == 4 ? src.size() : src.find(fmt::format("// ==== file {} of 4 ====", k + 1));
+  for (int k = 1; k <= 3; ++k) {
+    const std::size_t at = src.find(fmt::format("// ==== file {} of 3 ====", k));
+    const std::size_t end = k == 3 ? src.size() : src.find(fmt::format("// ==== file {} of 3 ====", k + 1));
     sizes.push_back(end - at);
   }
+  const std::size_t first_groups = src.find("fbchart_group_0");
+  CHECK(first_groups < src.find("// ==== file 2 of 3 ===="));
+  CHECK(src.find("void chunk0(") < src.find("// ==== file 2 of 3 ===="));  // declared there, and a share
+  CHECK(count_of(src.substr(0, src.find("// ==== file 2 of 3 ====")), "[[gnu::flatten, gnu::noinline]] void chunk") > 0);
   const auto [lo, hi] = std::minmax_element(sizes.begin(), sizes.end());
   CHECK(static_cast<double>(*hi) < 1.6 * static_cast<double>(*lo));  // a chunk's size apart, at most
   Context interp(chart), native(chart);
@@ -631,6 +636,7 @@ TEST_CASE("native: fbchart run --native and sweep --native write the interpreter
   const auto b2 = run_fbchart("run " + exp + " --native --out '" + dir.file("native2") + "'", cache);
   INFO(b1.err << b2.err);
   CHECK_THAT(b1.out, Catch::StartsWith("native code: 29 block(s) compiled in, 4 called through their step; built in "));
+  CHECK_THAT(b1.out, Catch::Contains(" s with the precompiled headers ("));
   CHECK_THAT(b2.out, Catch::StartsWith("native code: 29 block(s) compiled in, 4 called through their step; found "
                                        "built in the cache in "));
   CHECK_THAT(b2.out, Catch::Contains(dir.file("cache")));
@@ -686,11 +692,13 @@ TEST_CASE("native: a compiler that fails stops fbchart run before any output, ex
 TEST_CASE("native: every registered native step names a header of the source tree and a step of its type",
           "[native]") {
   std::size_t n = 0;
+  const std::string precompiled = testing::read_file(std::string(FBCHART_BUILD_DIR) + "/native_pch/fbchart_native.hpp");
   for (const BlockType* t : BlockRegistry::global().all())
     for (const NativeStep& s : t->native) {
       INFO(t->name << " " << s.function);
       CHECK(s.fn != nullptr);
       CHECK(std::filesystem::exists(source_dir() + "/" + std::string(s.header)));
+      CHECK(precompiled.find(fmt::format("#include \"{}\"", s.header)) != std::string::npos);
       CHECK(s.function.substr(0, 5) == "fbc::");
       // its own step, or one its specialize can pick (those are not the step of any type)
       const bool own = s.fn == t->step;
@@ -698,6 +706,37 @@ TEST_CASE("native: every registered native step names a header of the source tre
       ++n;
     }
   CHECK(n >= 19);
+}
+
+TEST_CASE("native: the headers precompiled with fbchart are taken by its compiler; other flags parse them, same bits",
+          "[native]") {
+  const auto chart = must_compile(kMixed);
+  Context interp(chart), native(chart);
+  const auto code = build_native(native);
+  REQUIRE(code->precompiled_headers());
+  CHECK(code->command().find(" -include " + std::string(FBCHART_BUILD_DIR) + "/native_pch/fbchart_native.hpp") !=
+        std::string::npos);
+  // The compiler says so when it refuses a precompiled header it is given (stale, other flags).
+  const CliResult r = run_command(code->command() + " -Winvalid-pch -fsyntax-only -x c++ /dev/null");
+  CHECK(r.exit_code == 0);
+  CHECK(r.err.empty());
+  native.use_native(code);
+  expect_same_run(interp, native, 200, mixed_input);
+  // Without them, or with flags of one's own: the headers are parsed, the bits are the same.
+  for (const bool own_flags : {false, true}) {
+    NativeOptions o;
+    o.cache_dir = "off";
+    if (own_flags)
+      o.flags = "-O1 -DNDEBUG";
+    else
+      o.precompiled_headers = false;
+    Context a(chart), b(chart);
+    const auto parsed = build_native(b, o);
+    CHECK_FALSE(parsed->precompiled_headers());
+    CHECK(parsed->command().find("-include") == std::string::npos);
+    b.use_native(parsed);
+    expect_same_run(a, b, 200, mixed_input);
+  }
 }
 
 namespace {
