@@ -557,7 +557,8 @@ void summary(const Collector& c) {
   if (const double h = counter(c, "deml_loop/hand", "ns/tick"); h > 0) {
     const double i = counter(c, "deml_loop", "ns/tick"), n = counter(c, "deml_loop/native", "ns/tick");
     std::printf("  DEML loop, per 25 us tick: hand-written %.2f ns; native %.2f ns, ratio %.2f (target <= 1.2: %s); "
-                "interpreted %.2f ns, ratio %.2f (target <= 2.5: %s); matiec-compiled ST was 1.32 (issue 19); "
+                "interpreted %.2f ns, ratio %.2f (target <= 2.5: %s); matiec-compiled ST 1.96 with the same bits, "
+                "2.71 with untyped literals (docs/performance.md, timed by hand); "
                 "the hand-written loop called once a tick %.2f ns\n",
                 h, n, n / h, verdict(n > 0 && n / h <= 1.2), i, i / h, verdict(i > 0 && i / h <= 2.5),
                 counter(c, "deml_loop/hand_call", "ns/tick"));

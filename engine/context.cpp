@@ -63,7 +63,15 @@ __attribute__((aligned(64))) void Context::run_ticks(std::int64_t n) {
   GroupRun* const groups = groups_.data();
   const std::size_t count = groups_.size();
   const std::int64_t first = tick_, end = tick_ + std::max<std::int64_t>(n, 0);
-  for (std::int64_t k = first; k < end; ++k) run_due(groups, count, k, frame_);
+  if (native_ticks_) {
+    // Native code's own loop: what a group carries from one tick to its next stays in registers.
+    std::int64_t next[kTickLoopMaxGroups];
+    for (std::size_t i = 0; i < count; ++i) next[i] = groups[i].next;
+    native_ticks_(frame_, first, end, next);
+    for (std::size_t i = 0; i < count; ++i) groups[i].next = next[i];
+  } else {
+    for (std::int64_t k = first; k < end; ++k) run_due(groups, count, k, frame_);
+  }
   tick_ = end;
 }
 

@@ -117,6 +117,7 @@ class Context {
   std::vector<GroupRun> groups_;
   NativeFrame frame_;
   std::shared_ptr<const NativeCode> native_;
+  NativeTicksFn native_ticks_ = nullptr;  // native code's loop over many ticks, if it has one
   std::vector<double> param_values_;
   std::int64_t tick_ = 0;
   double base_s_ = 0;

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <chrono>
 #include <cstdlib>
@@ -195,8 +196,13 @@ Run find_run(const Plan& plan, const std::vector<Shape>& shapes, std::size_t fro
 }
 
 // One block's step with its connectors; in a loop (step given) its slots and state move by q * step.
+// Per DataType, per slot: held in a local of the tick loop (carried_slots).
+using SlotFlags = std::array<std::vector<bool>, kDataTypeCount>;
+
+std::string local_name(Slot s) { return fmt::format("{}_{}", kArray[static_cast<int>(s.type)], s.index); }
+
 void emit_block(std::string& out, const Context& ctx, const Plan& plan, std::size_t e,
-                const std::vector<std::int64_t>* step, const char* indent) {
+                const std::vector<std::int64_t>* step, const char* indent, const SlotFlags* locals = nullptr) {
   const CompiledChart& c = plan.chart;
   const CompiledBlock& b = plan.block(e);
   const NativeStep* n = plan.inlined[e];
@@ -239,8 +245,11 @@ void emit_block(std::string& out, const Context& ctx, const Plan& plan, std::siz
           break;
         case Plan::Held::Local: fmt::format_to(std::back_inserter(out), "{}&o{}", k ? ", " : "", k); break;
         case Plan::Held::Slot:
-          fmt::format_to(std::back_inserter(out), "{}{} + {}", k ? ", " : "", kArray[static_cast<int>(sl.type)],
-                         at(sl.index));
+          if (locals && (*locals)[static_cast<int>(sl.type)][sl.index])
+            fmt::format_to(std::back_inserter(out), "{}&{}", k ? ", " : "", local_name(sl));
+          else
+            fmt::format_to(std::back_inserter(out), "{}{} + {}", k ? ", " : "", kArray[static_cast<int>(sl.type)],
+                           at(sl.index));
           break;
       }
     }
@@ -289,6 +298,73 @@ void emit_chunk(std::string& out, const Context& ctx, const Plan& plan, std::siz
     out += "  }\n";
     e += run.period * run.times;
   }
+  out += "}\n\n";
+}
+
+// The slots a group reads before it writes them in its run sequence, and writes: what it carries
+// from one tick to its next (an integrator's output read by the blocks before it). Through memory,
+// each is a store and a load on the loop's critical path, tick after tick; in a local, a register.
+SlotFlags carried_slots(const Plan& plan) {
+  const CompiledChart& c = plan.chart;
+  SlotFlags read_first, written, carried;
+  for (int t = 0; t < kDataTypeCount; ++t) carried[t].assign(c.slot_counts[t], false);
+  for (std::size_t g = 0; g + 1 < plan.group_begin.size(); ++g) {
+    for (int t = 0; t < kDataTypeCount; ++t) {
+      read_first[t].assign(c.slot_counts[t], false);
+      written[t].assign(c.slot_counts[t], false);
+    }
+    for (std::size_t e = plan.group_begin[g]; e < plan.group_begin[g + 1]; ++e) {
+      const CompiledBlock& b = plan.block(e);
+      for (int pass = 0; pass < 2; ++pass)  // a block reads its inputs before it writes its outputs
+        for (std::size_t k = 0; k < b.type->pins.size(); ++k) {
+          const bool in = b.type->pins[k].dir == PinDir::In;
+          if (in != (pass == 0) || plan.held(e, k) != Plan::Held::Slot) continue;
+          const Slot sl = c.pin_slot(b, static_cast<int>(k));
+          auto& w = written[static_cast<int>(sl.type)];
+          if (in && !w[sl.index]) read_first[static_cast<int>(sl.type)][sl.index] = true;
+          if (!in) w[sl.index] = true;
+        }
+    }
+    for (int t = 0; t < kDataTypeCount; ++t)
+      for (std::size_t x = 0; x < carried[t].size(); ++x)
+        if (read_first[t][x] && written[t][x]) carried[t][x] = true;
+  }
+  return carried;
+}
+
+// The loop over ticks first .. end-1 (NativeTicksFn), every group inline when due, faster first,
+// as Context::run_due runs them; the carried slots in locals, stored back when the loop ends.
+void emit_tick_loop(std::string& out, const Context& ctx, const Plan& plan, const SlotFlags& carried) {
+  const CompiledChart& c = plan.chart;
+  out += "// The ticks first .. end-1 in one loop (Context::run_ticks); what a group carries from one tick\n"
+         "// to its next in locals.\n"
+         "[[gnu::flatten, gnu::noinline]] void tick_loop([[maybe_unused]] const fbc::NativeFrame& f, std::int64_t k, "
+         "const std::int64_t end, std::int64_t* __restrict next, [[maybe_unused]] std::uint8_t* __restrict b, "
+         "[[maybe_unused]] std::int16_t* __restrict i, [[maybe_unused]] std::int32_t* __restrict d, "
+         "[[maybe_unused]] float* __restrict r, [[maybe_unused]] double* __restrict lr, "
+         "[[maybe_unused]] std::byte* __restrict s) {\n";
+  std::string store;
+  for (int t = 0; t < kDataTypeCount; ++t)
+    for (std::size_t x = 0; x < carried[t].size(); ++x)
+      if (carried[t][x]) {
+        const Slot sl{static_cast<DataType>(t), static_cast<std::uint32_t>(x)};
+        fmt::format_to(std::back_inserter(out), "  {} {} = {}[{}];\n", cpp_name(sl.type), local_name(sl), kArray[t], x);
+        fmt::format_to(std::back_inserter(store), "  {}[{}] = {};\n", kArray[t], x, local_name(sl));
+      }
+  for (std::size_t g = 0; g < c.groups.size(); ++g) fmt::format_to(std::back_inserter(out), "  std::int64_t n{0} = next[{0}];\n", g);
+  out += "  for (; k < end; ++k) {\n";
+  for (std::size_t g = 0; g < c.groups.size(); ++g) {
+    fmt::format_to(std::back_inserter(out),
+                   "    if (k == n{0}) {{\n      n{0} += {1};\n"
+                   "      [[maybe_unused]] constexpr double ta = {2:a};  // s, group {3}\n",
+                   g, c.groups[g].period_ticks, static_cast<double>(c.groups[g].sampling_ns) * 1e-9,
+                   c.groups[g].number);
+    for (std::size_t e = plan.group_begin[g]; e < plan.group_begin[g + 1]; ++e)
+      emit_block(out, ctx, plan, e, nullptr, "      ", &carried);
+    out += "    }\n";
+  }
+  out += "  }\n" + store;
+  for (std::size_t g = 0; g < c.groups.size(); ++g) fmt::format_to(std::back_inserter(out), "  next[{0}] = n{0};\n", g);
   out += "}\n\n";
 }
 
@@ -441,10 +517,38 @@ std::vector<Slot> left_out_slots(const Plan& plan) {
   return out;
 }
 
-// The generated C++ as the files it is compiled from: one, or (more code than
-// options.bytes_per_file) a first file with the groups' functions, then the chunk functions in
-// files of about that size each, so that several compilers can build them at once.
-std::vector<std::string> source_of(const Context& ctx, const Plan& plan, const NativeOptions& options) {
+// The generated C++ as the files it is compiled from, and what its tick loop holds in locals.
+struct Generated {
+  std::vector<std::string> files;
+  bool tick_loop = false;
+  std::vector<Slot> carried;
+};
+
+// The tick loop's text, if the chart may have one (NativeOptions::bytes_per_tick_loop); else empty.
+std::string tick_loop_of(const Context& ctx, const Plan& plan, const NativeOptions& options,
+                         std::vector<Slot>& carried_out) {
+  const CompiledChart& c = plan.chart;
+  const std::size_t limit = options.bytes_per_tick_loop;
+  // A block is at least 64 bytes of text: no need to write out a large chart's to know.
+  if (limit == 0 || c.groups.empty() || c.groups.size() > kTickLoopMaxGroups || plan.block_of.size() > limit / 64 ||
+      !std::all_of(plan.inlined.begin(), plan.inlined.end(), [](const NativeStep* n) { return n; }))
+    return {};
+  const SlotFlags carried = carried_slots(plan);
+  std::string text = "namespace {\n\n";
+  emit_tick_loop(text, ctx, plan, carried);
+  text += "}  // namespace\n\n";
+  if (text.size() > limit) return {};
+  for (int t = 0; t < kDataTypeCount; ++t)
+    for (std::size_t x = 0; x < carried[t].size(); ++x)
+      if (carried[t][x]) carried_out.push_back({static_cast<DataType>(t), static_cast<std::uint32_t>(x)});
+  return text;
+}
+
+// The files: one, or (more code than options.bytes_per_file) equal shares of the chunk
+// functions, the first also with the groups' functions, so that several compilers can build them
+// at once.
+Generated source_of(const Context& ctx, const Plan& plan, const NativeOptions& options) {
+  Generated gen;
   const CompiledChart& c = plan.chart;
   const std::size_t chunk = std::max<std::size_t>(options.blocks_per_function, 1);
   const std::size_t per_file = std::max<std::size_t>(options.bytes_per_file, 1);
@@ -518,6 +622,9 @@ std::vector<std::string> source_of(const Context& ctx, const Plan& plan, const N
     files[0] += "}  // namespace\n\n";
   }
   std::string& out = files[0];
+  const std::string loop = tick_loop_of(ctx, plan, options, gen.carried);
+  gen.tick_loop = !loop.empty();
+  out += loop;
   out += "extern \"C\" __attribute__((visibility(\"default\"))) int fbchart_native_abi() { return fbc::kNativeAbi; }\n";
   for (std::size_t g = 0; g < c.groups.size(); ++g) {
     fmt::format_to(std::back_inserter(out),
@@ -529,7 +636,13 @@ std::vector<std::string> source_of(const Context& ctx, const Plan& plan, const N
                      "  chunk{}(f, f.signals.b, f.signals.i, f.signals.d, f.signals.r, f.signals.lr, f.state);\n", k);
     out += "}\n";
   }
-  return files;
+  if (gen.tick_loop)
+    out += "\nextern \"C\" __attribute__((visibility(\"default\"))) void fbchart_ticks(const fbc::NativeFrame& f, "
+           "std::int64_t first, std::int64_t end, std::int64_t* next) {\n"
+           "  tick_loop(f, first, end, next, f.signals.b, f.signals.i, f.signals.d, f.signals.r, f.signals.lr, f.state);\n"
+           "}\n";
+  gen.files = std::move(files);
+  return gen;
 }
 
 // The files one after the other, as keep_source writes them and native_source returns them.
@@ -548,7 +661,7 @@ std::vector<Slot> unobserved_outputs(const Context& ctx, const NativeOptions& op
 }
 
 std::string native_source(const Context& ctx, const NativeOptions& options) {
-  return joined(source_of(ctx, Plan(ctx, options), options));
+  return joined(source_of(ctx, Plan(ctx, options), options).files);
 }
 
 namespace {
@@ -615,7 +728,8 @@ std::shared_ptr<const NativeCode> build_native(const Context& ctx, const NativeO
   namespace fs = std::filesystem;
   const auto t0 = std::chrono::steady_clock::now();
   const Plan plan(ctx, options);
-  const std::vector<std::string> files = source_of(ctx, plan, options);
+  const Generated gen = source_of(ctx, plan, options);
+  const std::vector<std::string>& files = gen.files;
   const std::string source = joined(files);
   if (!options.keep_source.empty()) write_file(options.keep_source, source);
 
@@ -698,6 +812,11 @@ std::shared_ptr<const NativeCode> build_native(const Context& ctx, const NativeO
     if (!fn) throw NativeBuildError(fmt::format("native code: the library has no runtime group {}", g));
     code->groups_.push_back(fn);
   }
+  if (gen.tick_loop) {
+    code->ticks_ = reinterpret_cast<NativeTicksFn>(dlsym(code->library_, "fbchart_ticks"));
+    if (!code->ticks_) throw NativeBuildError("native code: the library has no loop over ticks");
+    code->carried_ = gen.carried;
+  }
   code->keep_ = ctx.shared_chart();
   code->chart_ = &c;
   for (const BoundBlock& b : ctx.bound_blocks()) code->steps_.push_back(b.step);
@@ -719,6 +838,7 @@ void Context::use_native(std::shared_ptr<const NativeCode> code) {
                   [](const BoundBlock& b, BlockFn f) { return b.step == f; }))
     throw std::invalid_argument("native code built for other block steps than this context's");
   for (std::size_t g = 0; g < groups_.size(); ++g) groups_[g].native = code->groups()[g];
+  native_ticks_ = code->ticks();
   native_ = std::move(code);
 }
 

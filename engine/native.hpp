@@ -33,6 +33,11 @@ struct NativeOptions {
   // again (0.2 s precompiled, 0.7 s parsed).
   std::size_t bytes_per_file = 2 * 1024 * 1024;
   std::size_t jobs = 0;  // compilers at once; 0: as many as fbchart may use CPUs (its affinity mask)
+  // A chart of every block inlined, at most kTickLoopMaxGroups groups and this much code also gets
+  // one loop over many ticks (Context::run_ticks), its groups inline in it: the values a group
+  // carries from one tick to its next (an integrator's output read at the group's start) stay in
+  // registers instead of going through memory each tick. 0: none.
+  std::size_t bytes_per_tick_loop = 32 * 1024;
   std::string keep_source;      // non-empty: also write the generated C++ to this file (all files, in order)
   // Where built libraries are kept for the next run with the same source, compiler, flags and
   // fbchart headers. Empty: $FBCHART_NATIVE_CACHE, else $XDG_CACHE_HOME/fbchart/native, else
@@ -71,6 +76,9 @@ class NativeCode {
   const CompiledChart* chart() const { return chart_; }
   const std::vector<BlockFn>& steps() const { return steps_; }  // as bound when generated
   const std::vector<NativeGroupFn>& groups() const { return groups_; }
+  NativeTicksFn ticks() const { return ticks_; }  // the loop over many ticks, or null (bytes_per_tick_loop)
+  // The slots that loop holds in locals: read in a group before the group writes them.
+  const std::vector<Slot>& carried() const { return carried_; }
   std::size_t inlined() const { return inlined_; }  // blocks compiled in
   std::size_t called() const { return called_; }    // blocks called through their step pointer
   const std::vector<Slot>& left_out() const { return left_out_; }  // unobserved_outputs() when built
@@ -88,6 +96,8 @@ class NativeCode {
   const CompiledChart* chart_ = nullptr;
   std::vector<BlockFn> steps_;
   std::vector<NativeGroupFn> groups_;
+  NativeTicksFn ticks_ = nullptr;
+  std::vector<Slot> carried_;
   std::vector<Slot> left_out_;
   std::size_t inlined_ = 0, called_ = 0;
   double build_s_ = 0;

@@ -28,4 +28,9 @@ struct NativeFrame {
 // One runtime group's blocks, in run order: what the interpreter's loop does.
 using NativeGroupFn = void (*)(const NativeFrame&);
 
+// The ticks first .. end-1 of a small chart, every group when due (faster first), in one loop:
+// next[g] is the tick group g runs next, read and advanced (Context::run_ticks).
+inline constexpr std::size_t kTickLoopMaxGroups = 8;
+using NativeTicksFn = void (*)(const NativeFrame&, std::int64_t first, std::int64_t end, std::int64_t* next);
+
 }  // namespace fbc

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,10 @@ class Trace {
     for (std::size_t c = 0; c < slots_.size(); ++c) row[c] = ctx.read(slots_[c]);
     ++held_;
     ++rows_;
+  }
+  // The tick whose step records the next row; none (INT64_MAX) once max_rows are recorded.
+  std::int64_t next_row_tick() const {
+    return rows_ == max_rows_ ? std::numeric_limits<std::int64_t>::max() : next_;
   }
   // Hands the rows still held to the sinks (streaming only).
   void finish();

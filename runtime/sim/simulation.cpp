@@ -152,7 +152,18 @@ RunResult simulate(const std::shared_ptr<const CompiledChart>& c, const RunPlan&
     players.emplace_back(*in);
     r.inputs.push_back(in->provenance_line());
   }
-  for (std::int64_t k = 0; k < plan.ticks; ++k) {
+  if (!plan.tick_by_tick && players.empty() && !meter && monitor.watched() == 0) {
+    // Nothing looks at a tick but the trace at its rows: the ticks up to each row as one span.
+    for (std::int64_t k = 0; k < plan.ticks;) {
+      const std::int64_t row = r.trace.next_row_tick();
+      const std::int64_t n = row < plan.ticks ? row + 1 - k : plan.ticks - k;
+      ctx.run_ticks(n);
+      ++r.spans;
+      k += n;
+      r.trace.after_step(ctx);
+    }
+  }
+  for (std::int64_t k = ctx.tick(); k < plan.ticks; ++k) {
     for (Replay::Player& p : players) p.apply(ctx);
     ctx.step();
     r.trace.after_step(ctx);

@@ -38,6 +38,10 @@ struct RunPlan {
   std::shared_ptr<const CompiledChart> real;
   std::vector<std::shared_ptr<const Replay>> inputs;  // recordings driving interface inputs, each before every tick
   std::vector<TraceSink*> sinks;  // set: the trace's rows go to them as the run goes (TraceRecording), none kept
+  // false: where nothing needs a look at every tick (no recording replayed, no experiment, no
+  // block the fault monitor watches), the ticks between trace rows run as one span
+  // (Context::run_ticks: native code's tick loop); true: tick by tick. The same results.
+  bool tick_by_tick = false;
 };
 
 // Empty strings/lists take the experiment's values, then the defaults (1 s; the
@@ -54,6 +58,7 @@ struct RunResult {
   std::vector<SummaryFigure> figures;  // an experiment's, at the base clock (ExperimentMeter)
   std::vector<std::string> inputs;   // the recordings replayed, as provenance lines ("inputs: ...")
   std::int64_t ticks = 0;            // base-clock ticks executed (fewer than planned after a fault)
+  std::int64_t spans = 0;            // Context::run_ticks calls, where the run took spans (RunPlan::tick_by_tick)
 };
 
 RunResult simulate(const std::shared_ptr<const CompiledChart>& c, const RunPlan& plan);

@@ -5,6 +5,7 @@
 // clamping and not), so that the identity covers all of it.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <numbers>
@@ -33,7 +34,9 @@ struct Seen {
 
 // Runs the chart and the hand loop side by side for `ticks`; FAILs at the first tick they differ.
 // w_target: the chart's parameter (rad/s), set in the context and given to the hand loop.
-Seen expect_hand_bits(Context& ctx, std::int64_t ticks, float w_target = 31.4159265f) {
+// spans: the chart runs spans of 1 to 37 ticks (Context::run_ticks, native code's tick loop),
+// compared at the end of each; else tick by tick (Context::step).
+Seen expect_hand_bits(Context& ctx, std::int64_t ticks, float w_target = 31.4159265f, bool spans = false) {
   const CompiledChart& c = ctx.chart();
   const auto slot = [&](const char* name) {
     const auto s = c.find_signal(name);
@@ -46,8 +49,15 @@ Seen expect_hand_bits(Context& ctx, std::int64_t ticks, float w_target = 31.4159
   ctx.reset();
   bench::DemlLoop hand(w_target);
   Seen seen;
-  for (std::int64_t k = 0; k < ticks; ++k) {
-    ctx.step();
+  for (std::int64_t k = 0, span = 0; k < ticks; ++k) {
+    if (!spans) {
+      ctx.step();
+    } else {
+      const std::int64_t n = std::min<std::int64_t>(1 + span++ % 37, ticks - k);
+      ctx.run_ticks(n);
+      for (std::int64_t j = 1; j < n; ++j) hand.tick();
+      k += n - 1;
+    }
     hand.tick();
     if (!same_bits(ctx.read(w), hand.omega_r()) || !same_bits(ctx.read(ref), hand.omega_ref()) ||
         !same_bits(ctx.read(w_em), hand.omega_em()) || !same_bits(ctx.read(tm), hand.tm()) ||
@@ -86,6 +96,29 @@ TEST_CASE("DEML loop: native code has the hand-written float loop's bits at ever
   CHECK(code->inlined() == ctx.chart().blocks.size());
   expect_hand_bits(ctx, kTicks);
   CHECK(expect_hand_bits(ctx, kTicks, 314.159265f).clamped);
+}
+
+TEST_CASE("DEML loop: native code's loop over many ticks has the hand loop's bits, its speed in a register",
+          "[deml_loop][native]") {
+  Context ctx(deml_loop());
+  const auto code = build_native(ctx);
+  ctx.use_native(code);
+  REQUIRE(code->ticks() != nullptr);
+  // What the bench's group carries from tick to tick: the speed, which it reads before its
+  // integrator writes it, and the slower groups' integrators.
+  const Slot w = ctx.chart().find_signal("omega_r")->slot;
+  CHECK(std::find(code->carried().begin(), code->carried().end(), w) != code->carried().end());
+  CHECK(code->carried().size() <= 6);
+  const Seen seen = expect_hand_bits(ctx, kTicks, 31.4159265f, true);
+  CHECK(seen.stuck);
+  CHECK(seen.free);
+  CHECK(ctx.tick() == kTicks);
+  CHECK(ctx.runs(1) == static_cast<std::uint64_t>(kTicks / 10));
+  CHECK(ctx.runs(2) == static_cast<std::uint64_t>(kTicks / 40));
+  CHECK(expect_hand_bits(ctx, kTicks, 314.159265f, true).clamped);
+  // The interpreter's run_ticks, span by span, is the same too.
+  Context interp(deml_loop());
+  expect_hand_bits(interp, kTicks / 4, 31.4159265f, true);
 }
 
 TEST_CASE("DEML loop: the loop does what it is written for", "[deml_loop]") {

@@ -689,6 +689,136 @@ TEST_CASE("native: a compiler that fails stops fbchart run before any output, ex
   CHECK_FALSE(std::filesystem::exists(dir.file("out")));
 }
 
+namespace {
+
+// Both run spans of 1 to 23 ticks with Context::run_ticks (native code's tick loop, where it has
+// one), the inputs set from f(first tick of the span, input index) before each: same memory, the
+// same tick and group runs after every span.
+template <class F>
+void expect_same_spans(Context& interp, Context& native, std::int64_t ticks, F inputs) {
+  const auto& in = interp.chart().inputs;
+  for (std::int64_t k = 0, span = 0; k < ticks;) {
+    for (std::size_t j = 0; j < in.size(); ++j) {
+      const double v = inputs(static_cast<int>(k), j);
+      interp.write(in[j].slot, v);
+      native.write(in[j].slot, v);
+    }
+    const std::int64_t n = std::min<std::int64_t>(1 + span++ % 23, ticks - k);
+    interp.run_ticks(n);
+    native.run_ticks(n);
+    k += n;
+    if (!same_memory(interp, native)) FAIL("memory differs after the span ending at tick " << k);
+    REQUIRE(native.tick() == interp.tick());
+    for (std::size_t g = 0; g < interp.chart().groups.size(); ++g) REQUIRE(native.runs(g) == interp.runs(g));
+  }
+  SUCCEED();
+}
+
+// Each type carried from one tick to the next in a group (a block reading a slot before the
+// group writes it: its own output, or a later block's), in groups of 1, 3 and 5 ms read by each
+// other, from interface inputs.
+const char* kCarried = R"(<chart name="carried" baseClock="1ms">
+  <runtimeGroups><group number="1" sampling="1ms"/><group number="2" sampling="3ms"/><group number="3" sampling="5ms"/></runtimeGroups>
+  <interface><input name="u"/><input name="m" type="INT"/><input name="p" type="DINT"/></interface>
+  <blocks>
+    <block type="ADD" name="acc" group="1"><pin name="X1" from="acc.Y" feedback="true"/><pin name="X2" input="u"/><pin name="X3" from="back.Y" feedback="true"/></block>
+    <block type="LIM" name="lim" group="1"><pin name="X" from="acc.Y"/><pin name="LU" value="50"/><pin name="LL" value="-50"/></block>
+    <block type="R_LR" name="wide" group="1"><pin name="X" from="lim.Y"/></block>
+    <block type="LR_R" name="back" group="1"><pin name="X" from="wide.Y"/></block>
+    <block type="ADD_I" name="ci" group="2"><pin name="X1" from="ci.Y" feedback="true"/><pin name="X2" input="m"/></block>
+    <block type="ADD_D" name="cd" group="2"><pin name="X1" from="cd.Y" feedback="true"/><pin name="X2" input="p"/></block>
+    <block type="MUL" name="seen" group="2"><pin name="X1" from="lim.Y"/><pin name="X2" value="0.5"/></block>
+    <block type="NOT" name="tg" group="3"><pin name="I" from="tg.Q" feedback="true"/></block>
+    <block type="NSW" name="pick" group="3"><pin name="X0" from="seen.Y"/><pin name="X1" from="acc.Y"/><pin name="I" from="tg.Q"/></block>
+    <block type="LR_R" name="early" group="3"><pin name="X" from="late.Y" feedback="true"/></block>
+    <block type="R_LR" name="late" group="3"><pin name="X" from="pick.Y"/></block>
+  </blocks>
+</chart>)";
+
+}  // namespace
+
+TEST_CASE("native: a small chart runs its ticks in one loop, what a group carries in locals, with the same bits",
+          "[native]") {
+  const auto chart = must_compile(kCarried);
+  Context interp(chart), native(chart);
+  const auto code = build_native(native);
+  native.use_native(code);
+  REQUIRE(code->ticks() != nullptr);
+  const auto slot = [&](const char* name) { return chart->find_signal(name)->slot; };
+  std::vector<Slot> want{slot("acc.Y"), slot("back.Y"), slot("ci.Y"), slot("cd.Y"), slot("tg.Q"), slot("late.Y")};
+  std::vector<Slot> got = code->carried();
+  const auto order = [](Slot a, Slot b) { return std::pair(a.type, a.index) < std::pair(b.type, b.index); };
+  std::sort(want.begin(), want.end(), order);
+  std::sort(got.begin(), got.end(), order);
+  CHECK(got == want);  // not lim.Y, written before it is read, nor seen.Y, read in another group
+  const auto input = [](int tick, std::size_t j) {
+    static const double kReal[] = {0.5, -0.0, 1e-40, -3.5, 7.25, 3e38, -3e38, 1.0, 0.1, -1e-3};
+    static const double kInt[] = {1000, -1, 32767, -32768, 181, 7};
+    static const double kDint[] = {1, 2147483647.0, -2147483648.0, 46341, -99};
+    const std::size_t k = static_cast<std::size_t>(tick) * (j + 3) + j;
+    return j == 0 ? kReal[k % std::size(kReal)] : j == 1 ? kInt[k % std::size(kInt)] : kDint[k % std::size(kDint)];
+  };
+  expect_same_spans(interp, native, 3000, input);
+  // Tick by tick and span by span mixed, from a reset: the group functions and the loop agree.
+  interp.reset();
+  native.reset();
+  for (int k = 0; k < 50; ++k) {
+    interp.step();
+    native.step();
+  }
+  expect_same_spans(interp, native, 500, input);
+  // None: a block called through its step (kMixed's drive model), more groups than the loop takes,
+  // or bytes_per_tick_loop 0; run_ticks is then the loop over the groups' functions.
+  {
+    const auto mixed = must_compile(kMixed);
+    Context a(mixed), b(mixed);
+    const auto c = build_native(b);
+    b.use_native(c);
+    CHECK(c->ticks() == nullptr);
+    CHECK(c->carried().empty());
+    expect_same_spans(a, b, 400, mixed_input);
+  }
+  {
+    NativeOptions o;
+    o.bytes_per_tick_loop = 0;
+    Context a(chart), b(chart);
+    const auto c = build_native(b, o);
+    CHECK(c->ticks() == nullptr);
+    b.use_native(c);
+    expect_same_spans(a, b, 300, input);
+  }
+  {
+    std::string groups, blocks;
+    for (int g = 1; g <= static_cast<int>(kTickLoopMaxGroups) + 1; ++g) {
+      groups += fmt::format("<group number=\"{}\" sampling=\"{}ms\"/>", g, g);
+      blocks += fmt::format("<block type=\"ADD\" name=\"a{0}\" group=\"{0}\"><pin name=\"X1\" from=\"a{0}.Y\" "
+                            "feedback=\"true\"/><pin name=\"X2\" value=\"0.25\"/></block>",
+                            g);
+    }
+    const auto many = must_compile("<chart name=\"many\" baseClock=\"1ms\"><runtimeGroups>" + groups +
+                                   "</runtimeGroups><blocks>" + blocks + "</blocks></chart>");
+    Context a(many), b(many);
+    const auto c = build_native(b);
+    CHECK(c->ticks() == nullptr);
+    b.use_native(c);
+    expect_same_spans(a, b, 200, [](int, std::size_t) { return 0.0; });
+  }
+}
+
+TEST_CASE("native: every type, inlined, runs its ticks in one loop with the interpreter's bits", "[native]") {
+  const auto chart = must_compile(every_type_chart());
+  std::vector<DataType> types;
+  for (const SignalInfo& s : chart->inputs) types.push_back(s.slot.type);
+  Context interp(chart), native(chart);
+  NativeOptions o;
+  o.bytes_per_tick_loop = 1 << 20;  // the whole chart, however large its text
+  const auto code = build_native(native, o);
+  native.use_native(code);
+  REQUIRE(code->called() == 0);
+  REQUIRE(code->ticks() != nullptr);
+  expect_same_spans(interp, native, 400, [&](int tick, std::size_t j) { return every_type_input(types[j], tick, j); });
+}
+
 TEST_CASE("native: every registered native step names a header of the source tree and a step of its type",
           "[native]") {
   std::size_t n = 0;
