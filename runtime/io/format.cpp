@@ -36,19 +36,23 @@ char* put_seconds(char* p, std::int64_t ns) {
   }
   std::uint32_t f = static_cast<std::uint32_t>(a % 1'000'000'000);
   if (f == 0) return p;
-  // Nine decimals, then the trailing zeros taken off: 125 µs is "0.000125".
+  // Nine decimals less their trailing zeros (125 µs is "0.000125"): the zeros counted on the
+  // number, in at most four tests, not looked for in the text afterwards.
+  int n = 9;
+  if (f % 100'000'000 == 0) {
+    f /= 100'000'000;
+    n = 1;
+  } else {
+    if (f % 10'000 == 0) f /= 10'000, n -= 4;
+    if (f % 100 == 0) f /= 100, n -= 2;
+    if (f % 10 == 0) f /= 10, n -= 1;
+  }
   *p++ = '.';
-  char* const digits = p;
-  *p++ = static_cast<char>('0' + f / 100'000'000);
-  f %= 100'000'000;
-  p = put_pair(p, f / 1'000'000);
-  f %= 1'000'000;
-  p = put_pair(p, f / 10'000);
-  f %= 10'000;
-  p = put_pair(p, f / 100);
-  p = put_pair(p, f % 100);
-  while (p > digits && p[-1] == '0') --p;
-  return p;
+  // The n digits of f, zeros in front, from the right two at a time.
+  char* q = p + n;
+  for (; q - p >= 2; f /= 100) q -= 2, put_pair(q, f % 100);
+  if (q > p) *--q = static_cast<char>('0' + f % 10);
+  return p + n;
 }
 
 // Compiled formats: the same text as "{}", without parsing the format at every

@@ -46,6 +46,15 @@ TEST_CASE("format_seconds: exact decimal seconds, trailing zeros cut, at every d
     const std::int64_t v = static_cast<std::int64_t>(rng());
     cases.push_back(v >> (rng() % 64));  // every magnitude
   }
+  // Every count of trailing zeros in the nine decimals, 0 to 8, with other digits before them.
+  std::int64_t scale = 1;
+  for (int zeros = 0; zeros <= 8; ++zeros, scale *= 10)
+    for (int k = 0; k < 2000; ++k) {
+      const std::int64_t digits = static_cast<std::int64_t>(rng() % (1'000'000'000 / scale));
+      if (digits % 10 == 0) continue;
+      const std::int64_t ns = static_cast<std::int64_t>(rng() % 100'000) * 1'000'000'000 + digits * scale;
+      cases.push_back(ns), cases.push_back(-ns);
+    }
   for (const std::int64_t ns : cases) {
     INFO(ns);
     REQUIRE(format_seconds(ns) == seconds_by_printf(ns));
