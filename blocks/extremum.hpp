@@ -10,10 +10,25 @@
 
 namespace fbc::blocks {
 
+// Written out, not a loop over the inputs: the same comparisons in the same order, and the
+// compiler sees each connector at once (a loop over them cost native code 2.4 ms a block to
+// compile, against about 1 for an adder).
 template <DataType T, bool Max> void extremum_step(BlockIo& io) {
-  value_t<T> y = get<T>(io, 0);
-  for (int k = 1; k < 4; ++k) y = Max ? std::max(y, get<T>(io, k)) : std::min(y, get<T>(io, k));
-  put<T>(io, 4, y);
+  const auto pick = [](value_t<T> a, value_t<T> b) { return Max ? std::max(a, b) : std::min(a, b); };
+  put<T>(io, 4, pick(pick(pick(get<T>(io, 0), get<T>(io, 1)), get<T>(io, 2)), get<T>(io, 3)));
+}
+
+// REAL with X3 and X4 at their defaults, the far end of the range: the larger (smaller) of X1
+// and X2, the same bits. max(m, -FLT_MAX) is m for every m but -INF (and NaN, which max
+// passes on from its first operand), and the guard makes -INF -FLT_MAX anyway; min likewise.
+template <bool Max> void extremum_two(BlockIo& io) {
+  const float a = io.real(0), b = io.real(1);
+  put<DataType::REAL>(io, 4, Max ? std::max(a, b) : std::min(a, b));
+}
+
+template <bool Max> BlockFn extremum_specialize(const FixedInputs& f) {
+  const double never = Max ? -kRealMax : kRealMax;
+  return f.fixed_at(2, never) && f.fixed_at(3, never) ? extremum_two<Max> : nullptr;
 }
 
 // Unused inputs default to the far end of the range so that they never win.
@@ -35,6 +50,7 @@ template <bool Max> TypedRegistration register_extremum(const std::array<std::st
     return "fbc::blocks::extremum_step<fbc::DataType::" + std::string(type) + (Max ? ", true>" : ", false>");
   };
   static const std::array<std::string, 3> native = {name("REAL"), name("INT"), name("DINT")};
+  static const std::string two = Max ? "fbc::blocks::extremum_two<true>" : "fbc::blocks::extremum_two<false>";
   return TypedRegistration{
       names,
       kSteps,
@@ -43,10 +59,11 @@ template <bool Max> TypedRegistration register_extremum(const std::array<std::st
        .real_algorithm = kAlgo,
        .int_algorithm = kAlgo},
       extremum_pins<Max>,
-      nullptr,
+      extremum_specialize<Max>,
       {{kSteps[0], "blocks/extremum.hpp", native[0]},
        {kSteps[1], "blocks/extremum.hpp", native[1]},
-       {kSteps[2], "blocks/extremum.hpp", native[2]}}};
+       {kSteps[2], "blocks/extremum.hpp", native[2]},
+       {extremum_two<Max>, "blocks/extremum.hpp", two}}};
 }
 
 }  // namespace fbc::blocks

@@ -3,6 +3,7 @@
 // the full one on every input, −0, overflow and subnormals included.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstring>
 #include <limits>
 
@@ -53,6 +54,15 @@ BlockFn chosen(const CompiledChart& c, const char* block) {
   return nullptr;
 }
 
+// Both contexts one tick on with inputs u and v.
+void step_both(Context& a, Context& b, float u, float v) {
+  for (Context* ctx : {&a, &b}) {
+    ctx->write(ctx->chart().inputs[0].slot, u);
+    ctx->write(ctx->chart().inputs[1].slot, v);
+    ctx->step();
+  }
+}
+
 }  // namespace
 
 TEST_CASE("ADD and MUL with X3, X4 at their identity run a two-input step with the same bits", "[engine][blocks]") {
@@ -70,11 +80,7 @@ TEST_CASE("ADD and MUL with X3, X4 at their identity run a two-input step with t
   REQUIRE(in.size() == 2);
   for (float u : xs)
     for (float v : xs) {
-      for (Context* ctx : {&cf, &cu}) {
-        ctx->write(ctx->chart().inputs[0].slot, u);
-        ctx->write(ctx->chart().inputs[1].slot, v);
-        ctx->step();
-      }
+      step_both(cf, cu, u, v);
       INFO(u << " and " << v);
       for (const char* y : {"a.Y", "m.Y"})
         CHECK(bits(cf.read(fixed->find_signal(y)->slot)) == bits(cu.read(full->find_signal(y)->slot)));
@@ -84,4 +90,46 @@ TEST_CASE("ADD and MUL with X3, X4 at their identity run a two-input step with t
   cf.write(fixed->inputs[1].slot, -0.0);
   cf.step();
   CHECK(bits(cf.read(fixed->find_signal("a.Y")->slot)) == 0u);
+}
+
+TEST_CASE("MAS and MIS with X3, X4 at their defaults run a two-input step with the same bits, NaN and INF too",
+          "[engine][blocks]") {
+  constexpr float big = std::numeric_limits<float>::max();
+  const auto chart_of = [](bool fixed) {
+    const std::string mas = fixed ? "" : R"(<pin name="X3" param="lo"/><pin name="X4" param="lo"/>)";
+    const std::string mis = fixed ? "" : R"(<pin name="X3" param="hi"/><pin name="X4" param="hi"/>)";
+    return must_compile(R"(<chart name="sel" baseClock="1ms">
+  <runtimeGroups><group number="1" sampling="1ms"/></runtimeGroups>
+  <parameters><param name="lo" value="-3.4028234663852886e38"/><param name="hi" value="3.4028234663852886e38"/></parameters>
+  <interface><input name="u"/><input name="v"/></interface>
+  <blocks>
+    <block type="MAS" name="mx"><pin name="X1" input="u"/><pin name="X2" input="v"/>)" + mas + R"(</block>
+    <block type="MIS" name="mn"><pin name="X1" input="u"/><pin name="X2" input="v"/>)" + mis + R"(</block>
+  </blocks>
+</chart>)");
+  };
+  const auto fixed = chart_of(true), full = chart_of(false);
+  CHECK(chosen(*fixed, "mx") != nullptr);
+  CHECK(chosen(*fixed, "mn") != nullptr);
+  CHECK(chosen(*full, "mx") == nullptr);
+  CHECK(chosen(*full, "mn") == nullptr);
+  const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
+  const std::vector<float> xs = {0.0f, -0.0f, 1.0f, -1.0f, -3.5f, 1e-40f, big, -big, inf, -inf, nan, -nan, 7.0f};
+  Context cf(fixed), cu(full);
+  std::size_t specials = 0;
+  for (float u : xs)
+    for (float v : xs) {
+      step_both(cf, cu, u, v);
+      INFO(u << " and " << v);
+      for (const char* y : {"mx.Y", "mn.Y"}) {
+        CHECK(bits(cf.read(fixed->find_signal(y)->slot)) == bits(cu.read(full->find_signal(y)->slot)));
+        specials += !std::isfinite(u) || !std::isfinite(v);
+      }
+    }
+  CHECK(specials > 0);
+  // The far end wins only over -INF (MAS) and +INF (MIS), which the guard makes the far end anyway.
+  cf.write(fixed->inputs[0].slot, -inf);
+  cf.write(fixed->inputs[1].slot, -inf);
+  cf.step();
+  CHECK(cf.read(fixed->find_signal("mx.Y")->slot) == -big);
 }
