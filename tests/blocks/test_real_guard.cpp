@@ -10,6 +10,7 @@
 #include <random>
 
 #include "blocks/real_guard.hpp"
+#include "tests/support/float_bits.hpp"
 
 using fbc::blocks::finite;
 
@@ -25,17 +26,8 @@ float rule(float v, float substitute) {
   return v;
 }
 
-std::uint32_t bits(float f) {
-  std::uint32_t b;
-  std::memcpy(&b, &f, sizeof b);
-  return b;
-}
-
-float from_bits(std::uint32_t b) {
-  float f;
-  std::memcpy(&f, &b, sizeof f);
-  return f;
-}
+std::uint32_t bits(float f) { return fbc::testing::float_bits(f); }
+float from_bits(std::uint32_t b) { return fbc::testing::float_from_bits(b); }
 
 }  // namespace
 

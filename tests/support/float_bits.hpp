@@ -1,0 +1,21 @@
+// A float's bit pattern and back: for tests that compare results bit for bit.
+#pragma once
+
+#include <cstdint>
+#include <cstring>
+
+namespace fbc::testing {
+
+inline std::uint32_t float_bits(float f) {
+  std::uint32_t b;
+  std::memcpy(&b, &f, sizeof b);
+  return b;
+}
+
+inline float float_from_bits(std::uint32_t b) {
+  float f;
+  std::memcpy(&f, &b, sizeof f);
+  return f;
+}
+
+}  // namespace fbc::testing
