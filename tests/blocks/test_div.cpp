@@ -123,7 +123,8 @@ TEST_CASE("DIV's remainder is std::fmod's, bit for bit, on random and boundary o
   };
   std::mt19937 rng(19);
   // Any bit patterns: every exponent, subnormals, INF and NaN among them.
-  for (int k = 0; k < 2'000'000; ++k) check(fbc::testing::float_from_bits(rng()), fbc::testing::float_from_bits(rng()));
+  for (int k = 0; k < 2'000'000; ++k) check(fbc::testing::float_from_bits(static_cast<std::uint32_t>(rng())),
+                                    fbc::testing::float_from_bits(static_cast<std::uint32_t>(rng())));
   // Operands of near exponents, where the fast path runs: quotients from 0 to 2^24 and just beyond.
   std::uniform_real_distribution<float> mant(1.0f, 2.0f);
   std::uniform_int_distribution<int> exp(-140, 120), gap(-3, 26), sign(0, 1);

@@ -4,6 +4,7 @@
 
 #include "engine/compiler.hpp"
 #include "engine/context.hpp"
+#include "engine/native.hpp"
 #include "runtime/io/trace.hpp"
 #include "tests/support/alloc_counter.hpp"
 #include "tests/support/chart_fixture.hpp"
@@ -30,4 +31,18 @@ TEST_CASE("Context::step and Trace::after_step allocate nothing", "[engine][hotp
   // The counter does count: a vector's growth is seen.
   std::vector<int> v(100);
   CHECK(allocations() > before);
+}
+
+TEST_CASE("native code's groups and its loop over many ticks allocate nothing", "[engine][hotpath][native]") {
+  const auto c = must_compile(read_file(source_dir() + "/bench/deml_loop.xml"));
+  Context ctx(c);
+  ctx.use_native(build_native(ctx));
+  REQUIRE(ctx.native());
+  const std::size_t before = allocations();
+  for (int k = 0; k < 400; ++k) ctx.step();
+  ctx.run_ticks(40'000);
+  ctx.reset();
+  ctx.run_ticks(1'000);
+  CHECK(allocations() == before);
+  CHECK(ctx.tick() == 1'000);
 }
