@@ -22,5 +22,8 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
   target_compile_options(fbchart_tests PRIVATE -Wno-array-bounds -Wno-stringop-overflow -Wno-stringop-overread)
 endif()
 # No test reads or fills the user's cache of native libraries; those that test it name their own.
+# --warn NoTests: a CTest name that runs no test case fails (a ';' in a test's name cut it short,
+# and the cut name ran nothing and passed).
 catch_discover_tests(fbchart_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                     EXTRA_ARGS --warn NoTests
                      PROPERTIES ENVIRONMENT "FBCHART_NATIVE_CACHE=off")

@@ -282,7 +282,7 @@ TEST_CASE("bad input: 100 000 unknown attributes on one element", "[bad_input]")
   check_capped(r, path, 100'000);
 }
 
-TEST_CASE("bad input: 100 000 runtime groups, one block in each; then each group defined twice", "[bad_input]") {
+TEST_CASE("bad input: 100 000 runtime groups, one block in each, then each group defined twice", "[bad_input]") {
   // Each group's run sequence once cost a pass over the whole chart, and each <group> a scan of those
   // before it: 35 s to check (docs/hardening.md, "Limits").
   TempDir tmp;

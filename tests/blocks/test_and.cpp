@@ -14,7 +14,7 @@ double gate(BlockHarness& b, int m) {
 }
 }  // namespace
 
-TEST_CASE("AND is 1 only when all four inputs are 1; unused inputs are 1", "[blocks][AND]") {
+TEST_CASE("AND is 1 only when all four inputs are 1, unused inputs are 1", "[blocks][AND]") {
   BlockHarness b("AND", 0.001);
   b.set("I1", 1);
   b.step();

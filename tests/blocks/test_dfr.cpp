@@ -4,7 +4,7 @@
 
 using fbc::testing::BlockHarness;
 
-TEST_CASE("DFR takes D on a rising edge of I only; R over S over the clock", "[blocks][DFR]") {
+TEST_CASE("DFR takes D on a rising edge of I only, R over S over the clock", "[blocks][DFR]") {
   BlockHarness b("DFR", 0.001);
   // I, D, S, R, expected Q
   const int seq[][5] = {{0, 1, 0, 0, 0},  // no edge

@@ -16,7 +16,7 @@ TEST_CASE("DIF of a ramp is TD times its slope", "[blocks][DIF]") {
   CHECK(b.get("Y") == 0.0);
 }
 
-TEST_CASE("DIF: first cycle pulse from X(-1) = 0; TD < 0 counts as 0", "[blocks][DIF]") {
+TEST_CASE("DIF: first cycle pulse from X(-1) = 0, TD < 0 counts as 0", "[blocks][DIF]") {
   BlockHarness b("DIF", 0.01);
   b.set("X", 1.0);
   b.set("TD", 0.05);

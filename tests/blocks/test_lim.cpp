@@ -29,7 +29,7 @@ TEST_CASE("LIM limits X to [LL, LU] with QU / QL", "[blocks][LIM]") {
   CHECK((b.get("QU") == 1 && b.get("QL") == 1));
 }
 
-TEST_CASE("LIM_I and LIM_D limit integers; the defaults pass everything", "[blocks][LIM]") {
+TEST_CASE("LIM_I and LIM_D limit integers, the defaults pass everything", "[blocks][LIM]") {
   BlockHarness i("LIM_I", 0.001);
   i.set("X", -32768);
   i.step();

@@ -4,7 +4,7 @@
 
 using fbc::testing::BlockHarness;
 
-TEST_CASE("MAS selects the maximum; unused inputs never win", "[blocks][MAS]") {
+TEST_CASE("MAS selects the maximum, unused inputs never win", "[blocks][MAS]") {
   BlockHarness b("MAS", 0.001);
   b.set("X1", -5.0);
   b.set("X2", -7.0);

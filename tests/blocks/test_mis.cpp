@@ -4,7 +4,7 @@
 
 using fbc::testing::BlockHarness;
 
-TEST_CASE("MIS selects the minimum; unused inputs never win", "[blocks][MIS]") {
+TEST_CASE("MIS selects the minimum, unused inputs never win", "[blocks][MIS]") {
   BlockHarness b("MIS", 0.001);
   b.set("X1", 5.0);
   b.set("X2", 7.0);

@@ -28,7 +28,7 @@ TEST_CASE("PDE switches on T after I rises, off at once", "[blocks][PDE]") {
   CHECK(b.get("Q") == 1);
 }
 
-TEST_CASE("PDE: T = 0 passes I; T rounds up to whole cycles", "[blocks][PDE]") {
+TEST_CASE("PDE: T = 0 passes I, T rounds up to whole cycles", "[blocks][PDE]") {
   BlockHarness b("PDE", 0.001);
   b.set("I", 1);
   b.step();

@@ -30,7 +30,7 @@ TEST_CASE("PIC step response: P jump, then the I slope KP·YE·TA/TN per cycle",
   CHECK((b.get("QU") == 0 && b.get("QL") == 0));
 }
 
-TEST_CASE("PIC: YE from both setpoints and actual values; WP adds to Y", "[blocks][PIC]") {
+TEST_CASE("PIC: YE from both setpoints and actual values, WP adds to Y", "[blocks][PIC]") {
   BlockHarness b = pi();
   b.set("W2", 0.25);
   b.set("X2", -0.25);
@@ -100,7 +100,7 @@ TEST_CASE("PIC: IC switches to I-only, the output jumps by -KP·YE", "[blocks][P
   CHECK(b.get("Y") == Approx(b.get("YI")));
 }
 
-TEST_CASE("PIC: S sets the integrator to SV; EN = 0 clears it", "[blocks][PIC]") {
+TEST_CASE("PIC: S sets the integrator to SV, EN = 0 clears it", "[blocks][PIC]") {
   BlockHarness b = pi();
   b.set("S", 1);
   b.set("SV", 0.5);

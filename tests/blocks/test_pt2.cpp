@@ -35,7 +35,7 @@ TEST_CASE("PT2 with D = 0.5 overshoots by e^(-πD/√(1-D²)) = 16.3 %", "[block
   CHECK(peak == Approx(1 + std::exp(-M_PI * 0.5 / std::sqrt(0.75))).margin(0.01));
 }
 
-TEST_CASE("PT2: T limited to TA·max(1, 2D) keeps it stable; S sets SV", "[blocks][PT2]") {
+TEST_CASE("PT2: T limited to TA·max(1, 2D) keeps it stable, S sets SV", "[blocks][PT2]") {
   BlockHarness b("PT2", 0.001);
   b.set("X", 1.0);
   b.set("T", 0.0);

@@ -86,7 +86,7 @@ TEST_CASE("compare: a plot of both and their difference, never over a file witho
   CHECK(r.exit_code == 1);
 }
 
-TEST_CASE("compare: unknown signals and units that do not convert are errors; --tolerance", "[cli][replay]") {
+TEST_CASE("compare: unknown signals and units that do not convert are errors, --tolerance", "[cli][replay]") {
   TempDir dir;
   write_pair(dir);
   const std::string ab = "compare " + q(dir.file("a.csv")) + " " + q(dir.file("b.csv"));

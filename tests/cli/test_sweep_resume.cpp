@@ -15,6 +15,7 @@
 
 #include "runtime/cli/progress.hpp"
 #include "runtime/sim/sweep.hpp"
+#include "runtime/io/sha256.hpp"
 #include "tests/support/chart_fixture.hpp"
 
 using namespace fbc;
@@ -44,7 +45,7 @@ std::string joined(const std::vector<std::string>& args) {
 
 }  // namespace
 
-TEST_CASE("sweep: a stop keeps the finished rows in variant order; --resume ends byte-identical to an "
+TEST_CASE("sweep: a stop keeps the finished rows in variant order, --resume ends byte-identical to an "
           "uninterrupted sweep",
           "[sweep][cli][resume]") {
   TempDir dir;
@@ -160,7 +161,7 @@ TEST_CASE("sweep --resume continues only the same sweep: another duration, --set
   CHECK(read_file(dir.file("cut/sweep.csv")) == full);
 }
 
-TEST_CASE("sweep: every table starts with the sweep's identity; sweep-merge refuses shards of another sweep, naming "
+TEST_CASE("sweep: every table starts with the sweep's identity, sweep-merge refuses shards of another sweep, naming "
           "the difference",
           "[sweep][cli]") {
   TempDir dir;
@@ -208,8 +209,19 @@ TEST_CASE("sweep: every table starts with the sweep's identity; sweep-merge refu
   meta[meta.find("identity sha256:") + 16] ^= 1;
   std::ofstream(dir.file("s2/shard.txt"), std::ios::trunc) << meta;
   r = run_fbchart("sweep-merge '" + dir.file("s1") + "' '" + dir.file("s2") + "' --out '" + dir.file("m") + "'");
+  CHECK(r.exit_code == 2);  // the manifest tells first: shard.txt is not the file it lists
+  CHECK_THAT(r.err, Catch::Contains("s2/shard.txt' is not the file " + dir.file("s2/sweep.manifest") + " lists"));
+  // With the manifest made to list that shard.txt, the identities themselves disagree.
+  std::string manifest = read_file(dir.file("s2/sweep.manifest"));
+  const std::size_t line = manifest.find(fbc::sha256_hex(good_meta) + "  shard.txt");
+  REQUIRE(line != std::string::npos);
+  manifest.replace(line, 64, fbc::sha256_hex(meta));
+  std::ofstream(dir.file("s2/sweep.manifest"), std::ios::trunc) << manifest;
+  r = run_fbchart("sweep-merge '" + dir.file("s1") + "' '" + dir.file("s2") + "' --out '" + dir.file("m") + "'");
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Catch::Contains("sweep.csv: its identity is not the one"));
+  manifest.replace(line, 64, fbc::sha256_hex(good_meta));
+  std::ofstream(dir.file("s2/sweep.manifest"), std::ios::trunc) << manifest;
   std::ofstream(dir.file("s2/shard.txt"), std::ios::trunc) << good_meta;
   r = run_fbchart("sweep-merge '" + dir.file("s1") + "' '" + dir.file("s2") + "' --out '" + dir.file("m") + "'");
   INFO(r.err);
@@ -218,7 +230,7 @@ TEST_CASE("sweep: every table starts with the sweep's identity; sweep-merge refu
   CHECK(read_file(dir.file("m/sweep.svg")) == read_file(dir.file("single/sweep.svg")));
 }
 
-TEST_CASE("sweep: without a terminal a progress line every --progress seconds; --quiet says only the result",
+TEST_CASE("sweep: without a terminal a progress line every --progress seconds, --quiet says only the result",
           "[sweep][cli][progress]") {
   TempDir dir;
   const std::string chart = dir.write("ramp.xml", kRampChart);

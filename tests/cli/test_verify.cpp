@@ -10,7 +10,7 @@ using namespace fbc;
 using namespace fbc::testing;
 namespace fs = std::filesystem;
 
-TEST_CASE("fbchart verify: a run's set is whole; a changed, missing or absent manifest's set is not", "[cli][manifest]") {
+TEST_CASE("fbchart verify: a run's set is whole, a changed, missing or absent manifest's set is not", "[cli][manifest]") {
   TempDir tmp;
   const std::string chart = tmp.write("ramp.xml", kRampChart);
   tmp.write("out/mine.txt", "the user's");  // published file by file, beside the user's file
@@ -76,7 +76,7 @@ TEST_CASE("fbchart verify: every command's output set carries its manifest", "[c
                      "ok: " + tmp.file("imp/pi.import.manifest") + ": 1 file(s), one whole set: pi.xml\n");
 }
 
-TEST_CASE("fbchart plot: a redrawn plot.svg joins its run's manifest; a trace its manifest does not list is warned of",
+TEST_CASE("fbchart plot: a redrawn plot.svg joins its run's manifest, a trace its manifest does not list is warned of",
           "[cli][manifest]") {
   TempDir tmp;
   const std::string chart = tmp.write("ramp.xml", kRampChart);

@@ -61,7 +61,7 @@ const std::vector<double>& column(const Ran& r, const char* name) {
 
 }  // namespace
 
-TEST_CASE("Figs. 7-9: the load torque grows with Jem; at 5·Jm the DUT reaches 8 N·m, at 3·Jm it does not",
+TEST_CASE("Figs. 7-9: the load torque grows with Jem, at 5·Jm the DUT reaches 8 N·m, at 3·Jm it does not",
           "[deml][experiments]") {
   const Ran f7 = run_experiment("charts/experiments/fig07.xml");
   const Ran f8 = run_experiment("charts/experiments/fig08.xml");

@@ -265,7 +265,7 @@ TEST_CASE("the torque estimate r0080 follows the actual torque within its config
   }
 }
 
-TEST_CASE("a drive with an encoder measures quantised speed; non-finite inputs are flagged", "[drive][axis]") {
+TEST_CASE("a drive with an encoder measures quantised speed, non-finite inputs are flagged", "[drive][axis]") {
   Bench b("S120_SERVO");
   b.drive.set("p1300", 21);
   b.drive.set("p0408", 2048);

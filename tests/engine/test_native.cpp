@@ -309,7 +309,7 @@ TEST_CASE("native: a chart of many functions is built from several files, compil
   expect_same_run(one, again, 50, mixed_input);
 }
 
-TEST_CASE("native: a function of straight-line blocks is halved until its code fits; the files are equal shares, one "
+TEST_CASE("native: a function of straight-line blocks is halved until its code fits, the files are equal shares, one "
           "per compiler",
           "[native]") {
   const auto chart = must_compile(kMixed);
@@ -500,7 +500,7 @@ TEST_CASE("native: outputs nobody reads or observes are left out, the rest is th
   }
 }
 
-TEST_CASE("native: DIV's remainder is not computed where nobody reads it; its quotient has the interpreter's bits",
+TEST_CASE("native: DIV's remainder is not computed where nobody reads it, its quotient has the interpreter's bits",
           "[native]") {
   const auto chart = must_compile(R"(<chart name="divs" baseClock="1ms">
   <runtimeGroups><group number="1" sampling="1ms"/></runtimeGroups>
@@ -545,7 +545,7 @@ TEST_CASE("native: shipped experiments with plant models run bit-identical", "[n
   }
 }
 
-TEST_CASE("native: a built library is kept in the cache and found by the next build; a bad key misses", "[native]") {
+TEST_CASE("native: a built library is kept in the cache and found by the next build, a bad key misses", "[native]") {
   const auto chart = must_compile(bench::synthetic_xml(8));
   TempDir dir;
   NativeOptions o;
@@ -838,7 +838,7 @@ TEST_CASE("native: every registered native step names a header of the source tre
   CHECK(n >= 19);
 }
 
-TEST_CASE("native: the headers precompiled with fbchart are taken by its compiler; other flags parse them, same bits",
+TEST_CASE("native: the headers precompiled with fbchart are taken by its compiler, other flags parse them, same bits",
           "[native]") {
   const auto chart = must_compile(kMixed);
   Context interp(chart), native(chart);

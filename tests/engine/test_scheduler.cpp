@@ -155,7 +155,7 @@ TEST_CASE("a signal crossing runtime groups is read as the latest value written"
   CHECK(seen == std::vector<double>{1, 1, 1, 1, 5, 5, 5, 5, 9, 9, 9, 9});
 }
 
-TEST_CASE("reset and rerun are bit-identical; contexts of one chart are independent", "[engine][scheduler]") {
+TEST_CASE("reset and rerun are bit-identical, contexts of one chart are independent", "[engine][scheduler]") {
   const auto c = must_compile(R"(
 <chart name="rerun" baseClock="125us">
   <runtimeGroups><group number="1" sampling="1ms"/><group number="2" sampling="250us"/></runtimeGroups>

@@ -22,7 +22,7 @@ TEST_CASE("invalid_utf8_at: the offset of the first bad byte at every position",
       }
 }
 
-TEST_CASE("invalid_utf8_at: valid multi-byte characters anywhere; a sequence cut off by the end", "[text]") {
+TEST_CASE("invalid_utf8_at: valid multi-byte characters anywhere, a sequence cut off by the end", "[text]") {
   const std::string good[] = {"\xC3\xA9" /* é */, "\xE2\x82\xAC" /* € */, "\xF0\x9F\x98\x80" /* U+1F600 */,
                               "\xC2\xB7" /* · as in N·m */};
   for (const auto& g : good)

@@ -8,7 +8,7 @@
 
 using namespace fbc;
 
-TEST_CASE("csv_number: decimal point, and a decimal comma only where ';' separates", "[io][csv]") {
+TEST_CASE("csv_number: decimal point, and a decimal comma only where ',' separates", "[io][csv]") {
   double v = 0;
   CHECK((csv_number("1.5", ',', &v) && v == 1.5));
   CHECK((csv_number(" -3e-4 ", ',', &v) && v == -3e-4));
@@ -41,7 +41,7 @@ TEST_CASE("read_trace_csv: fbchart's own trace, unchanged", "[io][csv]") {
   CHECK(t->row_lines == std::vector<int>{3, 4});
 }
 
-TEST_CASE("read_trace_csv: a drive's export: ';', decimal comma, quotes, BOM, '#' lines, time in ms", "[io][csv]") {
+TEST_CASE("read_trace_csv: a drive's export: ',', decimal comma, quotes, BOM, '#' lines, time in ms", "[io][csv]") {
   const std::string text =
       "\xEF\xBB\xBF#Trace 1 of drive_1\r\n"
       "#\r\n"

@@ -51,7 +51,7 @@ TEST_CASE("manifest: a line that is not one is refused at its line, and so is a 
   CHECK((*crlf)[0].name == "x");
 }
 
-TEST_CASE("manifest: a reader's one reading of it; a file beside a manifest that is none cannot be checked",
+TEST_CASE("manifest: a reader's one reading of it, a file beside a manifest that is none cannot be checked",
           "[output][manifest]") {
   TempDir tmp;
   std::string why;

@@ -83,7 +83,7 @@ TEST_CASE("output set: a set never published leaves nothing, not even its folder
   CHECK(listing(tmp.path() / "new").empty());
 }
 
-TEST_CASE("output set: --force replaces the family whole; without it a file of the family is refused", "[output]") {
+TEST_CASE("output set: --force replaces the family whole, without it a file of the family is refused", "[output]") {
   TempDir tmp;
   const fs::path dir = tmp.path() / "out";
   std::string why;

@@ -16,7 +16,7 @@
 using namespace fbc;
 using namespace fbc::testing;
 
-TEST_CASE("draw: boxes with names, types, connectors, group/sequence numbers; wires for every connection", "[port]") {
+TEST_CASE("draw: boxes with names, types, connectors, group/sequence numbers, wires for every connection", "[port]") {
   Diagnostics d;
   const auto doc = load_chart_file(source_dir() + "/charts/experiments/ideal_bench.xml", d);
   REQUIRE(doc);

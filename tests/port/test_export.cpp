@@ -256,7 +256,7 @@ TEST_CASE("plcopen: the export validates against the TC6 2.01 schema", "[port]")
   }
 }
 
-TEST_CASE("plcopen: structure of the export; import CLI and its errors", "[port]") {
+TEST_CASE("plcopen: structure of the export, import CLI and its errors", "[port]") {
   const auto l = load_text(kWired, "wired.xml");
   const std::string x = port::plcopen_export(port::make_port_chart(*l.chart, *l.doc));
   CHECK_THAT(x, Catch::Contains("<task name=\"group1\" interval=\"T#1ms\" priority=\"1\"><pouInstance name=\"g1\" "
@@ -283,5 +283,7 @@ TEST_CASE("plcopen: structure of the export; import CLI and its errors", "[port]
   r = run_fbchart("import plcopen " + broken);
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Catch::Contains("broken.xml:3:"));
-  CHECK(run_fbchart("import plcopen " + dir.file("none.xml")).exit_code == 1);
+  r = run_fbchart("import plcopen " + dir.file("none.xml"));
+  CHECK(r.exit_code == 2);  // a missing input, as every command (tests/cli/test_exit_codes.cpp)
+  CHECK_THAT(r.err, Catch::Contains("cannot read '" + dir.file("none.xml") + "'"));
 }

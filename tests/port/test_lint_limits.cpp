@@ -57,7 +57,7 @@ std::string groups_chart(const std::vector<std::string>& times) {
 
 }  // namespace
 
-TEST_CASE("lint --dcc: 9 ms and 12 ms are no sampling time DCC can set; up to 7.75 ms hardware, then k × 8 ms",
+TEST_CASE("lint --dcc: 9 ms and 12 ms are no sampling time DCC can set, up to 7.75 ms hardware, then k × 8 ms",
           "[port]") {
   const auto o = target_options();
   CHECK(o.max_hw_sampling_ns == 7'750'000);

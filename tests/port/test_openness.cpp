@@ -184,7 +184,7 @@ std::string block_outputs(const std::string& chart, const std::string& prefix) {
 
 }  // namespace
 
-TEST_CASE("openness: every shipped DCC chart's script compiles against the stub and rebuilds the chart bit-identical; "
+TEST_CASE("openness: every shipped DCC chart's script compiles against the stub and rebuilds the chart bit-identical, "
           "the reader reads it back bit-identical too",
           "[port][openness]") {
   const auto ports = shipped_ports();
@@ -296,7 +296,7 @@ TEST_CASE("openness: the script checks for DCC on the drive object, the stub ref
   CHECK_THAT(r.err, Catch::Contains("DccConnectionPartnerMismatchException") && Catch::Contains("two inputs"));
 }
 
-TEST_CASE("openness: refuses what DCC cannot run, at its file:line:column; --subchart exports an experiment's DCC part",
+TEST_CASE("openness: refuses what DCC cannot run, at its file:line:column, --subchart exports an experiment's DCC part",
           "[port][openness]") {
   auto r = run_fbchart("export --to openness charts/experiments/fig13.xml");
   CHECK(r.exit_code == 2);

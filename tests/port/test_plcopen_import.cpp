@@ -144,7 +144,7 @@ TEST_CASE("plcopen import: OpenPLC logic, negated pin, RS, R_TRIG, TON, based li
   }
 }
 
-TEST_CASE("plcopen import: a user function block becomes a sub-chart; connector and continuations", "[port][plcopen]") {
+TEST_CASE("plcopen import: a user function block becomes a sub-chart, connector and continuations", "[port][plcopen]") {
   TempDir dir;
   const auto c = must_import("user_fb.xml", dir);
   CHECK(std::filesystem::exists(dir.file("Lag.xml")));

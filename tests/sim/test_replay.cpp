@@ -107,7 +107,7 @@ TEST_CASE("replay: linear interpolation between samples against closed form", "[
   }
 }
 
-TEST_CASE("replay: units convert to the input's (rpm to rad/s); a recording longer than the run is fine",
+TEST_CASE("replay: units convert to the input's (rpm to rad/s), a recording longer than the run is fine",
           "[sim][replay]") {
   TempDir dir;
   const auto inner = compile_at(dir.write("inner.xml", kReplayInner));

@@ -138,7 +138,7 @@ TEST_CASE("sweep: figures of a run against hand computation", "[sweep]") {
   CHECK_THAT(why, Catch::Contains("no signal 'rmap'"));
 }
 
-TEST_CASE("sweep: shards merge into the table of a single run; a missing or doubled variant is an error", "[sweep]") {
+TEST_CASE("sweep: shards merge into the table of a single run, a missing or doubled variant is an error", "[sweep]") {
   SweepTable a{{"variant", "k", "max(y)"}, 1, {{"0", "1", "5"}, {"2", "3", "7"}}, {}};
   SweepTable b{{"variant", "k", "max(y)"}, 1, {{"1", "2", "6"}}, {}};
   std::string why;
@@ -157,7 +157,7 @@ TEST_CASE("sweep: shards merge into the table of a single run; a missing or doub
   CHECK(back->rows == m->rows);
 }
 
-TEST_CASE("sweep: a structural parameter recompiles, the others are set; both give what --set gives", "[sweep][cli]") {
+TEST_CASE("sweep: a structural parameter recompiles, the others are set, both give what --set gives", "[sweep][cli]") {
   TempDir dir;
   const std::string chart = dir.write("ts.xml", kTsChart);
   auto r = run_fbchart("sweep '" + chart + "' --vary Ts=1ms,2ms --vary rate=1,3 --duration 10ms --metric final:runs "

@@ -79,7 +79,7 @@ TEST_CASE("timing: the rule of thumb is linear: 100 at 2 ms and 800 at 16 ms add
   }
 }
 
-TEST_CASE("timing: two groups add up per sampling time and overall; the slower is preempted", "[timing]") {
+TEST_CASE("timing: two groups add up per sampling time and overall, the slower is preempted", "[timing]") {
   // 50 at 1 ms (300 µs, 30 %), 100 at 2 ms (600 µs, 30 %), 20 more at 2 ms in group 3 (120 µs, 6 %).
   const auto c = compile_ok(chart_xml({{"1ms", 50}, {"2ms", 100}, {"2ms", 20}}));
   const auto r = analyse_timing(*c, default_target());
@@ -228,7 +228,7 @@ TEST_CASE("timing --host: the probed and copied charts compute what the chart co
   CHECK(blocks == c->blocks.size());
 }
 
-TEST_CASE("timing: the command prints the table and flags; --check exits 1 on a flag", "[timing][cli]") {
+TEST_CASE("timing: the command prints the table and flags, --check exits 1 on a flag", "[timing][cli]") {
   auto r = run_fbchart("timing charts/experiments/ideal_bench.xml");
   INFO(r.err);
   CHECK(r.exit_code == 0);
