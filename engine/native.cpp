@@ -195,12 +195,13 @@ Run find_run(const Plan& plan, const std::vector<Shape>& shapes, std::size_t fro
   return best;
 }
 
-// One block's step with its connectors; in a loop (step given) its slots and state move by q * step.
 // Per DataType, per slot: held in a local of the tick loop (carried_slots).
 using SlotFlags = std::array<std::vector<bool>, kDataTypeCount>;
 
 std::string local_name(Slot s) { return fmt::format("{}_{}", kArray[static_cast<int>(s.type)], s.index); }
 
+// One block's step with its connectors; in a loop (step given) its slots and state move by q * step;
+// the slots `locals` flags are the tick loop's locals.
 void emit_block(std::string& out, const Context& ctx, const Plan& plan, std::size_t e,
                 const std::vector<std::int64_t>* step, const char* indent, const SlotFlags* locals = nullptr) {
   const CompiledChart& c = plan.chart;
