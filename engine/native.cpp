@@ -435,10 +435,18 @@ const IncludeRoot& include_root() {
   static const IncludeRoot root = [] {
     namespace fs = std::filesystem;
     std::error_code ec;
+    // Precompiled before the last change of any header it holds, it would not be the headers
+    // that are there (GCC refuses an edited header it finds in it as a redefinition): parse them.
     const auto with_pch = [&](const fs::path& headers, const fs::path& pch_dir) {
       const fs::path pch = pch_dir / "fbchart_native.hpp";
-      const bool there = fs::exists(pch, ec) && fs::exists(pch.string() + ".gch", ec);
-      return IncludeRoot{headers.lexically_normal().string(), there ? pch.lexically_normal().string() : ""};
+      const fs::path gch = pch.string() + ".gch";
+      bool current = fs::exists(pch, ec) && fs::exists(gch, ec);
+      const auto built = current ? fs::last_write_time(gch, ec) : fs::file_time_type{};
+      current = current && !ec;
+      for (const char* sub : {"engine", "blocks"})
+        for (fs::recursive_directory_iterator it(headers / sub, ec), end; current && !ec && it != end; it.increment(ec))
+          if (it->path().extension() == ".hpp") current = fs::last_write_time(it->path(), ec) <= built && !ec;
+      return IncludeRoot{headers.lexically_normal().string(), current ? pch.lexically_normal().string() : ""};
     };
     const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
     if (!ec) {

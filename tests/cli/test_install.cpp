@@ -4,6 +4,8 @@
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
+
+#include <chrono>
 #include <filesystem>
 
 #include "tests/support/chart_fixture.hpp"
@@ -52,6 +54,17 @@ TEST_CASE("cmake --install: the installed fbchart builds native code with its so
   REQUIRE(r.exit_code == 0);
   CHECK_THAT(r.out, Catch::Contains("native code: 1 block(s) compiled in"));
   CHECK_THAT(r.out, Catch::Contains("with the precompiled headers"));  // the installed ones: the trees are gone
+  // A header changed after they were precompiled: they are not the headers there, so they are parsed.
+  const fs::path header = fs::path(prefix) / "share/fbchart/include/blocks/int.hpp";
+  fs::last_write_time(header, fs::last_write_time(fs::path(prefix) / "share/fbchart/include/fbchart_native.hpp.gch") +
+                                  std::chrono::seconds(5));
+  r = without_trees("FBCHART_NATIVE_CACHE=off '" + prefix + "/bin/fbchart' run '" + chart + "' --native --duration 50ms "
+                    "--out '" + dir.file("native2") + "'");
+  INFO(r.out + r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.out, Catch::Contains("native code: 1 block(s) compiled in"));
+  CHECK_THAT(r.out, !Catch::Contains("precompiled"));
+  CHECK(csv_lines(read_file(dir.file("native2/trace.csv"))) == csv_lines(read_file(dir.file("interp/trace.csv"))));
   CHECK(csv_lines(read_file(dir.file("native/trace.csv"))) == csv_lines(read_file(dir.file("interp/trace.csv"))));
 
   // The binary alone, without the prefix's headers, cannot: the headers are what the install adds.
