@@ -524,7 +524,16 @@ TEST_CASE("native: DIV's remainder is not computed where nobody reads it, its qu
     return read_file(code->library_path()).find("fmodf") != std::string::npos;
   };
   std::vector<Slot> left;
-  CHECK_FALSE(calls_fmod("d.Y", &left));
+  // Under AddressSanitizer native code is built instrumented too, and a local whose address a
+  // block's connectors hold keeps its stores (and what computes them): what the compiler drops is
+  // checked in the optimised build only; the bits and the left-out slots in both.
+#if defined(__SANITIZE_ADDRESS__)
+  constexpr bool kDropsDeadCode = false;
+#else
+  constexpr bool kDropsDeadCode = true;
+#endif
+  const bool unread_calls = calls_fmod("d.Y", &left);
+  if (kDropsDeadCode) CHECK_FALSE(unread_calls);
   CHECK(std::find(left.begin(), left.end(), chart->find_signal("d.YMOD")->slot) != left.end());
   CHECK(calls_fmod("d.YMOD", &left));  // the control: read, it is computed
   CHECK(std::find(left.begin(), left.end(), chart->find_signal("d.YMOD")->slot) == left.end());
