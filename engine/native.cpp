@@ -426,6 +426,18 @@ void write_file(const std::filesystem::path& p, const std::string& text) {
 // Where the headers the generated code includes are: an installed fbchart's own
 // (<prefix>/bin/fbchart finds <prefix>/share/fbchart/include, so it needs neither
 // the source tree nor the build tree it came from), else the source tree it was built from.
+// Every header under root's engine/ and blocks/, sorted: what generated code may include.
+std::vector<std::filesystem::path> header_files(const std::filesystem::path& root) {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> files;
+  std::error_code ec;
+  for (const char* sub : {"engine", "blocks"})
+    for (fs::recursive_directory_iterator it(root / sub, ec), end; !ec && it != end; it.increment(ec))
+      if (it->path().extension() == ".hpp") files.push_back(it->path());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
 struct IncludeRoot {
   std::string headers;      // -I this
   std::string precompiled;  // -include this (its .gch beside it), or empty
@@ -443,9 +455,8 @@ const IncludeRoot& include_root() {
       bool current = fs::exists(pch, ec) && fs::exists(gch, ec);
       const auto built = current ? fs::last_write_time(gch, ec) : fs::file_time_type{};
       current = current && !ec;
-      for (const char* sub : {"engine", "blocks"})
-        for (fs::recursive_directory_iterator it(headers / sub, ec), end; current && !ec && it != end; it.increment(ec))
-          if (it->path().extension() == ".hpp") current = fs::last_write_time(it->path(), ec) <= built && !ec;
+      for (const fs::path& h : current ? header_files(headers) : std::vector<fs::path>{})
+        current = current && fs::last_write_time(h, ec) <= built && !ec;
       return IncludeRoot{headers.lexically_normal().string(), current ? pch.lexically_normal().string() : ""};
     };
     const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
@@ -474,16 +485,9 @@ std::filesystem::path cache_folder(const NativeOptions& o) {
 // (a sweep builds variant after variant).
 const std::string& headers_digest() {
   static const std::string digest = [] {
-    namespace fs = std::filesystem;
-    std::vector<fs::path> files;
-    std::error_code ec;
-    for (const char* sub : {"engine", "blocks"})
-      for (fs::recursive_directory_iterator it(fs::path(include_root().headers) / sub, ec), end; !ec && it != end;
-           it.increment(ec))
-        if (it->path().extension() == ".hpp") files.push_back(it->path());
-    std::sort(files.begin(), files.end());
     std::string d;
-    for (const auto& f : files) d += f.string() + '\n' + read_file(f.string()).value_or("") + '\n';
+    for (const auto& f : header_files(include_root().headers))
+      d += f.string() + '\n' + read_file(f.string()).value_or("") + '\n';
     return d;
   }();
   return digest;
