@@ -39,16 +39,22 @@ bool same_memory(const Context& a, const Context& b, const std::vector<Slot>& sk
                                           b.block_state(0) - c.blocks[0].state_offset, c.state_size) == 0;
 }
 
+// Both contexts' interface inputs set from f(tick, input index).
+template <class F>
+void write_inputs(Context& interp, Context& native, int tick, F inputs) {
+  const auto& in = interp.chart().inputs;
+  for (std::size_t j = 0; j < in.size(); ++j) {
+    const double v = inputs(tick, j);
+    interp.write(in[j].slot, v);
+    native.write(in[j].slot, v);
+  }
+}
+
 // Runs both for ticks, with inputs (if any) set from f(tick, input index) before each tick.
 template <class F>
 void expect_same_run(Context& interp, Context& native, int ticks, F inputs, const std::vector<Slot>& skip = {}) {
-  const auto& in = interp.chart().inputs;
   for (int k = 0; k < ticks; ++k) {
-    for (std::size_t j = 0; j < in.size(); ++j) {
-      const double v = inputs(k, j);
-      interp.write(in[j].slot, v);
-      native.write(in[j].slot, v);
-    }
+    write_inputs(interp, native, k, inputs);
     interp.step();
     native.step();
     if (!same_memory(interp, native, skip)) FAIL("memory differs after tick " << k);
@@ -705,13 +711,8 @@ namespace {
 // same tick and group runs after every span.
 template <class F>
 void expect_same_spans(Context& interp, Context& native, std::int64_t ticks, F inputs) {
-  const auto& in = interp.chart().inputs;
   for (std::int64_t k = 0, span = 0; k < ticks;) {
-    for (std::size_t j = 0; j < in.size(); ++j) {
-      const double v = inputs(static_cast<int>(k), j);
-      interp.write(in[j].slot, v);
-      native.write(in[j].slot, v);
-    }
+    write_inputs(interp, native, static_cast<int>(k), inputs);
     const std::int64_t n = std::min<std::int64_t>(1 + span++ % 23, ticks - k);
     interp.run_ticks(n);
     native.run_ticks(n);
