@@ -42,8 +42,8 @@ Run run_guarded(const std::string& args, const std::string& before = "") {
   const int status = std::system(cmd.c_str());
   Run r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  r.out = read_file(out);
-  r.err = read_file(err);
+  r.out = file_contents(out);
+  r.err = file_contents(err);
   return r;
 }
 

@@ -16,20 +16,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::vector<std::string> split(const std::string& s, char sep) {
-  std::vector<std::string> v;
-  std::string cur;
-  for (char c : s) {
-    if (c == sep) {
-      v.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  v.push_back(cur);
-  return v;
-}
 
 const char* const kSmall = kRampChart;
 
@@ -79,12 +65,12 @@ TEST_CASE("run: a CSV trace with units, one row per sample, and a summary line",
   REQUIRE(r.exit_code == 0);
   CHECK_THAT(r.out, Catch::StartsWith("ran 'small' for 20 ms: 80 ticks of 250 µs; group 1 (1 ms) 20x; traced 4 "
                                       "signal(s) x 20 rows to "));
-  const auto csv = csv_lines(read_file(out + "/trace.csv"));
+  const auto csv = csv_lines(file_contents(out + "/trace.csv"));
   REQUIRE(csv.size() == 21);
   CHECK(csv[0] == "time [s],ramp.Y,w [rad/s],rate [rad/s],ramp.QU");
   // Row k is taken after the group's k-th execution at t = k ms: Y = (k+1) * 2 * 0.001 in float32.
   for (int k = 0; k < 20; ++k) {
-    const auto f = split(csv[static_cast<std::size_t>(k + 1)], ',');
+    const auto f = split_at(csv[static_cast<std::size_t>(k + 1)], ',');
     REQUIRE(f.size() == 5);
     CHECK(std::stod(f[0]) == Approx(k * 1e-3).margin(1e-12));
     CHECK(std::stod(f[1]) == Approx((k + 1) * 0.002).epsilon(1e-5));
@@ -99,7 +85,7 @@ TEST_CASE("run: every output names its fbchart version, chart files with SHA-256
   const auto chart = dir.write("small.xml", kSmall);
   const auto out = dir.file("out");
   REQUIRE(run_fbchart("run '" + chart + "' --duration 5ms --set rate=3 --plot --out '" + out + "'").exit_code == 0);
-  const auto head = lines_of(read_file(out + "/trace.csv"));
+  const auto head = lines_of(file_contents(out + "/trace.csv"));
   REQUIRE(head.size() > 5);
   CHECK(std::regex_match(head[0], std::regex("# fbchart [0-9]+\\.[0-9]+\\.[0-9]+")));
   CHECK(std::regex_match(head[1], std::regex("# chart: " + chart + " sha256:[0-9a-f]{64}")));
@@ -107,7 +93,7 @@ TEST_CASE("run: every output names its fbchart version, chart files with SHA-256
   CHECK(head[3] == "# parameters: rate=3[rad/s]");
   CHECK(head[4] == "# status: complete");
   // The plot carries the same lines.
-  const std::string svg = read_file(out + "/plot.svg");
+  const std::string svg = file_contents(out + "/plot.svg");
   CHECK_THAT(svg, Catch::Contains(head[1]) && Catch::Contains("# status: complete") && Catch::Contains("<polyline"));
 }
 
@@ -116,18 +102,18 @@ TEST_CASE("run: results are not overwritten without --force", "[cli]") {
   const auto chart = dir.write("small.xml", kSmall);
   const auto out = dir.file("out");
   REQUIRE(run_fbchart("run '" + chart + "' --duration 5ms --out '" + out + "'").exit_code == 0);
-  const std::string first = read_file(out + "/trace.csv");
+  const std::string first = file_contents(out + "/trace.csv");
   const auto again = run_fbchart("run '" + chart + "' --duration 9ms --out '" + out + "'");
   CHECK(again.exit_code == 1);
   CHECK_THAT(again.err, Catch::Contains("trace.csv' already exists; pass --force to overwrite it"));
-  CHECK(read_file(out + "/trace.csv") == first);
+  CHECK(file_contents(out + "/trace.csv") == first);
   const auto forced = run_fbchart("run '" + chart + "' --duration 9ms --out '" + out + "' --force");
   CHECK(forced.exit_code == 0);
-  CHECK(csv_lines(read_file(out + "/trace.csv")).size() == 10);
+  CHECK(csv_lines(file_contents(out + "/trace.csv")).size() == 10);
   // Same input, same bytes out.
   const auto out2 = dir.file("out2");
   REQUIRE(run_fbchart("run '" + chart + "' --duration 9ms --out '" + out2 + "'").exit_code == 0);
-  CHECK(read_file(out2 + "/trace.csv") == read_file(out + "/trace.csv"));
+  CHECK(file_contents(out2 + "/trace.csv") == file_contents(out + "/trace.csv"));
 }
 
 TEST_CASE("run: --set overrides a parameter, with units", "[cli]") {
@@ -137,9 +123,9 @@ TEST_CASE("run: --set overrides a parameter, with units", "[cli]") {
   const auto r = run_fbchart("run '" + chart + "' --duration 10ms --set rate=60rpm --out '" + out + "'");
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
-  const auto csv = csv_lines(read_file(out + "/trace.csv"));
+  const auto csv = csv_lines(file_contents(out + "/trace.csv"));
   // 60 rpm = 2π rad/s; 10 executions of 1 ms.
-  CHECK(std::stod(split(csv.back(), ',')[1]) == Approx(10 * 0.001 * 6.283185307).epsilon(1e-5));
+  CHECK(std::stod(split_at(csv.back(), ',')[1]) == Approx(10 * 0.001 * 6.283185307).epsilon(1e-5));
   const auto bad = run_fbchart("run '" + chart + "' --set rte=1 --out '" + out + "' --force");
   CHECK(bad.exit_code == 2);
   CHECK_THAT(bad.err, Catch::Contains("--set rte: error: --set rte: the chart has no parameter 'rte'; did you mean "
@@ -191,11 +177,11 @@ TEST_CASE("sweep: the bench's inertia and friction reach its mechanics", "[cli][
       dir.file("sw") + "'");
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
-  const auto rows = csv_lines(read_file(dir.file("sw") + "/sweep.csv"));
+  const auto rows = csv_lines(file_contents(dir.file("sw") + "/sweep.csv"));
   REQUIRE(rows.size() == 5);
   std::set<std::string> figures;  // every column after the variant and the two parameters
   for (std::size_t k = 1; k < rows.size(); ++k) {
-    const auto f = split(rows[k], ',');
+    const auto f = split_at(rows[k], ',');
     std::string rest;
     for (std::size_t c = 3; c < f.size(); ++c) rest += f[c] + ",";
     figures.insert(rest);
@@ -248,7 +234,7 @@ TEST_CASE("docs/blocks.md is the registry's reference, regenerated", "[cli][docs
   const auto r = run_fbchart("blocks --markdown");
   REQUIRE(r.exit_code == 0);
   INFO("docs/blocks.md is stale: run ./build/fbchart blocks --markdown > docs/blocks.md");
-  CHECK(read_file(source_dir() + "/docs/blocks.md") == r.out);
+  CHECK(file_contents(source_dir() + "/docs/blocks.md") == r.out);
 }
 
 TEST_CASE("every shipped chart checks clean and validates against docs/chart.xsd", "[cli][docs]") {
@@ -272,7 +258,7 @@ TEST_CASE("every shipped chart checks clean and validates against docs/chart.xsd
 
 TEST_CASE("the README's fbchart commands run as documented", "[cli][docs]") {
   // Lines of ```sh blocks that start with "fbchart "; their output goes to a temp folder.
-  const std::string readme = read_file(source_dir() + "/README.md");
+  const std::string readme = file_contents(source_dir() + "/README.md");
   std::vector<std::string> commands;
   bool in_sh = false;
   for (const auto& l : lines_of(readme)) {
@@ -304,7 +290,7 @@ TEST_CASE("the README's fbchart commands run as documented", "[cli][docs]") {
 
 TEST_CASE("the main job of `make demo` runs and shows emulation working", "[cli][docs]") {
   // The demo recipe's fbchart command, taken from the Makefile so the two cannot drift apart.
-  const std::string makefile = read_file(source_dir() + "/Makefile");
+  const std::string makefile = file_contents(source_dir() + "/Makefile");
   std::string command;
   bool in_demo = false;
   for (const auto& l : lines_of(makefile)) {
@@ -318,19 +304,19 @@ TEST_CASE("the main job of `make demo` runs and shows emulation working", "[cli]
   const auto r = run_fbchart(command);
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
-  const auto csv = csv_lines(read_file(dir.file("demo") + "/trace.csv"));
+  const auto csv = csv_lines(file_contents(dir.file("demo") + "/trace.csv"));
   REQUIRE(csv[0] == "time [s],n_set [rpm],n_r [rpm],n_em [rpm],T_dut [N·m],T_dyno [N·m],saturated");
   CHECK(csv.size() == 6001);  // 6 s sampled every 1 ms, and the header
   // The summary says emulation works: the bench follows the emulated pendulum within a few rpm.
   std::map<std::string, double> fig;
-  for (const auto& l : csv_lines(read_file(dir.file("demo") + "/summary.csv"))) {
-    const auto f = split(l, ',');
+  for (const auto& l : csv_lines(file_contents(dir.file("demo") + "/summary.csv"))) {
+    const auto f = split_at(l, ',');
     if (f.size() >= 2 && f[0] != "figure") fig[f[0]] = std::stod(f[1]);
   }
   CHECK(fig.at("chart_error_max") < 5.0);
   CHECK(fig.at("saturation_time") == 0);
   CHECK(fig.at("dut_torque_peak") > 3.0);  // the pendulum's gravity torque alone is m·g·l = 3.09 N·m
-  CHECK_THAT(read_file(dir.file("demo") + "/plot.svg"), Catch::Contains("emulated ωem"));
+  CHECK_THAT(file_contents(dir.file("demo") + "/plot.svg"), Catch::Contains("emulated ωem"));
   CHECK_THAT(r.out, Catch::Contains("chart_error_max"));
 }
 
@@ -341,7 +327,7 @@ TEST_CASE("run: an experiment's summary is computed at the base clock, whatever 
     const auto r = run_fbchart("run charts/experiments/fig06.xml --sample " + sample + " --out '" + out + "'");
     INFO(r.err);
     REQUIRE(r.exit_code == 0);
-    return csv_lines(read_file(out + "/summary.csv"));
+    return csv_lines(file_contents(out + "/summary.csv"));
   };
   const auto fine = summary("125us"), coarse = summary("5ms");
   CHECK(fine == summary("1ms"));
@@ -354,7 +340,7 @@ TEST_CASE("plot: redraws an experiment's plot from its trace, byte for byte", "[
   TempDir dir;
   const auto out = dir.file("f07");
   REQUIRE(run_fbchart("run charts/experiments/fig07.xml --duration 2s --out '" + out + "'").exit_code == 0);
-  const std::string first = read_file(out + "/plot.svg");
+  const std::string first = file_contents(out + "/plot.svg");
   auto r = run_fbchart("plot '" + out + "/trace.csv'");
   CHECK(r.exit_code == 1);  // exists
   CHECK_THAT(r.err, Catch::Contains("plot.svg' already exists; pass --force"));
@@ -362,7 +348,7 @@ TEST_CASE("plot: redraws an experiment's plot from its trace, byte for byte", "[
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   CHECK_THAT(r.out, Catch::Contains("experiment panels"));
-  const std::string again = read_file(dir.file("again.svg"));
+  const std::string again = file_contents(dir.file("again.svg"));
   // Same panels and data; only the subtitle (which names the source) may differ.
   CHECK_THAT(again, Catch::Contains("Speed, detail 1.3 ... 1.8 s") && Catch::Contains("emulated ωem"));
   CHECK(std::count(again.begin(), again.end(), '\n') == std::count(first.begin(), first.end(), '\n'));
@@ -388,11 +374,11 @@ TEST_CASE("twin: the DUT on the dynamometer against the DUT on the real pendulum
     INFO(r.err);
     REQUIRE(r.exit_code == 0);
     std::map<std::string, double> fig;
-    for (const auto& l : csv_lines(read_file(dir.file(name) + "/twin_summary.csv"))) {
-      const auto f = split(l, ',');
+    for (const auto& l : csv_lines(file_contents(dir.file(name) + "/twin_summary.csv"))) {
+      const auto f = split_at(l, ',');
       if (f.size() >= 2 && f[0] != "figure") fig[f[0]] = std::stod(f[1]);
     }
-    const std::string svg = read_file(dir.file(name) + "/twin.svg");
+    const std::string svg = file_contents(dir.file(name) + "/twin.svg");
     CHECK_THAT(svg, Catch::Contains("real load"));
     // Beside the overlays, a panel of each difference, titled with the figures of twin_summary.csv.
     CHECK_THAT(svg, Catch::Contains(fmt::format("DUT speed difference: dynamometer − real load (max {:.4g} rpm, RMS "
@@ -431,7 +417,7 @@ TEST_CASE("run: a diverging plant stops the run, names block, signal and time, k
   const auto r = run_fbchart("run '" + chart + "' --duration 1s --trace shaft.OMEGA --out '" + out + "'");
   CHECK(r.exit_code == 1);
   CHECK_THAT(r.err, Catch::Contains("error: numeric fault at t = 0.009 s: shaft.FAULT (MECH_RIGID) is set"));
-  const std::string csv = read_file(out + "/trace.csv");
+  const std::string csv = file_contents(out + "/trace.csv");
   CHECK_THAT(csv, Catch::Contains("# status: incomplete: numeric fault at t = 0.009 s"));
   const auto rows = csv_lines(csv);
   CHECK(rows.size() == 11);  // header and t = 0 ... 9 ms: the trace up to the fault

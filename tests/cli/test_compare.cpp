@@ -16,7 +16,6 @@ using namespace fbc::testing;
 
 namespace {
 
-std::string q(const std::string& p) { return "'" + p + "'"; }
 
 // a: cos(2πt) rpm every 1 ms; b: cos(2πt) − 0.5·sin(πt) rpm every 2 ms, written in rad/s. a − b = 0.5·sin(πt),
 // up to b's linear interpolation between its samples (below h²/8·max|b''| ≈ 2e-5 rpm).
@@ -41,7 +40,7 @@ void write_pair(const TempDir& dir) {
 TEST_CASE("compare: max, RMS and when, against independently computed values", "[cli][replay]") {
   TempDir dir;
   write_pair(dir);
-  const auto r = run_fbchart("compare " + q(dir.file("a.csv")) + " " + q(dir.file("b.csv")) + " --signals n_r,T");
+  const auto r = run_fbchart("compare " + quoted(dir.file("a.csv")) + " " + quoted(dir.file("b.csv")) + " --signals n_r,T");
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   CHECK_THAT(r.out, Catch::Contains("over 0 ... 1 s: 1001 samples of a; b interpolated linearly onto a's times"));
@@ -68,33 +67,33 @@ TEST_CASE("compare: max, RMS and when, against independently computed values", "
 TEST_CASE("compare: a plot of both and their difference, never over a file without --force", "[cli][replay]") {
   TempDir dir;
   write_pair(dir);
-  const std::string args = "compare " + q(dir.file("a.csv")) + " " + q(dir.file("b.csv")) + " --signals n_r";
-  auto r = run_fbchart(args + " -o " + q(dir.file("c.svg")));
+  const std::string args = "compare " + quoted(dir.file("a.csv")) + " " + quoted(dir.file("b.csv")) + " --signals n_r";
+  auto r = run_fbchart(args + " -o " + quoted(dir.file("c.svg")));
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
-  const std::string svg = read_file(dir.file("c.svg"));
+  const std::string svg = file_contents(dir.file("c.svg"));
   CHECK_THAT(svg, Catch::StartsWith("<svg") || Catch::StartsWith("<?xml"));
   CHECK_THAT(svg, Catch::Contains("n_r: difference a − b") && Catch::Contains("a: ") && Catch::Contains("b: "));
-  r = run_fbchart(args + " -o " + q(dir.file("c.svg")));
+  r = run_fbchart(args + " -o " + quoted(dir.file("c.svg")));
   CHECK(r.exit_code == 1);
   CHECK_THAT(r.err, Catch::Contains("c.svg' already exists; pass --force to overwrite it"));
-  CHECK(run_fbchart(args + " -o " + q(dir.file("c.svg")) + " --force").exit_code == 0);
-  r = run_fbchart(args + " --out " + q(dir.file("cmp")));
+  CHECK(run_fbchart(args + " -o " + quoted(dir.file("c.svg")) + " --force").exit_code == 0);
+  r = run_fbchart(args + " --out " + quoted(dir.file("cmp")));
   CHECK(r.exit_code == 0);
   CHECK(std::filesystem::exists(dir.file("cmp/compare.svg")));
-  r = run_fbchart(args + " --out " + q(dir.file("cmp")));
+  r = run_fbchart(args + " --out " + quoted(dir.file("cmp")));
   CHECK(r.exit_code == 1);
 }
 
 TEST_CASE("compare: unknown signals and units that do not convert are errors, --tolerance", "[cli][replay]") {
   TempDir dir;
   write_pair(dir);
-  const std::string ab = "compare " + q(dir.file("a.csv")) + " " + q(dir.file("b.csv"));
+  const std::string ab = "compare " + quoted(dir.file("a.csv")) + " " + quoted(dir.file("b.csv"));
   auto r = run_fbchart(ab + " --signals n_x");
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Catch::Contains("a.csv: no signal 'n_x'; did you mean 'n_r'?"));
   dir.write("c.csv", "time [s],n_r [N·m]\n0,0\n1,1\n");
-  r = run_fbchart("compare " + q(dir.file("a.csv")) + " " + q(dir.file("c.csv")) + " --signals n_r");
+  r = run_fbchart("compare " + quoted(dir.file("a.csv")) + " " + quoted(dir.file("c.csv")) + " --signals n_r");
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Catch::Contains("c.csv:1:10: 'n_r' is in N·m there and in rpm in"));
   r = run_fbchart(ab + " --signals n_r --tolerance 0.4rpm");

@@ -16,7 +16,7 @@ TEST_CASE("docs: README and docs/ point at nothing outside the repository", "[cl
     if (e.path().extension() == ".md") files.push_back(e.path().string());
   REQUIRE(files.size() > 8);
   for (const auto& f : files) {
-    const std::string text = read_file(f);
+    const std::string text = file_contents(f);
     INFO(f);
     CHECK(text.find("../shared") == std::string::npos);
     CHECK(text.find("dcc-facts.md") == std::string::npos);   // now docs/dcc.md
@@ -24,5 +24,5 @@ TEST_CASE("docs: README and docs/ point at nothing outside the repository", "[cl
   }
   // what they cite instead is there
   CHECK(fs::exists(source_dir() + "/docs/dcc.md"));
-  CHECK(read_file(source_dir() + "/docs/deml.md").find("## The equations") != std::string::npos);
+  CHECK(file_contents(source_dir() + "/docs/deml.md").find("## The equations") != std::string::npos);
 }

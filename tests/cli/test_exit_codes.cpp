@@ -81,8 +81,8 @@ TEST_CASE("exit codes: options before the chart, a mistyped one named, comma lis
   auto r = run_fbchart("run --set rate=3 --trace 'w, ramp.Y' --duration 10ms '" + chart + "' --out '" + tmp.file("o") + "'");
   INFO(r.err);
   CHECK(r.exit_code == 0);
-  CHECK(read_file(tmp.file("o/trace.csv")).find("# set: rate=3\n") != std::string::npos);
-  CHECK(read_file(tmp.file("o/trace.csv")).find("time [s],w [rad/s],ramp.Y\n") != std::string::npos);
+  CHECK(file_contents(tmp.file("o/trace.csv")).find("# set: rate=3\n") != std::string::npos);
+  CHECK(file_contents(tmp.file("o/trace.csv")).find("time [s],w [rad/s],ramp.Y\n") != std::string::npos);
   r = run_fbchart("run '" + chart + "' --tracee w");
   CHECK(r.exit_code == 2);
   CHECK(r.err == "error: fbchart run: no option '--tracee'; did you mean '--trace'? (fbchart help run)\n");
@@ -105,5 +105,5 @@ TEST_CASE("the output option is -o/--out on every command that writes", "[cli][e
   const std::string chart = tmp.write("ramp.xml", kRampChart);
   const auto r = run_fbchart("run '" + chart + "' --duration 10ms -o '" + tmp.file("o") + "'");
   CHECK(r.exit_code == 0);
-  CHECK(read_file(tmp.file("o/trace.csv")).find("time [s],w [rad/s]\n") != std::string::npos);
+  CHECK(file_contents(tmp.file("o/trace.csv")).find("time [s],w [rad/s]\n") != std::string::npos);
 }

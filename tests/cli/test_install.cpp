@@ -64,8 +64,8 @@ TEST_CASE("cmake --install: the installed fbchart builds native code with its so
   REQUIRE(r.exit_code == 0);
   CHECK_THAT(r.out, Catch::Contains("native code: 1 block(s) compiled in"));
   CHECK_THAT(r.out, !Catch::Contains("precompiled"));
-  CHECK(csv_lines(read_file(dir.file("native2/trace.csv"))) == csv_lines(read_file(dir.file("interp/trace.csv"))));
-  CHECK(csv_lines(read_file(dir.file("native/trace.csv"))) == csv_lines(read_file(dir.file("interp/trace.csv"))));
+  CHECK(csv_lines(file_contents(dir.file("native2/trace.csv"))) == csv_lines(file_contents(dir.file("interp/trace.csv"))));
+  CHECK(csv_lines(file_contents(dir.file("native/trace.csv"))) == csv_lines(file_contents(dir.file("interp/trace.csv"))));
 
   // The binary alone, without the prefix's headers, cannot: the headers are what the install adds.
   fs::create_directory(dir.file("lone"));

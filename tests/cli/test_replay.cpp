@@ -28,7 +28,6 @@ std::vector<std::vector<std::string>> rows_of(const std::string& csv) {
   return rows;
 }
 
-std::string q(const std::string& p) { return "'" + p + "'"; }
 
 }  // namespace
 
@@ -37,12 +36,12 @@ TEST_CASE("run --inputs: the wrapper's trace of u replayed into the inner chart 
   TempDir dir;
   const auto inner = dir.write("inner.xml", kReplayInner);
   const auto wrap = dir.write("wrap.xml", kReplayWrapper);
-  auto r = run_fbchart("run " + q(wrap) + " --duration 0.3s --sample 250us --out " + q(dir.file("orig")));
+  auto r = run_fbchart("run " + quoted(wrap) + " --duration 0.3s --sample 250us --out " + quoted(dir.file("orig")));
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   const std::string rec = dir.file("orig/trace.csv");
-  r = run_fbchart("run " + q(inner) + " --inputs " + q(rec) + " --sample 250us --trace u,y,f --out " +
-                  q(dir.file("again")));
+  r = run_fbchart("run " + quoted(inner) + " --inputs " + quoted(rec) + " --sample 250us --trace u,y,f --out " +
+                  quoted(dir.file("again")));
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   // The recording's own outputs are no inputs of the inner chart: said, not silently dropped.
@@ -51,9 +50,9 @@ TEST_CASE("run --inputs: the wrapper's trace of u replayed into the inner chart 
   // Its length is the recording's: 0.3 s.
   CHECK_THAT(r.out, Catch::Contains("ran 'inner' for 300 ms: 1200 ticks"));
   CHECK_THAT(r.out, Catch::Contains("inputs from " + rec + " (1200 samples, 0 ... 0.29975 s): u (hold)"));
-  const std::string again = read_file(dir.file("again/trace.csv"));
+  const std::string again = file_contents(dir.file("again/trace.csv"));
   CHECK_THAT(again, Catch::Contains("# inputs: " + rec + " sha256:"));
-  CHECK(rows_of(again) == rows_of(read_file(rec)));
+  CHECK(rows_of(again) == rows_of(file_contents(rec)));
 }
 
 TEST_CASE("run --inputs: linear interpolation, semicolons, decimal commas, ms and rpm", "[cli][replay]") {
@@ -63,16 +62,16 @@ TEST_CASE("run --inputs: linear interpolation, semicolons, decimal commas, ms an
   std::string csv = "# exported from a drive trace\nTime [ms];u [rpm];n_act [rpm]\n";
   for (int i = 0; i <= 10; ++i) csv += std::to_string(2 * i) + ",0;" + std::to_string(60 * i) + ",0;1,5\n";
   const auto rec = dir.write("drive.csv", csv);
-  auto r = run_fbchart("run " + q(inner) + " --inputs " + q(rec) +
+  auto r = run_fbchart("run " + quoted(inner) + " --inputs " + quoted(rec) +
                        " --inputs-interp linear --inputs-ignore-unknown --sample 250us --trace u --out " +
-                       q(dir.file("lin")));
+                       quoted(dir.file("lin")));
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   CHECK_THAT(r.err, Catch::Contains("drive.csv:2:19: warning: column 'n_act' is not an interface input of chart "
                                     "'inner'") &&
                         Catch::Contains("; ignored (--inputs-ignore-unknown)"));
   CHECK_THAT(r.out, Catch::Contains("u (linear, from rpm)"));
-  const auto rows = rows_of(read_file(dir.file("lin/trace.csv")));
+  const auto rows = rows_of(file_contents(dir.file("lin/trace.csv")));
   REQUIRE(rows.size() == 1 + 88);  // 22 ms: the last sample at 20 ms held for one step
   for (std::size_t k = 1; k < rows.size(); ++k) {
     const double t = std::stod(rows[k][0]);
@@ -86,13 +85,13 @@ TEST_CASE("run --inputs: --inputs-map drives an input from a column of another n
   TempDir dir;
   const auto inner = dir.write("inner.xml", kReplayInner);
   const auto rec = dir.write("rec.csv", "time [s],r63 [rpm]\n0,60\n0.001,120\n");
-  const auto r = run_fbchart("run " + q(inner) + " --inputs " + q(rec) + " --inputs-map u=r63 --trace u --out " +
-                             q(dir.file("o")));
+  const auto r = run_fbchart("run " + quoted(inner) + " --inputs " + quoted(rec) + " --inputs-map u=r63 --trace u --out " +
+                             quoted(dir.file("o")));
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   CHECK(r.err.empty());
   CHECK_THAT(r.out, Catch::Contains("): u (hold, column r63, from rpm)"));
-  const auto rows = rows_of(read_file(dir.file("o/trace.csv")));
+  const auto rows = rows_of(file_contents(dir.file("o/trace.csv")));
   REQUIRE(rows.size() == 1 + 8);  // 2 ms
   CHECK(std::stod(rows[1][1]) == Approx(2 * std::numbers::pi).epsilon(1e-7));
   CHECK(std::stod(rows[8][1]) == Approx(4 * std::numbers::pi).epsilon(1e-7));
@@ -100,10 +99,10 @@ TEST_CASE("run --inputs: --inputs-map drives an input from a column of another n
 
 TEST_CASE("run --inputs: each error with file:line:column and exit code", "[cli][replay]") {
   TempDir dir;
-  const auto inner = q(dir.write("inner.xml", kReplayInner));
+  const auto inner = quoted(dir.write("inner.xml", kReplayInner));
   const auto run = [&](const std::string& csv, const std::string& more = "") {
     const auto rec = dir.write("rec.csv", csv);
-    return run_fbchart("run " + inner + " --inputs " + q(rec) + " " + more + " --force --out " + q(dir.file("o")));
+    return run_fbchart("run " + inner + " --inputs " + quoted(rec) + " " + more + " --force --out " + quoted(dir.file("o")));
   };
   SECTION("a unit that does not convert") {
     const auto r = run("time [s],u [N·m]\n0,1\n0.001,2\n");
@@ -183,12 +182,12 @@ TEST_CASE("run --inputs: each error with file:line:column and exit code", "[cli]
   }
   SECTION("one input in two recordings") {
     dir.write("other.csv", "time [s],u [rad/s]\n0,1\n0.001,2\n");
-    const auto r = run("time [s],u [rad/s]\n0,1\n0.001,2\n", "--inputs " + q(dir.file("other.csv")));
+    const auto r = run("time [s],u [rad/s]\n0,1\n0.001,2\n", "--inputs " + quoted(dir.file("other.csv")));
     CHECK(r.exit_code == 2);
     CHECK_THAT(r.err, Catch::Contains("error: input 'u' is in two recordings: "));
   }
   SECTION("a file that cannot be read: a wrong input, exit 2 as for every command") {
-    const auto r = run_fbchart("run " + inner + " --inputs " + q(dir.file("none.csv")) + " --out " + q(dir.file("o")));
+    const auto r = run_fbchart("run " + inner + " --inputs " + quoted(dir.file("none.csv")) + " --out " + quoted(dir.file("o")));
     CHECK(r.exit_code == 2);
     CHECK_THAT(r.err, Catch::Contains("error: cannot read recording"));
   }

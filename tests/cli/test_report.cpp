@@ -18,7 +18,7 @@ TEST_CASE("docs: every generated region of README and docs/ is what its fbchart 
     if (e.path().extension() == ".md") {
       const std::string rel = "docs/" + e.path().filename().string();
       files += " " + rel;
-      with_regions += read_file(e.path().string()).find("<!-- fbchart ") != std::string::npos;
+      with_regions += file_contents(e.path().string()).find("<!-- fbchart ") != std::string::npos;
     }
   CHECK(with_regions >= 2);  // experiments.md and sweeps.md at least
   const auto r = run_fbchart("report --check --docs README.md" + files);
@@ -32,7 +32,7 @@ TEST_CASE("report: the experiments' table holds each run's summary figures", "[c
   const auto run = run_fbchart("run charts/experiments/fig13.xml --out " + dir.file("fig13"));
   REQUIRE(run.exit_code == 0);
   // chart_error_max's value in summary.csv, independently of the report
-  const std::string summary = read_file(dir.file("fig13/summary.csv"));
+  const std::string summary = file_contents(dir.file("fig13/summary.csv"));
   std::smatch m;
   REQUIRE(std::regex_search(summary, m, std::regex("\nchart_error_max,([^,]+),rpm,")));
   const double value = std::stod(m[1].str());
@@ -60,12 +60,12 @@ TEST_CASE("report --docs: a stale region fails --check and is rewritten without 
   const auto stale = run_fbchart("report --check --docs " + doc);
   CHECK(stale.exit_code == 1);
   CHECK(stale.err.find(doc + ": stale") != std::string::npos);
-  CHECK(read_file(doc).find("an old table") != std::string::npos);  // --check writes nothing
+  CHECK(file_contents(doc).find("an old table") != std::string::npos);  // --check writes nothing
 
   const auto fix = run_fbchart("report --docs " + doc);
   INFO(fix.err);
   CHECK(fix.exit_code == 0);
-  const std::string fixed = read_file(doc);
+  const std::string fixed = file_contents(doc);
   CHECK(fixed.find("an old table") == std::string::npos);
   CHECK(fixed.rfind("Intro.\n\n<!-- fbchart blocks --markdown -->\n# Block reference\n", 0) == 0);
   CHECK(fixed.find("<!-- end of fbchart output -->\n\nAfter.\n") != std::string::npos);
@@ -75,7 +75,7 @@ TEST_CASE("report --docs: a stale region fails --check and is rewritten without 
   const std::string lint = dir.write("lint.md", "<!-- fbchart lint --dcc charts/experiments/ideal_bench.xml -->\n"
                                                 "<!-- end of fbchart output -->\n");
   REQUIRE(run_fbchart("report --docs " + lint).exit_code == 0);
-  const std::string linted = read_file(lint);
+  const std::string linted = file_contents(lint);
   CHECK(linted.find("```\n$ fbchart lint --dcc charts/experiments/ideal_bench.xml\n") != std::string::npos);
   CHECK(linted.find("[sampling-time]\n") != std::string::npos);
   CHECK(linted.find("(exit code 2)\n```\n") != std::string::npos);

@@ -64,7 +64,7 @@ struct Workdir {
 
 TEST_CASE("docs/sweeps.md: the GNU parallel and the Slurm array sweeps merge into the table of one run",
           "[sweep][cli][cluster]") {
-  const auto blocks = sh_blocks(read_file(source_dir() + "/docs/sweeps.md"));
+  const auto blocks = sh_blocks(file_contents(source_dir() + "/docs/sweeps.md"));
   const std::string& parallel = block_with(blocks, "parallel -j");
   const std::string& slurm = block_with(blocks, "#SBATCH --array=");
   // The merge block after the script (the parallel block merges in its last line).
@@ -80,15 +80,15 @@ TEST_CASE("docs/sweeps.md: the GNU parallel and the Slurm array sweeps merge int
   auto r = one.run(sweep_line + "\nfbchart sweep $SWEEP --out single\n");
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
-  const std::string single = read_file(one.dir.file("single/sweep.csv"));
+  const std::string single = file_contents(one.dir.file("single/sweep.csv"));
   CHECK_THAT(single, Catch::Contains("\n# sweep vary: dyn.k=20:200:20\n"));
 
   Workdir gnu;
   r = gnu.run(parallel);
   INFO(r.out + r.err);
   REQUIRE(r.exit_code == 0);
-  CHECK(read_file(gnu.dir.file("out/k_kp/sweep.csv")) == single);
-  CHECK(read_file(gnu.dir.file("out/k_kp/sweep.svg")) == read_file(one.dir.file("single/sweep.svg")));
+  CHECK(file_contents(gnu.dir.file("out/k_kp/sweep.csv")) == single);
+  CHECK(file_contents(gnu.dir.file("out/k_kp/sweep.svg")) == file_contents(one.dir.file("single/sweep.svg")));
   CHECK(fs::exists(gnu.dir.file("out/k_kp/shard8/shard.txt")));
 
   // Slurm: the array's range from its #SBATCH line, each task's variables as Slurm sets them.
@@ -111,5 +111,5 @@ TEST_CASE("docs/sweeps.md: the GNU parallel and the Slurm array sweeps merge int
   r = cluster.run(*merge);
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
-  CHECK(read_file(cluster.dir.file("out/k_kp/sweep.csv")) == single);
+  CHECK(file_contents(cluster.dir.file("out/k_kp/sweep.csv")) == single);
 }

@@ -37,7 +37,7 @@ std::vector<std::string> sweep_args(const std::string& chart, const std::string&
   return {"sweep", chart, "--vary", "rate=1:6:1", "--duration", "3000s", "--metric", "final:w", "--jobs", jobs,
           "--out", out};
 }
-std::string joined(const std::vector<std::string>& args) {
+std::string shell_words(const std::vector<std::string>& args) {
   std::string s;
   for (const auto& a : args) s += " '" + a + "'";
   return s;
@@ -50,10 +50,10 @@ TEST_CASE("sweep: a stop keeps the finished rows in variant order, --resume ends
           "[sweep][cli][resume]") {
   TempDir dir;
   const std::string chart = dir.write("ramp.xml", kRampChart);
-  const auto full = run_fbchart(joined(sweep_args(chart, dir.file("full"))) + " --quiet");
+  const auto full = run_fbchart(shell_words(sweep_args(chart, dir.file("full"))) + " --quiet");
   INFO(full.err);
   REQUIRE(full.exit_code == 0);
-  const std::string full_csv = read_file(dir.file("full/sweep.csv"));
+  const std::string full_csv = file_contents(dir.file("full/sweep.csv"));
   REQUIRE(csv_lines(full_csv).size() == 7);  // the header, six variants
 
   // Stopped by SIGTERM (a Slurm time limit) once two variants are finished.
@@ -61,18 +61,18 @@ TEST_CASE("sweep: a stop keeps the finished rows in variant order, --resume ends
   const pid_t pid = spawn_fbchart(sweep_args(chart, cut.string()), dir.file("err"));
   const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   while (std::chrono::steady_clock::now() < until &&
-         (!fs::exists(partial) || csv_lines(read_file(partial.string())).size() < 3))
+         (!fs::exists(partial) || csv_lines(file_contents(partial.string())).size() < 3))
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   REQUIRE(kill(pid, SIGTERM) == 0);
   int status = 0;
   REQUIRE(waitpid(pid, &status, 0) == pid);
   CHECK(WIFSIGNALED(status));
   CHECK(WTERMSIG(status) == SIGTERM);
-  CHECK_THAT(read_file(dir.file("err")),
+  CHECK_THAT(file_contents(dir.file("err")),
              Catch::Contains("stopped by SIGTERM; the variants finished are kept in " + partial.string() +
                              "; the same command with --resume continues the sweep"));
   CHECK_FALSE(fs::exists(cut / "sweep.csv"));
-  const std::string kept = read_file(partial.string());
+  const std::string kept = file_contents(partial.string());
   const auto kept_rows = csv_lines(kept), full_rows = csv_lines(full_csv);
   REQUIRE(kept_rows.size() >= 3);
   REQUIRE(kept_rows.size() < full_rows.size());  // stopped in the middle
@@ -86,22 +86,22 @@ TEST_CASE("sweep: a stop keeps the finished rows in variant order, --resume ends
   for (const auto& e : fs::directory_iterator(dir.path())) CHECK_FALSE(e.path().filename().string().starts_with(".cut"));
 
   // Without --resume the journal is not overwritten.
-  auto r = run_fbchart(joined(sweep_args(chart, cut.string())));
+  auto r = run_fbchart(shell_words(sweep_args(chart, cut.string())));
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Catch::Contains("holds an interrupted sweep; pass --resume to continue it, or --force"));
-  CHECK(read_file(partial.string()) == kept);
+  CHECK(file_contents(partial.string()) == kept);
 
   // SIGKILL in a write leaves part of a line: --resume cuts it off and runs that variant again.
   std::ofstream(partial, std::ios::app) << std::to_string(kept_rows.size() - 1) << ",4,1";
-  r = run_fbchart(joined(sweep_args(chart, cut.string(), "2")) + " --resume");  // another job count: the same rows
+  r = run_fbchart(shell_words(sweep_args(chart, cut.string(), "2")) + " --resume");  // another job count: the same rows
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   CHECK_THAT(r.out, Catch::Contains(fmt::format("({} of them finished before, in {})", kept_rows.size() - 1,
                                                 partial.string())));
-  CHECK(read_file((cut / "sweep.csv").string()) == full_csv);
-  CHECK(read_file((cut / "sweep.svg").string()) == read_file(dir.file("full/sweep.svg")));
+  CHECK(file_contents((cut / "sweep.csv").string()) == full_csv);
+  CHECK(file_contents((cut / "sweep.svg").string()) == file_contents(dir.file("full/sweep.svg")));
   CHECK_FALSE(fs::exists(partial));
-  r = run_fbchart(joined(sweep_args(chart, cut.string())) + " --resume");
+  r = run_fbchart(shell_words(sweep_args(chart, cut.string())) + " --resume");
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Catch::Contains("no interrupted sweep in '" + cut.string() + "' (no sweep.partial.csv); its "
                                     "sweep.csv is a finished one"));
@@ -114,7 +114,7 @@ TEST_CASE("sweep --resume continues only the same sweep: another duration, --set
   const std::string args = " --vary rate=1,2,3 --duration 20ms --metric final:w";
   auto r = run_fbchart("sweep '" + chart + "'" + args + " -q --out '" + dir.file("full") + "'");
   REQUIRE(r.exit_code == 0);
-  const std::string full = read_file(dir.file("full/sweep.csv"));
+  const std::string full = file_contents(dir.file("full/sweep.csv"));
   // A journal as a stop after the second variant leaves it.
   const auto journal = [&] {
     std::string j;
@@ -147,7 +147,7 @@ TEST_CASE("sweep --resume continues only the same sweep: another duration, --set
   CHECK_THAT(r.err, Catch::Contains("is of another sweep: 'chart: " + chart + " sha256:"));
   dir.write("ramp.xml", kRampChart);
   // A row that is not the variant it stands for (the file was edited).
-  std::string j = read_file(dir.file("cut/sweep.partial.csv"));
+  std::string j = file_contents(dir.file("cut/sweep.partial.csv"));
   j.replace(j.rfind("\n1,"), 3, "\n2,");
   std::ofstream(dir.file("cut/sweep.partial.csv"), std::ios::trunc) << j;
   r = resume(args);
@@ -158,7 +158,7 @@ TEST_CASE("sweep --resume continues only the same sweep: another duration, --set
   r = resume(args);
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
-  CHECK(read_file(dir.file("cut/sweep.csv")) == full);
+  CHECK(file_contents(dir.file("cut/sweep.csv")) == full);
 }
 
 TEST_CASE("sweep: every table starts with the sweep's identity, sweep-merge refuses shards of another sweep, naming "
@@ -169,11 +169,11 @@ TEST_CASE("sweep: every table starts with the sweep's identity, sweep-merge refu
   const std::string args = "sweep '" + chart + "' --vary rate=1,2,3,4 --metric final:w -q";
   auto r = run_fbchart(args + " --duration 10ms --out '" + dir.file("single") + "'");
   REQUIRE(r.exit_code == 0);
-  const auto head = head_of(read_file(dir.file("single/sweep.csv")));
+  const auto head = head_of(file_contents(dir.file("single/sweep.csv")));
   // The provenance lines trace.csv has, then the arguments that shape the sweep.
   r = run_fbchart("run '" + chart + "' --duration 10ms --out '" + dir.file("run") + "'");
   REQUIRE(r.exit_code == 0);
-  const auto trace_head = head_of(read_file(dir.file("run/trace.csv")));
+  const auto trace_head = head_of(file_contents(dir.file("run/trace.csv")));
   REQUIRE(head.size() >= 4);
   CHECK(head[0] == trace_head[0]);  // # fbchart VERSION
   CHECK(head[1] == trace_head[1]);  // # chart: PATH sha256:...
@@ -181,11 +181,11 @@ TEST_CASE("sweep: every table starts with the sweep's identity, sweep-merge refu
   CHECK(std::find(head.begin(), head.end(), "# sweep vary: rate=1,2,3,4") != head.end());
   CHECK(std::find(head.begin(), head.end(), "# sweep duration: 10 ms") != head.end());
   CHECK(std::find(head.begin(), head.end(), "# sweep figures: final(w)") != head.end());
-  CHECK_THAT(read_file(dir.file("single/sweep.svg")), Catch::Contains("# sweep vary: rate=1,2,3,4"));
+  CHECK_THAT(file_contents(dir.file("single/sweep.svg")), Catch::Contains("# sweep vary: rate=1,2,3,4"));
 
   r = run_fbchart(args + " --duration 10ms --shard 1/2 --out '" + dir.file("s1") + "'");
   REQUIRE(r.exit_code == 0);
-  CHECK(head_of(read_file(dir.file("s1/sweep.csv"))).back() == "# shard: 1/2 of 4 variants");
+  CHECK(head_of(file_contents(dir.file("s1/sweep.csv"))).back() == "# shard: 1/2 of 4 variants");
   r = run_fbchart(args + " --duration 20ms --shard 2/2 --out '" + dir.file("s2") + "'");
   REQUIRE(r.exit_code == 0);
   r = run_fbchart("sweep-merge '" + dir.file("s1") + "' '" + dir.file("s2") + "' --out '" + dir.file("m") + "'");
@@ -204,7 +204,7 @@ TEST_CASE("sweep: every table starts with the sweep's identity, sweep-merge refu
   // A table of one sweep beside the shard.txt of another is not taken.
   r = run_fbchart(args + " --duration 10ms --shard 2/2 --out '" + dir.file("s2") + "' --force");
   REQUIRE(r.exit_code == 0);
-  const std::string good_meta = read_file(dir.file("s2/shard.txt"));
+  const std::string good_meta = file_contents(dir.file("s2/shard.txt"));
   std::string meta = good_meta;
   meta[meta.find("identity sha256:") + 16] ^= 1;
   std::ofstream(dir.file("s2/shard.txt"), std::ios::trunc) << meta;
@@ -212,7 +212,7 @@ TEST_CASE("sweep: every table starts with the sweep's identity, sweep-merge refu
   CHECK(r.exit_code == 2);  // the manifest tells first: shard.txt is not the file it lists
   CHECK_THAT(r.err, Catch::Contains("s2/shard.txt' is not the file " + dir.file("s2/sweep.manifest") + " lists"));
   // With the manifest made to list that shard.txt, the identities themselves disagree.
-  std::string manifest = read_file(dir.file("s2/sweep.manifest"));
+  std::string manifest = file_contents(dir.file("s2/sweep.manifest"));
   const std::size_t line = manifest.find(fbc::sha256_hex(good_meta) + "  shard.txt");
   REQUIRE(line != std::string::npos);
   manifest.replace(line, 64, fbc::sha256_hex(meta));
@@ -226,8 +226,8 @@ TEST_CASE("sweep: every table starts with the sweep's identity, sweep-merge refu
   r = run_fbchart("sweep-merge '" + dir.file("s1") + "' '" + dir.file("s2") + "' --out '" + dir.file("m") + "'");
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
-  CHECK(read_file(dir.file("m/sweep.csv")) == read_file(dir.file("single/sweep.csv")));
-  CHECK(read_file(dir.file("m/sweep.svg")) == read_file(dir.file("single/sweep.svg")));
+  CHECK(file_contents(dir.file("m/sweep.csv")) == file_contents(dir.file("single/sweep.csv")));
+  CHECK(file_contents(dir.file("m/sweep.svg")) == file_contents(dir.file("single/sweep.svg")));
 }
 
 TEST_CASE("sweep: without a terminal a progress line every --progress seconds, --quiet says only the result",
@@ -252,7 +252,7 @@ TEST_CASE("sweep: without a terminal a progress line every --progress seconds, -
   CHECK(r.err.empty());
   CHECK(lines_of(r.out).size() == 1);
   CHECK_THAT(r.out, Catch::StartsWith("swept chart 'small': 6 variant(s)"));
-  CHECK(read_file(dir.file("b/sweep.csv")) == read_file(dir.file("a/sweep.csv")));
+  CHECK(file_contents(dir.file("b/sweep.csv")) == file_contents(dir.file("a/sweep.csv")));
 }
 
 TEST_CASE("sweep: the table is printed up to a screenful, with the path of the rest", "[sweep][cli]") {
@@ -267,7 +267,7 @@ TEST_CASE("sweep: the table is printed up to a screenful, with the path of the r
   CHECK_THAT(out[0], Catch::StartsWith("variant"));
   CHECK_THAT(out[15], Catch::StartsWith("     14"));
   CHECK(out[16] == "... 25 more row(s), all 40 in " + dir.file("s") + "/sweep.csv");
-  CHECK(csv_lines(read_file(dir.file("s/sweep.csv"))).size() == 41);
+  CHECK(csv_lines(file_contents(dir.file("s/sweep.csv"))).size() == 41);
 }
 
 TEST_CASE("progress: the time left from the pace of this run's items", "[progress]") {
@@ -292,14 +292,14 @@ TEST_CASE("sweep: a second sweep into the folder of one that runs is refused, ev
   const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   while (std::chrono::steady_clock::now() < until && !fs::exists(partial))
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  const std::string before = read_file(partial.string());
+  const std::string before = file_contents(partial.string());
   for (const char* how : {" --force", " --resume"}) {
-    const auto r = run_fbchart(joined(slow) + how);
+    const auto r = run_fbchart(shell_words(slow) + how);
     INFO(how << ": " << r.err);
     CHECK(r.exit_code == 1);
     CHECK_THAT(r.err, Catch::Contains("'" + partial.string() + "' is being written by another command now"));
   }
-  CHECK(read_file(partial.string()).starts_with(before));  // the running sweep's journal, untouched
+  CHECK(file_contents(partial.string()).starts_with(before));  // the running sweep's journal, untouched
   REQUIRE(kill(pid, SIGTERM) == 0);
   int status = 0;
   REQUIRE(waitpid(pid, &status, 0) == pid);

@@ -17,8 +17,8 @@ TEST_CASE("fbchart verify: a run's set is whole, a changed, missing or absent ma
   auto r = run_fbchart("run '" + chart + "' --duration 20ms --plot --out '" + tmp.file("out") + "'");
   REQUIRE(r.exit_code == 0);
   const std::string out = tmp.file("out"), manifest = tmp.file("out/run.manifest");
-  CHECK(read_file(manifest) == sha256_hex(read_file(out + "/plot.svg")) + "  plot.svg\n" +
-                                   sha256_hex(read_file(out + "/trace.csv")) + "  trace.csv\n");
+  CHECK(file_contents(manifest) == sha256_hex(file_contents(out + "/plot.svg")) + "  plot.svg\n" +
+                                   sha256_hex(file_contents(out + "/trace.csv")) + "  trace.csv\n");
   r = run_fbchart("verify '" + out + "'");
   CHECK(r.exit_code == 0);
   CHECK(r.out == "ok: " + manifest + ": 2 file(s), one whole set: plot.svg, trace.csv\n");
@@ -26,7 +26,7 @@ TEST_CASE("fbchart verify: a run's set is whole, a changed, missing or absent ma
   // A second run into it publishes its own manifest: still one whole set, of the new run.
   r = run_fbchart("run '" + chart + "' --duration 30ms --out '" + out + "' --force");
   REQUIRE(r.exit_code == 0);
-  CHECK(read_file(manifest) == sha256_hex(read_file(out + "/trace.csv")) + "  trace.csv\n");
+  CHECK(file_contents(manifest) == sha256_hex(file_contents(out + "/trace.csv")) + "  trace.csv\n");
   CHECK(!fs::exists(out + "/plot.svg"));  // the old run's plot went with its set
   CHECK(run_fbchart("verify '" + out + "'").exit_code == 0);
 
@@ -85,21 +85,21 @@ TEST_CASE("fbchart plot: a redrawn plot.svg joins its run's manifest, a trace it
   auto r = run_fbchart("plot '" + out + "/trace.csv'");
   REQUIRE(r.exit_code == 0);
   CHECK_THAT(r.out, Catch::EndsWith(", in " + out + "/run.manifest)\n"));
-  CHECK(read_file(out + "/run.manifest") == sha256_hex(read_file(out + "/plot.svg")) + "  plot.svg\n" +
-                                                sha256_hex(read_file(out + "/trace.csv")) + "  trace.csv\n");
+  CHECK(file_contents(out + "/run.manifest") == sha256_hex(file_contents(out + "/plot.svg")) + "  plot.svg\n" +
+                                                sha256_hex(file_contents(out + "/trace.csv")) + "  trace.csv\n");
   CHECK(run_fbchart("verify '" + out + "'").exit_code == 0);
   // Under another name the plot is the user's, not the run's.
   REQUIRE(run_fbchart("plot '" + out + "/trace.csv' -o '" + out + "/mine.svg'").exit_code == 0);
-  CHECK(read_file(out + "/run.manifest").find("mine.svg") == std::string::npos);
+  CHECK(file_contents(out + "/run.manifest").find("mine.svg") == std::string::npos);
   // A trace changed since: plotted, with a warning, and the manifest is left as it was.
-  const std::string before = read_file(out + "/run.manifest");
-  const std::string changed = read_file(out + "/trace.csv") + "0.021,1\n";
+  const std::string before = file_contents(out + "/run.manifest");
+  const std::string changed = file_contents(out + "/trace.csv") + "0.021,1\n";
   tmp.write("out/trace.csv", changed);
   r = run_fbchart("plot '" + out + "/trace.csv' --force");
   CHECK(r.exit_code == 0);
   CHECK_THAT(r.err, Catch::StartsWith("warning: '" + out + "/trace.csv' is not the file " + out +
                                       "/run.manifest lists: it was changed since"));
-  CHECK(read_file(out + "/run.manifest") == before);
+  CHECK(file_contents(out + "/run.manifest") == before);
   r = run_fbchart("compare '" + out + "/trace.csv' '" + out + "/trace.csv'");
   CHECK_THAT(r.err, Catch::Contains("warning: '" + out + "/trace.csv' is not the file"));
 }
@@ -112,7 +112,7 @@ TEST_CASE("fbchart sweep-merge: a shard whose files are not the ones its manifes
   REQUIRE(run_fbchart(args + " --shard 2/2 --out '" + tmp.file("s2") + "'").exit_code == 0);
   const std::string merge = "sweep-merge '" + tmp.file("s1") + "' '" + tmp.file("s2") + "' --out '" + tmp.file("m") + "'";
   // A row edited in the second shard's table.
-  const std::string csv = read_file(tmp.file("s2/sweep.csv"));
+  const std::string csv = file_contents(tmp.file("s2/sweep.csv"));
   tmp.write("s2/sweep.csv", csv + "\n");
   auto r = run_fbchart(merge);
   CHECK(r.exit_code == 2);

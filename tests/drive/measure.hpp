@@ -1,10 +1,19 @@
 // Measurements on sampled signals for the drive tests.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
+#include <numbers>
 #include <vector>
 
 namespace fbc::testing {
+
+// The drive blocks' sampling time in these tests (the current controller's 125 us), in s.
+constexpr double kTa = 125e-6;
+constexpr double kTwoPi = 2 * std::numbers::pi;
+
+// Whole sampling periods in `seconds`.
+inline int cycles(double seconds) { return static_cast<int>(std::lround(seconds / kTa)); }
 
 // Instants at which x(t) crosses `level` upwards, linearly interpolated between samples t = k·dt.
 inline std::vector<double> rising_crossings(const std::vector<double>& x, double dt, double level = 0) {

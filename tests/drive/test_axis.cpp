@@ -6,14 +6,16 @@
 #include <cmath>
 #include <vector>
 
+#include "tests/drive/measure.hpp"
 #include "tests/support/block_harness.hpp"
 
 using fbc::testing::BlockHarness;
 
+using fbc::testing::cycles;
+using fbc::testing::kTa;
+using fbc::testing::kTwoPi;
+
 namespace {
-constexpr double kTa = 125e-6;
-constexpr double kTwoPi = 6.283185307179586;
-int cycles(double seconds) { return static_cast<int>(std::lround(seconds / kTa)); }
 double as_real(double v) { return static_cast<double>(static_cast<float>(v)); }  // a REAL pin holds float
 
 // A drive on a rigid shaft, values copied across each 125 µs cycle in chart

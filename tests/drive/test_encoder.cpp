@@ -2,14 +2,13 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "tests/drive/measure.hpp"
 #include "tests/support/block_harness.hpp"
 
 using fbc::testing::BlockHarness;
 
-namespace {
-constexpr double kTa = 125e-6;
-constexpr double kTwoPi = 6.283185307179586;
-}  // namespace
+using fbc::testing::kTa;
+using fbc::testing::kTwoPi;
 
 TEST_CASE("ENCODER quantises the angle to p0408·2^p0418 counts per revolution", "[drive][encoder]") {
   BlockHarness b("ENCODER", kTa);

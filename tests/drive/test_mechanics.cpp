@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <vector>
 
 #include "blocks/drive/mechanics.hpp"
@@ -13,10 +14,10 @@
 using fbc::testing::BlockHarness;
 using fbc::testing::mean_period;
 
+using fbc::testing::cycles;
+using fbc::testing::kTa;
+
 namespace {
-constexpr double kTa = 125e-6;
-constexpr double kPi = 3.14159265358979323846;
-int cycles(double seconds) { return static_cast<int>(std::lround(seconds / kTa)); }
 // The harness's reset() restores the input defaults, so the initial state is set through S.
 void set_state(BlockHarness& b) {
   b.set("S", 1);
@@ -163,7 +164,7 @@ TEST_CASE("MECH_2MASS oscillates at sqrt(K·(J1+J2)/(J1·J2))", "[drive][mech]")
       // no friction: total momentum J1·ω1 + J2·ω2 = T_M·t
       REQUIRE(j1 * b.get("OMEGA1") + j2 * b.get("OMEGA2") == Approx(t_m * (n + 1) * kTa).epsilon(1e-9));
     }
-    return 2 * kPi / mean_period(ts, kTa, mean);
+    return 2 * std::numbers::pi / mean_period(ts, kTa, mean);
   };
 
   SECTION("undamped") {
@@ -211,7 +212,7 @@ TEST_CASE("LOAD_PENDULUM conserves energy without friction and swings at 2π·sq
       phi.push_back(b.get("PHI"));
     }
     const double period = mean_period(phi, kTa);
-    const double expected = 2 * kPi * std::sqrt(j / (0.5 * 9.81 * 0.21));
+    const double expected = 2 * std::numbers::pi * std::sqrt(j / (0.5 * 9.81 * 0.21));
     INFO("period " << period << " s, relative error " << (period - expected) / expected);
     CHECK(period == Approx(expected).epsilon(1e-4));
   }

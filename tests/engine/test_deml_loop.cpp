@@ -20,7 +20,7 @@ using namespace fbc::testing;
 namespace {
 
 std::shared_ptr<const CompiledChart> deml_loop() {
-  return must_compile(read_file(source_dir() + "/bench/deml_loop.xml"));
+  return must_compile(file_contents(source_dir() + "/bench/deml_loop.xml"));
 }
 
 bool same_bits(double engine, float hand) {

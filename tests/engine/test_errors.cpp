@@ -9,7 +9,7 @@ using namespace fbc::testing;
 
 namespace {
 
-struct Case {
+struct ErrorCase {
   const char* what;
   const char* xml;
   const char* where;    // "line:column" expected in the first error
@@ -20,7 +20,7 @@ struct Case {
 #define HEAD "<chart name=\"c\" baseClock=\"125us\">\n<runtimeGroups><group number=\"1\" sampling=\"1ms\"/></runtimeGroups>\n<blocks>\n"
 #define TAIL "</blocks>\n</chart>\n"
 
-const Case kCases[] = {
+const ErrorCase kCases[] = {
     {"malformed XML", HEAD "<block type=\"ADD\" name=\"a\">\n" TAIL, "5:3", "malformed XML: Start-end tags mismatch"},
     {"unknown element", HEAD "<blok type=\"ADD\" name=\"a\"/>\n" TAIL, "4:1",
      "<blok> inside <blocks>: unknown element; did you mean 'block'?"},
@@ -126,7 +126,7 @@ const Case kCases[] = {
 }  // namespace
 
 TEST_CASE("each loader and compiler error points at its line and column", "[engine][errors]") {
-  for (const Case& c : kCases) {
+  for (const ErrorCase& c : kCases) {
     DYNAMIC_SECTION(c.what) {
       Diagnostics d;
       const auto compiled = compile_xml(c.xml, d);

@@ -34,7 +34,7 @@ TEST_CASE("Context::step and Trace::after_step allocate nothing", "[engine][hotp
 }
 
 TEST_CASE("native code's groups and its loop over many ticks allocate nothing", "[engine][hotpath][native]") {
-  const auto c = must_compile(read_file(source_dir() + "/bench/deml_loop.xml"));
+  const auto c = must_compile(file_contents(source_dir() + "/bench/deml_loop.xml"));
   Context ctx(c);
   ctx.use_native(build_native(ctx));
   REQUIRE(ctx.native());

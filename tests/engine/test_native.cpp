@@ -527,7 +527,7 @@ TEST_CASE("native: DIV's remainder is not computed where nobody reads it, its qu
     native.use_native(code);
     *left = code->left_out();
     expect_same_run(interp, native, 400, [](int, std::size_t) { return 0.0; }, *left);
-    return read_file(code->library_path()).find("fmodf") != std::string::npos;
+    return file_contents(code->library_path()).find("fmodf") != std::string::npos;
   };
   std::vector<Slot> left;
   // Under AddressSanitizer native code is built instrumented too, and a local whose address a
@@ -611,7 +611,7 @@ TEST_CASE("native: the generated source is kept on request and compiler failures
   NativeOptions o;
   o.keep_source = dir.file("synthetic.cpp");
   build_native(ctx, o);
-  const std::string src = read_file(o.keep_source);
+  const std::string src = file_contents(o.keep_source);
   CHECK(src.find("#include \"blocks/add.hpp\"") != std::string::npos);
   CHECK(src.find("fbc::blocks::add::step<fbc::DataType::REAL>(io); }  // b4") != std::string::npos);
   CHECK(src.find("fbchart_group_0") != std::string::npos);
@@ -624,7 +624,7 @@ TEST_CASE("native: the generated source is kept on request and compiler failures
   NativeOptions ko;
   ko.keep_source = dir.file("odd.cpp");
   CHECK(build_native(octx, ko)->inlined() == 4);
-  CHECK(read_file(ko.keep_source).find("(odd?int broken = ;.xml)") != std::string::npos);
+  CHECK(file_contents(ko.keep_source).find("(odd?int broken = ;.xml)") != std::string::npos);
 
   NativeOptions bad;
   bad.compiler = "false";
@@ -657,9 +657,9 @@ TEST_CASE("native: fbchart run --native and sweep --native write the interpreter
   CHECK_THAT(b2.out, Catch::Contains(dir.file("cache")));
   for (const char* f : {"trace.csv", "summary.csv", "plot.svg"}) {
     INFO(f);
-    const std::string want = read_file(dir.file(std::string("interp/") + f));
-    CHECK(want == read_file(dir.file(std::string("native/") + f)));
-    CHECK(want == read_file(dir.file(std::string("native2/") + f)));
+    const std::string want = file_contents(dir.file(std::string("interp/") + f));
+    CHECK(want == file_contents(dir.file(std::string("native/") + f)));
+    CHECK(want == file_contents(dir.file(std::string("native2/") + f)));
   }
   const std::string sweep = "sweep charts/experiments/fig13.xml --duration 0.5s --vary bench.dyn.k=20,60 --vary Ts=1ms,2ms";
   const auto c = run_fbchart(sweep + " --out '" + dir.file("sweep_interp") + "'");
@@ -667,13 +667,13 @@ TEST_CASE("native: fbchart run --native and sweep --native write the interpreter
   INFO(c.err << d.err);
   REQUIRE(c.exit_code == 0);
   REQUIRE(d.exit_code == 0);
-  CHECK(read_file(dir.file("sweep_interp/sweep.csv")) == read_file(dir.file("sweep_native/sweep.csv")));
+  CHECK(file_contents(dir.file("sweep_interp/sweep.csv")) == file_contents(dir.file("sweep_native/sweep.csv")));
 }
 
 TEST_CASE("native: sweep --native stores what its metrics read, and leaves out what nobody reads", "[native][cli]") {
   // stick.QU (a limiter's flag) is read by no block and is no output of the chart: native code
   // leaves it out unless a metric reads it.
-  const auto chart = must_compile(read_file(source_dir() + "/bench/deml_loop.xml"));
+  const auto chart = must_compile(file_contents(source_dir() + "/bench/deml_loop.xml"));
   const Slot flag = chart->find_signal("stick.QU")->slot;
   NativeOptions o;
   o.observed.emplace();
@@ -687,8 +687,8 @@ TEST_CASE("native: sweep --native stores what its metrics read, and leaves out w
   INFO(interp.err << native.err);
   REQUIRE(interp.exit_code == 0);
   REQUIRE(native.exit_code == 0);
-  const std::string table = read_file(dir.file("native/sweep.csv"));
-  CHECK(table == read_file(dir.file("interp/sweep.csv")));
+  const std::string table = file_contents(dir.file("native/sweep.csv"));
+  CHECK(table == file_contents(dir.file("interp/sweep.csv")));
   const auto rows = csv_lines(table);
   REQUIRE(rows.size() == 3);
   for (std::size_t k = 1; k < rows.size(); ++k) CHECK(rows[k].find(",1,") != std::string::npos);  // the flag was set
@@ -832,7 +832,7 @@ TEST_CASE("native: every type, inlined, runs its ticks in one loop with the inte
 TEST_CASE("native: every registered native step names a header of the source tree and a step of its type",
           "[native]") {
   std::size_t n = 0;
-  const std::string precompiled = testing::read_file(std::string(FBCHART_BUILD_DIR) + "/native_pch/fbchart_native.hpp");
+  const std::string precompiled = testing::file_contents(std::string(FBCHART_BUILD_DIR) + "/native_pch/fbchart_native.hpp");
   for (const BlockType* t : BlockRegistry::global().all())
     for (const NativeStep& s : t->native) {
       INFO(t->name << " " << s.function);

@@ -10,6 +10,7 @@
 #include "engine/context.hpp"
 #include "engine/registry.hpp"
 #include "tests/support/chart_fixture.hpp"
+#include "tests/support/float_bits.hpp"
 
 using namespace fbc;
 using namespace fbc::testing;
@@ -34,12 +35,6 @@ std::string chart(bool fixed) {
 </chart>)";
 }
 
-std::uint32_t bits(double v) {
-  const auto f = static_cast<float>(v);
-  std::uint32_t b;
-  std::memcpy(&b, &f, sizeof b);
-  return b;
-}
 
 BlockFn chosen(const CompiledChart& c, const char* block) {
   for (const auto& b : c.blocks)
@@ -83,13 +78,13 @@ TEST_CASE("ADD and MUL with X3, X4 at their identity run a two-input step with t
       step_both(cf, cu, u, v);
       INFO(u << " and " << v);
       for (const char* y : {"a.Y", "m.Y"})
-        CHECK(bits(cf.read(fixed->find_signal(y)->slot)) == bits(cu.read(full->find_signal(y)->slot)));
+        CHECK(real_bits(cf.read(fixed->find_signal(y)->slot)) == real_bits(cu.read(full->find_signal(y)->slot)));
     }
   // −0 + −0 is +0 after DCC's four-input sum (X3 = X4 = +0), not −0
   cf.write(fixed->inputs[0].slot, -0.0);
   cf.write(fixed->inputs[1].slot, -0.0);
   cf.step();
-  CHECK(bits(cf.read(fixed->find_signal("a.Y")->slot)) == 0u);
+  CHECK(real_bits(cf.read(fixed->find_signal("a.Y")->slot)) == 0u);
 }
 
 TEST_CASE("MAS and MIS with X3, X4 at their defaults run a two-input step with the same bits, NaN and INF too",
@@ -122,7 +117,7 @@ TEST_CASE("MAS and MIS with X3, X4 at their defaults run a two-input step with t
       step_both(cf, cu, u, v);
       INFO(u << " and " << v);
       for (const char* y : {"mx.Y", "mn.Y"}) {
-        CHECK(bits(cf.read(fixed->find_signal(y)->slot)) == bits(cu.read(full->find_signal(y)->slot)));
+        CHECK(real_bits(cf.read(fixed->find_signal(y)->slot)) == real_bits(cu.read(full->find_signal(y)->slot)));
         specials += !std::isfinite(u) || !std::isfinite(v);
       }
     }

@@ -82,15 +82,15 @@ TEST_CASE("write_into_set: a file joins the set it was drawn from, and not the o
   const auto m = manifest_for(out + "/trace.csv");
   REQUIRE(m);
   REQUIRE(write_into_set(*m, "trace.csv", "plot.svg", "plot of run 1", false, &why));
-  CHECK(testing::read_file(out + "/run.manifest") ==
+  CHECK(testing::file_contents(out + "/run.manifest") ==
         sha256_hex("plot of run 1") + "  plot.svg\n" + sha256_hex("run 1") + "  trace.csv\n");
   // Read by a plot, then a second run publishes: the plot of run 1 is not written into run 2's set.
   const auto before = manifest_for(out + "/trace.csv");
   REQUIRE(write_output_set(out, "run.manifest", {{"trace.csv", "run 2"}}, true, &why));
   CHECK(!write_into_set(*before, "trace.csv", "plot.svg", "plot of run 1, again", true, &why));
   CHECK(why == "another run published into '" + out + "' while this one read 'trace.csv'; nothing written");
-  CHECK(testing::read_file(out + "/plot.svg") == "plot of run 1");  // not written again
-  CHECK(testing::read_file(out + "/run.manifest") == sha256_hex("run 2") + "  trace.csv\n");  // nor added
+  CHECK(testing::file_contents(out + "/plot.svg") == "plot of run 1");  // not written again
+  CHECK(testing::file_contents(out + "/run.manifest") == sha256_hex("run 2") + "  trace.csv\n");  // nor added
   std::vector<std::string> names;
   CHECK(check_manifest(out + "/run.manifest", &names).empty());
 }
@@ -103,7 +103,7 @@ TEST_CASE("output set: its manifest, written last, lists each file with its SHA-
   const std::string big(3 * 1024 * 1024 + 17, 'x');  // more than the hash's read buffer
   REQUIRE(write_output_set(dir.string(), "run.manifest", {{"trace.csv", big}, {"summary.csv", "s\n"}}, false, &why));
   // Independently: the FIPS vector of "abc" hashed by the same code as the chart files, and the digests here.
-  CHECK(testing::read_file((dir / "run.manifest").string()) ==
+  CHECK(testing::file_contents((dir / "run.manifest").string()) ==
         sha256_hex("s\n") + "  summary.csv\n" + sha256_hex(big) + "  trace.csv\n");
   std::string hex;
   REQUIRE(sha256_of_file((dir / "summary.csv").string(), &hex, &why));
@@ -151,7 +151,7 @@ TEST_CASE("output set beside the user's files: a publish cut half-way leaves no 
   tmp.write("out/b.csv/inside", "x");
   CHECK(!write_output_set(dir.string(), "run.manifest", {{"a.csv", "new"}, {"b.csv", "new"}}, true, &why));
   CHECK(why.find("no 'run.manifest', so no reader takes them for a whole set") != std::string::npos);
-  CHECK(testing::read_file((dir / "a.csv").string()) == "new");
+  CHECK(testing::file_contents((dir / "a.csv").string()) == "new");
   CHECK(!fs::exists(dir / "run.manifest"));  // the old one went first: it no longer speaks for the folder
   std::vector<std::string> names;
   CHECK(check_manifest((dir / "run.manifest").string(), &names) ==

@@ -33,7 +33,7 @@ std::string listing(const fs::path& dir) {
 
 // The "# set: ..." line a file of a run carries: which run wrote it.
 std::string set_line(const std::string& path) {
-  const std::string t = read_file(path);
+  const std::string t = file_contents(path);
   const auto at = t.find("rate=");
   return at == std::string::npos ? "" : t.substr(at, t.find('\n', at) - at);
 }
@@ -66,7 +66,7 @@ TEST_CASE("output set: published whole into a new folder, nothing left beside it
   }
   CHECK(listing(dir) == "a.csv b.svg m.manifest ");
   CHECK(listing(tmp.path()) == "out ");  // no staging folder left
-  CHECK(read_file((dir / "a.csv").string()) == "1\n");
+  CHECK(file_contents((dir / "a.csv").string()) == "1\n");
   CHECK((fs::status(dir).permissions() & fs::perms::others_read) != fs::perms::none);  // not mkdtemp's 0700
 }
 
@@ -96,7 +96,7 @@ TEST_CASE("output set: --force replaces the family whole, without it a file of t
   REQUIRE(set->publish(&why));
   // The old plot is of the old run: it does not stay beside the new trace.
   CHECK(listing(dir) == "run.manifest trace.csv ");
-  CHECK(read_file((dir / "trace.csv").string()) == "new");
+  CHECK(file_contents((dir / "trace.csv").string()) == "new");
   CHECK(listing(tmp.path()) == "out ");
 }
 
@@ -113,8 +113,8 @@ TEST_CASE("output set: the user's own files in the folder are kept", "[output]")
   CHECK(set->add("trace.csv", "new", &why));
   REQUIRE(set->publish(&why));
   CHECK(listing(dir) == "notes readme.txt run.manifest trace.csv ");
-  CHECK(read_file((dir / "readme.txt").string()) == "mine");
-  CHECK(read_file((dir / "trace.csv").string()) == "new");
+  CHECK(file_contents((dir / "readme.txt").string()) == "mine");
+  CHECK(file_contents((dir / "trace.csv").string()) == "new");
 }
 
 TEST_CASE("output set: two sets into one folder: without --force the second is refused, with it the last wins whole",
@@ -136,7 +136,7 @@ TEST_CASE("output set: two sets into one folder: without --force the second is r
     if (!force) CHECK(why.find("appeared while this run ran") != std::string::npos);
     b.reset();
     CHECK(listing(dir) == (force ? "m.manifest x " : "m.manifest x y "));
-    CHECK(read_file((dir / "x").string()) == (force ? "b" : "a"));
+    CHECK(file_contents((dir / "x").string()) == (force ? "b" : "a"));
     CHECK(listing(tmp.path()) == "out ");
   }
 }
@@ -151,9 +151,9 @@ TEST_CASE("output set: links are never written through", "[output]") {
   // A link under a result's name counts as that result: refused without --force.
   CHECK(!OutputSet::open(dir.string(), {"run.manifest", {"trace.csv"}}, false, &why));
   REQUIRE(write_output_set(dir.string(), "run.manifest", {{"trace.csv", "new"}}, true, &why));
-  CHECK(read_file(victim) == "precious");
+  CHECK(file_contents(victim) == "precious");
   CHECK(!fs::is_symlink(dir / "trace.csv"));
-  CHECK(read_file((dir / "trace.csv").string()) == "new");
+  CHECK(file_contents((dir / "trace.csv").string()) == "new");
 
   // The output folder itself a link: refused, with what to do.
   fs::create_directory_symlink(dir, tmp.path() / "link");
@@ -164,8 +164,8 @@ TEST_CASE("output set: links are never written through", "[output]") {
   fs::create_symlink(victim, tmp.path() / "plot.svg");
   CHECK(!write_file_atomic((tmp.path() / "plot.svg").string(), "svg", &why, false));
   REQUIRE(write_file_atomic((tmp.path() / "plot.svg").string(), "svg", &why, true));
-  CHECK(read_file(victim) == "precious");
-  CHECK(read_file((tmp.path() / "plot.svg").string()) == "svg");
+  CHECK(file_contents(victim) == "precious");
+  CHECK(file_contents((tmp.path() / "plot.svg").string()) == "svg");
   CHECK(listing(tmp.path()) == "link out plot.svg victim ");
 }
 
@@ -183,7 +183,7 @@ TEST_CASE("fbchart run: two runs at once into one --out: never both without --fo
     const auto r = run_command("(" + cmd + "3 >/dev/null 2>&1; echo a=$? >" + tmp.file("a") + ") & (" + cmd +
                                "5 >/dev/null 2>&1; echo b=$? >" + tmp.file("b") + ") & wait");
     REQUIRE(r.exit_code == 0);
-    const std::string codes = read_file(tmp.file("a")) + read_file(tmp.file("b"));
+    const std::string codes = file_contents(tmp.file("a")) + file_contents(tmp.file("b"));
     CAPTURE(codes);
     if (force)
       CHECK(codes == "a=0\nb=0\n");
@@ -203,7 +203,7 @@ TEST_CASE("fbchart run: SIGTERM, SIGINT and SIGHUP stop it cleanly: nothing publ
   const std::string chart = tmp.write("ramp.xml", kRampChart);
   const fs::path out = tmp.path() / "out";
   REQUIRE(run_fbchart("run '" + chart + "' --duration 1s --out '" + out.string() + "'").exit_code == 0);
-  const std::string before = read_file((out / "trace.csv").string());
+  const std::string before = file_contents((out / "trace.csv").string());
   for (const int sig : {SIGTERM, SIGINT, SIGHUP}) {
     CAPTURE(sig);
     // Long enough (4e8 ticks) that it is still running when stopped; a sparse trace keeps its memory small.
@@ -216,9 +216,9 @@ TEST_CASE("fbchart run: SIGTERM, SIGINT and SIGHUP stop it cleanly: nothing publ
     REQUIRE(waitpid(pid, &status, 0) == pid);
     CHECK(WIFSIGNALED(status));
     CHECK(WTERMSIG(status) == sig);
-    CHECK(read_file(tmp.file("err")).find("; nothing of this run was published, its temporary files are removed\n") !=
+    CHECK(file_contents(tmp.file("err")).find("; nothing of this run was published, its temporary files are removed\n") !=
           std::string::npos);
-    CHECK(read_file((out / "trace.csv").string()) == before);  // the previous set, whole
+    CHECK(file_contents((out / "trace.csv").string()) == before);  // the previous set, whole
     CHECK(listing(tmp.path()) == "err out ramp.xml ");
   }
 }
@@ -285,7 +285,7 @@ TEST_CASE("fbchart run: a full disk: refused before the run, or failing it, and 
     REQUIRE(waitpid(pid, &status, 0) == pid);
     CHECK(WIFEXITED(status));
     CHECK(WEXITSTATUS(status) == 1);
-    CHECK(read_file(tmp.file("err")).find("cannot write '" + out + "/trace." + format + "': No space left on device") !=
+    CHECK(file_contents(tmp.file("err")).find("cannot write '" + out + "/trace." + format + "': No space left on device") !=
           std::string::npos);
     CHECK(listing(disk) == "filler ");
     fs::remove(disk / "filler");

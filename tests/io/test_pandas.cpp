@@ -32,7 +32,7 @@ for row in t.itertuples(index=False):
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   std::string why;
-  const auto table = read_trace_csv(read_file(path), path, &why);
+  const auto table = read_trace_csv(file_contents(path), path, &why);
   REQUIRE(table);
   std::istringstream in(r.out);
   std::string columns, rows;

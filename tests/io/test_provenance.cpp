@@ -31,13 +31,13 @@ TEST_CASE("a chart path with '--', a newline and a control character: outputs st
                              out + "'");
   REQUIRE(r.exit_code == 0);
   // The head: '#' lines only, up to the column names; the path in one of them, escaped.
-  std::istringstream csv(read_file(out + "/trace.csv"));
+  std::istringstream csv(file_contents(out + "/trace.csv"));
   std::string line;
   int comments = 0;
   while (std::getline(csv, line) && line.rfind("# ", 0) == 0) ++comments;
   CHECK(line == "time [s],w [rad/s]");
   CHECK(comments == 4);  // version, chart, parameters, status
-  CHECK(read_file(out + "/trace.csv").find("# chart: " + tmp.path().string() + "/we--ird\\nname\\x01/ramp.xml sha256:") !=
+  CHECK(file_contents(out + "/trace.csv").find("# chart: " + tmp.path().string() + "/we--ird\\nname\\x01/ramp.xml sha256:") !=
         std::string::npos);
   // The SVG parses as XML and carries the same head in its <metadata>.
   pugi::xml_document svg;

@@ -117,17 +117,9 @@ struct CsvText {
   std::vector<std::vector<std::string>> columns;  // time first
 };
 
-std::vector<std::string> split(const std::string& line, char sep) {
-  std::vector<std::string> f;
-  std::string cur;
-  std::istringstream in(line);
-  while (std::getline(in, cur, sep)) f.push_back(cur);
-  return f;
-}
-
 CsvText csv_text(const std::string& path) {
   CsvText t;
-  std::istringstream in(read_file(path));
+  std::istringstream in(file_contents(path));
   std::string line;
   bool header = true;
   while (std::getline(in, line)) {
@@ -135,7 +127,7 @@ CsvText csv_text(const std::string& path) {
       t.comments.push_back(line.substr(2));
       continue;
     }
-    const auto fields = split(line, ',');
+    const auto fields = split_at(line, ',');
     if (header) {
       header = false;
       t.columns.resize(fields.size());
@@ -152,7 +144,7 @@ CsvText csv_text(const std::string& path) {
   return t;
 }
 
-std::string joined(const std::vector<std::string>& lines) {
+std::string joined_lines(const std::vector<std::string>& lines) {
   std::string s;
   for (std::size_t k = 0; k < lines.size(); ++k) s += (k ? "\n" : "") + lines[k];
   return s;
@@ -176,7 +168,7 @@ void check_against_csv(const MatFile& mat, const CsvText& csv, const std::set<st
   const std::vector<std::string> variables = mat.cell("variables");
   CHECK(mat.cell("signals") == csv.names);
   CHECK(mat.cell("units") == csv.units);
-  CHECK(mat.text("provenance") == joined(csv.comments));
+  CHECK(mat.text("provenance") == joined_lines(csv.comments));
   REQUIRE(variables.size() == csv.names.size());
   std::set<std::string> expected = {"time", "signals", "variables", "units", "provenance"};
   expected.insert(variables.begin(), variables.end());
@@ -216,8 +208,8 @@ TEST_CASE("fbchart run --format mat: trace.mat holds trace.csv's signals, units,
   // Instead of trace.csv; the summary and the plot as ever.
   CHECK_FALSE(fs::exists(tmp.file("mat/trace.csv")));
   CHECK_FALSE(fs::exists(tmp.file("csv/trace.mat")));
-  CHECK(read_file(tmp.file("mat/summary.csv")) == read_file(tmp.file("csv/summary.csv")));
-  CHECK(read_file(tmp.file("mat/plot.svg")) == read_file(tmp.file("csv/plot.svg")));
+  CHECK(file_contents(tmp.file("mat/summary.csv")) == file_contents(tmp.file("csv/summary.csv")));
+  CHECK(file_contents(tmp.file("mat/plot.svg")) == file_contents(tmp.file("csv/plot.svg")));
 
   const CsvText csv = csv_text(tmp.file("csv/trace.csv"));
   REQUIRE(csv.columns.size() == 9);
@@ -232,8 +224,8 @@ TEST_CASE("fbchart run --format mat: trace.mat holds trace.csv's signals, units,
     INFO(both.err);
     REQUIRE(both.exit_code == 0);
     CHECK(both.out.find(" and " + tmp.file("both") + "/trace.mat\n") != std::string::npos);
-    CHECK(read_file(tmp.file("both/trace.csv")) == read_file(tmp.file("csv/trace.csv")));
-    CHECK(read_file(tmp.file("both/trace.mat")) == read_file(tmp.file("mat/trace.mat")));  // no date in it
+    CHECK(file_contents(tmp.file("both/trace.csv")) == file_contents(tmp.file("csv/trace.csv")));
+    CHECK(file_contents(tmp.file("both/trace.mat")) == file_contents(tmp.file("mat/trace.mat")));  // no date in it
   }
   SECTION("a set replaces its family whole: a csv run over a mat run leaves no trace.mat") {
     REQUIRE(run_fbchart(args + " --force --out '" + tmp.file("mat") + "'").exit_code == 0);

@@ -105,13 +105,13 @@ TEST_CASE("fbchart run: 5 million rows in a few MB, the plot over all of them", 
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   CHECK(r.out.find("traced 1 signal(s) x 5000000 rows") != std::string::npos);
-  const std::string csv = read_file(tmp.file("out/trace.csv"));
+  const std::string csv = file_contents(tmp.file("out/trace.csv"));
   // The last row: INT's float32 sum of (Ta/TI)·X, 5 million times.
   float y = 0;
   for (int k = 0; k < 5'000'000; ++k) y = y + (0.001f / 1.0f) * 2.0f;
   CHECK(csv.size() > 80'000'000);
   CHECK(csv.substr(csv.rfind('\n', csv.size() - 2) + 1) == fmt::format("4999.999,{}\n", y));
-  const std::string svg = read_file(tmp.file("out/plot.svg"));
+  const std::string svg = file_contents(tmp.file("out/plot.svg"));
   CHECK(svg.find(">10000<") != std::string::npos);  // the y axis reaches the ramp's end
   CHECK(svg.size() < 200'000);
 #endif

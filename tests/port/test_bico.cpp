@@ -10,7 +10,7 @@ using fbc::testing::diag_text;
 
 namespace {
 
-std::string chart_with(const std::string& in_bico, const std::string& out_bico) {
+std::string chart_with_bico(const std::string& in_bico, const std::string& out_bico) {
   return R"(<chart name="b" baseClock="250us">
   <runtimeGroups><group number="1" sampling="1ms"/></runtimeGroups>
   <interface>
@@ -26,7 +26,7 @@ std::string chart_with(const std::string& in_bico, const std::string& out_bico) 
 
 TEST_CASE("bico: parameters on inputs and outputs are kept with their place", "[port]") {
   Diagnostics d;
-  const auto doc = load_chart_text(chart_with(R"(bico="r0063")", R"(bico="p1511[0]")"), "b.xml", d);
+  const auto doc = load_chart_text(chart_with_bico(R"(bico="r0063")", R"(bico="p1511[0]")"), "b.xml", d);
   INFO(diag_text(d));
   REQUIRE(doc);
   CHECK(doc->inputs.at(0).bico == "r0063");
@@ -34,17 +34,17 @@ TEST_CASE("bico: parameters on inputs and outputs are kept with their place", "[
   CHECK(doc->inputs.at(0).bico_loc.str() == "b.xml:4:34");
   // Without the attribute nothing is said.
   Diagnostics d2;
-  const auto plain = load_chart_text(chart_with("", ""), "b.xml", d2);
+  const auto plain = load_chart_text(chart_with_bico("", ""), "b.xml", d2);
   REQUIRE(plain);
   CHECK(plain->inputs.at(0).bico.empty());
 }
 
 TEST_CASE("bico: a malformed parameter, or an r parameter as a sink, is an error at its place", "[port]") {
   Diagnostics d;
-  CHECK_FALSE(load_chart_text(chart_with(R"(bico="0063")", R"(bico="r21")"), "b.xml", d));
+  CHECK_FALSE(load_chart_text(chart_with_bico(R"(bico="0063")", R"(bico="r21")"), "b.xml", d));
   const std::string t = diag_text(d);
   CHECK_THAT(t, Catch::Contains("b.xml:4:34: error: <input> 'w': bico=\"0063\" is not a drive parameter"));
   CHECK_THAT(t, Catch::Contains("<output> 'T': bico=\"r21\" is not a drive parameter; write p<number>[index]"));
   Diagnostics d3;
-  CHECK_FALSE(load_chart_text(chart_with(R"(bico="r63[")", ""), "b.xml", d3));
+  CHECK_FALSE(load_chart_text(chart_with_bico(R"(bico="r63[")", ""), "b.xml", d3));
 }

@@ -55,7 +55,7 @@ TEST_CASE("draw: docs/deml-chart.svg is what the command draws now", "[port]") {
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   INFO("regenerate: fbchart draw charts/deml/deml.xml -o docs/deml-chart.svg --force");
-  CHECK(read_file(out) == read_file(source_dir() + "/docs/deml-chart.svg"));
+  CHECK(file_contents(out) == file_contents(source_dir() + "/docs/deml-chart.svg"));
   CHECK(run_fbchart("draw charts/deml/deml.xml -o " + out).exit_code == 1);  // no overwrite without --force
   if (std::system("xmllint --version >/dev/null 2>&1") == 0)
     CHECK(std::system(("xmllint --noout " + out).c_str()) == 0);

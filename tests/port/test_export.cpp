@@ -122,7 +122,7 @@ TEST_CASE("port sheet CLI: --bico wires the DEML chart, Markdown or HTML, no ove
   auto r = run_fbchart("export --to port-sheet charts/deml/deml.xml --bico omega_r=r0063 --bico Tl_ref=p1503 -o " + out);
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
-  const std::string md = read_file(out);
+  const std::string md = file_contents(out);
   CHECK_THAT(md, Catch::Contains("p21500 ← r0063"));
   CHECK_THAT(md, Catch::Contains("output Tl_ref | p1503 ← r"));
   CHECK_THAT(md, Catch::Contains("(previous cycle)"));
@@ -277,7 +277,7 @@ TEST_CASE("plcopen: structure of the export, import CLI and its errors", "[port]
   auto r = run_fbchart("import plcopen " + p + " -o " + out);
   INFO(r.err);
   CHECK(r.exit_code == 0);
-  CHECK_THAT(read_file(out), Catch::Contains("<block type=\"PT1\" name=\"avg\" group=\"2\"><pin name=\"X\" from=\"lim.Y\"/>"));
+  CHECK_THAT(file_contents(out), Catch::Contains("<block type=\"PT1\" name=\"avg\" group=\"2\"><pin name=\"X\" from=\"lim.Y\"/>"));
   CHECK(run_fbchart("import plcopen " + p + " -o " + out).exit_code == 1);  // exists, no --force
   const std::string broken = dir.write("broken.xml", "<project>\n  <instances>\n</project>\n");
   r = run_fbchart("import plcopen " + broken);

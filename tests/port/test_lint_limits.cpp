@@ -122,7 +122,7 @@ TEST_CASE("target file: the limits say whether they are fact or assumption", "[p
 
 namespace {
 
-const char* kWired = R"(<chart name="w" baseClock="250us">
+const char* kWiredToBico = R"(<chart name="w" baseClock="250us">
   <runtimeGroups><group number="1" sampling="1ms"/></runtimeGroups>
   <interface>
     <input name="omega_r" unit="rad/s" bico="r0061"/>
@@ -142,7 +142,7 @@ const char* kWired = R"(<chart name="w" baseClock="250us">
 
 TEST_CASE("lint --dcc: a BICO source in another unit than the input it feeds is a warning with the factor", "[port]") {
   std::vector<port::Finding> f;
-  const std::string t = lint_text(kWired, {}, &f);
+  const std::string t = lint_text(kWiredToBico, {}, &f);
   INFO(t);
   CHECK_THAT(t, Catch::Contains("t.xml:4:40: warning: interface input 'omega_r' (rad/s) is wired from r0061 in rpm "
                                 "(assumed unit): scale by π/30 = 0.1047197551 (rpm → rad/s)"));
@@ -161,7 +161,7 @@ TEST_CASE("lint --dcc: a BICO source in another unit than the input it feeds is 
   port::LintOptions o;
   o.bico["n_act"] = "r0061";
   o.bico["omega_r"] = "r0063";
-  const std::string t2 = lint_text(kWired, o);
+  const std::string t2 = lint_text(kWiredToBico, o);
   CHECK_THAT(t2, !Catch::Contains("'n_act'"));  // rpm from r0061 in rpm
   CHECK_THAT(t2, Catch::Contains("t.xml:4:5: warning: interface input 'omega_r' (rad/s) is wired from r0063 in rpm "
                                  "(fact"));

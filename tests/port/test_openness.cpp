@@ -88,7 +88,7 @@ const std::string& reader_dll() {
 // What the reader cannot read, given as the writer's script has it (its RuntimeGroups table): every
 // block's group and each group's sampling time, as the reader's arguments.
 std::string group_args(const std::string& script) {
-  const std::string text = read_file(script);
+  const std::string text = file_contents(script);
   const std::regex row(R"re(new RuntimeGroup\("([^"]*)", "([^"]*)", (\d+), (\d+)L,)re");
   std::map<std::string, std::string> groups;
   std::string assign;
@@ -114,7 +114,7 @@ CliResult run_harness(const std::string& dll, const std::string& out, const std:
 
 std::vector<std::string> data_lines(const std::string& file) {
   std::vector<std::string> v;
-  std::istringstream in(read_file(file));
+  std::istringstream in(file_contents(file));
   for (std::string l; std::getline(in, l);)
     if (l.rfind("#", 0) != 0) v.push_back(l);
   return v;
@@ -134,7 +134,7 @@ std::vector<Port> shipped_ports() {
     if (e.path().extension() == ".xml") experiments.push_back(e.path().filename().string());
   std::sort(experiments.begin(), experiments.end());
   for (const auto& f : experiments) {
-    const std::string text = read_file(source_dir() + "/charts/experiments/" + f);
+    const std::string text = file_contents(source_dir() + "/charts/experiments/" + f);
     if (text.find("<subchart name=\"bench\"") != std::string::npos) v.push_back({"charts/experiments/" + f, "bench.dyn"});
     else if (text.find("<subchart name=\"dyn\"") != std::string::npos) v.push_back({"charts/experiments/" + f, "dyn"});
   }
@@ -142,7 +142,7 @@ std::vector<Port> shipped_ports() {
 }
 
 std::string chart_name(const std::string& path) {
-  const std::string text = read_file(source_dir() + "/" + path);
+  const std::string text = file_contents(source_dir() + "/" + path);
   std::smatch m;
   REQUIRE(std::regex_search(text, m, std::regex(R"(<chart name="(\w+)\")")));
   return m[1];
@@ -151,7 +151,7 @@ std::string chart_name(const std::string& path) {
 // The experiment with its DCC sub-chart replaced by the rebuilt one (values baked in: the
 // experiment's <use> elements below it go).
 std::string with_rebuilt(const Port& p, const std::string& rebuilt, const TempDir& dir) {
-  std::string text = read_file(source_dir() + "/" + p.chart);
+  std::string text = file_contents(source_dir() + "/" + p.chart);
   const std::string base = source_dir() + "/charts/experiments/";
   // The copy lives in a temporary folder: the experiment's real-load twin is named from where the original is.
   text = std::regex_replace(text, std::regex(R"re( real="([^"/][^"]*)")re"), " real=\"" + base + "$1\"");
@@ -213,7 +213,7 @@ TEST_CASE("openness: every shipped DCC chart's script compiles against the stub 
     const std::string rebuilt = out + "/" + name + ".xml", reread = read + "/" + name + ".xml";
     for (const auto& f : {rebuilt, reread}) {
       r = run_fbchart("check --strict " + f);
-      INFO(f << "\n" << r.out << r.err << read_file(f));
+      INFO(f << "\n" << r.out << r.err << file_contents(f));
       REQUIRE(r.exit_code == 0);
     }
 
@@ -249,7 +249,7 @@ TEST_CASE("openness: the C# compiler rejects a misspelt member and a string wher
   TempDir dir;
   const std::string cs = dir.file("Port.cs");
   REQUIRE(run_fbchart("export --to openness charts/deml/deml.xml -o " + cs).exit_code == 0);
-  const std::string good = read_file(cs);
+  const std::string good = file_contents(cs);
   REQUIRE(compile_script(cs, dir.file("good.dll")).exit_code == 0);
 
   std::string bad = std::regex_replace(good, std::regex(R"(b\.Pins\.Find\(pin\))"), "b.Pins.Fnd(pin)");
@@ -281,7 +281,7 @@ TEST_CASE("openness: the script checks for DCC on the drive object, the stub ref
 
   // A script that writes a double to a REAL connector, connects two inputs and drives a sink twice:
   // each DccException is reported with the pin it was about, and counted.
-  std::string text = read_file(cs);
+  std::string text = file_contents(cs);
   text = std::regex_replace(text, std::regex(R"(static void SetReal\(DccBlock b, string pin, float v\) \{ Write\(Pin\(b, pin\), v,)"),
                             "static void SetReal(DccBlock b, string pin, float v) { Write(Pin(b, pin), (double)v,");
   text = std::regex_replace(text, std::regex(R"re(Connect\(b_net1, "Y", b_net, "X1"\);)re"),
@@ -367,7 +367,7 @@ TEST_CASE("openness reader: a model built by hand (re-sequenced, nested two deep
           "[port][openness]") {
   TempDir dir;
   // The stub's library with one block type fbchart does not have.
-  const std::string library = dir.write("blocks.tsv", read_file(tools().library) +
+  const std::string library = dir.write("blocks.tsv", file_contents(tools().library) +
                                                           "block\tXYZ\tstandard\t0\t0\n"
                                                           "pin\tX\tin\tREAL\t0\t-\t0\n"
                                                           "pin\tY\tout\tREAL\t0\t-\t0\n");
@@ -397,8 +397,8 @@ TEST_CASE("openness reader: a model built by hand (re-sequenced, nested two deep
   INFO(r.out << r.err);
   REQUIRE(r.exit_code == 0);
   CHECK_THAT(r.err, Catch::Contains("warning: 1 block(s) of chart hand are in no --assign: they run in the default group 1"));
-  const std::string top = read_file(dir.file("hand/hand.xml")), mid = read_file(dir.file("hand/hand.mid.xml")),
-                    inner = read_file(dir.file("hand/hand.mid.inner.xml"));
+  const std::string top = file_contents(dir.file("hand/hand.xml")), mid = file_contents(dir.file("hand/hand.mid.xml")),
+                    inner = file_contents(dir.file("hand/hand.mid.inner.xml"));
   INFO(top << mid << inner);
   const auto at = [&](const std::string& text, const std::string& s) { return text.find(s); };
   CHECK(at(top, "name=\"a\"") < at(top, "<subchart name=\"mid\""));
@@ -435,7 +435,7 @@ TEST_CASE("openness reader: a model built by hand (re-sequenced, nested two deep
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   CHECK_THAT(r.err, Catch::Contains("written as a placeholder"));
-  CHECK_THAT(read_file(dir.file("odd/odd.xml")), Catch::Contains("<block type=\"XYZ\" name=\"f\" group=\"1\" placeholder=\"DCC block type XYZ\">"));
+  CHECK_THAT(file_contents(dir.file("odd/odd.xml")), Catch::Contains("<block type=\"XYZ\" name=\"f\" group=\"1\" placeholder=\"DCC block type XYZ\">"));
   // What the reader writes is valid chart XML, placeholder included.
   for (const auto& f : {"hand/hand.xml", "hand/hand.mid.xml", "hand/hand.mid.inner.xml", "odd/odd.xml"}) {
     const auto x = run_command(fmt::format("xmllint --noout --schema '{}/docs/chart.xsd' '{}'", source_dir(), dir.file(f)));

@@ -12,6 +12,7 @@
 #include "runtime/port/plcopen.hpp"
 #include "runtime/port/plcopen_iec.hpp"
 #include "tests/support/chart_fixture.hpp"
+#include "tests/support/float_bits.hpp"
 #include <filesystem>
 
 using namespace fbc;
@@ -24,7 +25,7 @@ std::string sample(const std::string& name) { return source_dir() + "/tests/port
 // Imports a sample into dir and compiles it; the diagnostics of the import in *diags.
 std::shared_ptr<const CompiledChart> import_sample(const std::string& name, const TempDir& dir, Diagnostics& d,
                                                    port::PlcopenImportOptions opt = {}) {
-  const auto r = port::plcopen_import(read_file(sample(name)), sample(name), opt, d);
+  const auto r = port::plcopen_import(file_contents(sample(name)), sample(name), opt, d);
   if (r.files.empty()) return nullptr;
   for (const auto& [file, text] : r.files) dir.write(file, text);
   Diagnostics c;
@@ -44,9 +45,9 @@ std::shared_ptr<const CompiledChart> must_import(const std::string& name, const 
   return c;
 }
 
-struct Run {
+struct ImportRun {
   Context ctx;
-  explicit Run(std::shared_ptr<const CompiledChart> c) : ctx(std::move(c)) {}
+  explicit ImportRun(std::shared_ptr<const CompiledChart> c) : ctx(std::move(c)) {}
   Slot slot(const std::string& n) {
     const auto s = ctx.chart().find_signal(n);
     INFO(n);
@@ -62,12 +63,6 @@ struct Run {
   }
 };
 
-std::uint32_t bits(double v) {
-  const float f = static_cast<float>(v);
-  std::uint32_t u;
-  std::memcpy(&u, &f, sizeof u);
-  return u;
-}
 
 }  // namespace
 
@@ -78,7 +73,7 @@ TEST_CASE("plcopen import: Beremiz PI loop, all executionOrderId 0, a feedback t
   REQUIRE(c->groups.size() == 1);
   CHECK(c->groups[0].period_ticks * c->base_clock_ns == 10'000'000);
   // Stimulus A (README): sp = 2, pv = 1. Replica in float: acc += err·ki_dt; u = LIMIT(err·kp + acc).
-  Run r(c);
+  ImportRun r(c);
   r.set("sp", 2.0);
   r.set("pv", 1.0);
   float acc = 0;
@@ -90,11 +85,11 @@ TEST_CASE("plcopen import: Beremiz PI loop, all executionOrderId 0, a feedback t
     acc = acc + err * ki;
     const float u = std::min(10.0f, std::max(-10.0f, err * kp + acc));
     INFO("cycle " << k);
-    CHECK(bits(r.get("u")) == bits(u));
-    if (readme[k - 1]) CHECK(bits(r.get("u")) == readme[k - 1]);
+    CHECK(real_bits(r.get("u")) == real_bits(u));
+    if (readme[k - 1]) CHECK(real_bits(r.get("u")) == readme[k - 1]);
   }
   // Stimulus B: sp = 100, pv = 0: u at LIMIT's upper bound.
-  Run rb(c);
+  ImportRun rb(c);
   rb.set("sp", 100.0);
   for (int k = 1; k <= 3; ++k) {
     rb.cycle();
@@ -105,7 +100,7 @@ TEST_CASE("plcopen import: Beremiz PI loop, all executionOrderId 0, a feedback t
 TEST_CASE("plcopen import: OpenPLC logic, negated pin, RS, R_TRIG, TON, based literals, located I/O", "[port][plcopen]") {
   TempDir dir;
   const auto c = must_import("openplc_logic.xml", dir);
-  Run r(c);
+  ImportRun r(c);
   struct Row {
     bool a, b, c;
     int n;
@@ -135,7 +130,7 @@ TEST_CASE("plcopen import: OpenPLC logic, negated pin, RS, R_TRIG, TON, based li
     CHECK(r.get("sel_out") == row.sel_out);
   }
   // TON with PT = T#50ms in a 5 ms task: IN from cycle 1 on gives Q from cycle 11 (⌈50/5⌉ cycles later).
-  Run t(c);
+  ImportRun t(c);
   t.set("a", 1);
   for (int cyc = 1; cyc <= 12; ++cyc) {
     t.cycle();
@@ -149,7 +144,7 @@ TEST_CASE("plcopen import: a user function block becomes a sub-chart, connector 
   const auto c = must_import("user_fb.xml", dir);
   CHECK(std::filesystem::exists(dir.file("Lag.xml")));
   // y := state + k·(x − state); two instances with their own state; lag2 reads lag1 of the same cycle.
-  Run r(c);
+  ImportRun r(c);
   r.set("u_in", 8.0);
   double s1 = 0, s2 = 0;
   const double readme_y2[] = {1.0, 2.25, 3.4375, 4.453125};  // exact in binary
@@ -185,7 +180,7 @@ TEST_CASE("plcopen import: CODESYS FBD and CFC, network order, a variable assign
       CHECK(c->groups[0].period_ticks * c->base_clock_ns == 20'000'000);
     else
       CHECK_THAT(diag_text(p), Catch::Contains("no task gives program 'PLC_PRG' a cycle time"));
-    Run r(c);
+    ImportRun r(c);
     const int raw[] = {57, -20, 900};
     float prev = 0;
     for (int k = 0; k < 3; ++k) {
@@ -195,7 +190,7 @@ TEST_CASE("plcopen import: CODESYS FBD and CFC, network order, a variable assign
       INFO("cycle " << k + 1);
       CHECK(r.get("level") == level);
       CHECK(r.get("delta") == level - prev);  // prev_level is assigned after delta: last cycle's level
-      CHECK(bits(r.get("root")) == bits(std::sqrt(std::fabs(static_cast<float>(raw[k])))));
+      CHECK(real_bits(r.get("root")) == real_bits(std::sqrt(std::fabs(static_cast<float>(raw[k])))));
       prev = level;
     }
   }
@@ -244,7 +239,7 @@ TEST_CASE("plcopen import: the CLI writes the chart set, checks it and refuses t
   r = run_fbchart("import --mapping");
   CHECK(r.exit_code == 0);
   CHECK_THAT(r.out, Catch::Contains("| LIMIT | MN, IN, MX | LIM, LIM_I, LIM_D |"));
-  CHECK_THAT(read_file(source_dir() + "/docs/porting.md"), Catch::Contains(r.out));
+  CHECK_THAT(file_contents(source_dir() + "/docs/porting.md"), Catch::Contains(r.out));
 }
 
 TEST_CASE("plcopen import: IEC literals", "[port][plcopen]") {
@@ -344,7 +339,7 @@ TEST_CASE("plcopen import: a program no task runs, an extension's external varia
   INFO(diag_text(cd));
   REQUIRE(c);
   CHECK(c->groups[0].period_ticks * c->base_clock_ns == 5'000'000);
-  Run run(c);
+  ImportRun run(c);
   run.set("PyVar", 21);
   run.cycle();
   CHECK(run.get("twice") == 42);  // a written program variable is an output to watch
@@ -462,7 +457,7 @@ TEST_CASE("plcopen import: SR, F_TRIG, MUX, GE/LE/NE, a 5-input ADD, negated out
   const auto c = compile_file(dir.write("c.xml", r.files[0].second), {}, cd);
   INFO(diag_text(cd) << r.files[0].second);
   REQUIRE(c);
-  Run run(c);
+  ImportRun run(c);
   struct In {
     bool a, b;
     int k;
@@ -494,11 +489,11 @@ TEST_CASE("plcopen import: SR, F_TRIG, MUX, GE/LE/NE, a 5-input ADD, negated out
     INFO("cycle " << cyc);
     CHECK(run.get("sr_q") == q1);
     CHECK(run.get("fall") == fall);
-    CHECK(bits(run.get("mux")) == bits(selected));
+    CHECK(real_bits(run.get("mux")) == real_bits(selected));
     CHECK(run.get("ge") == (in.x[0] >= in.x[1]));  // -0.0 >= 0.0 and -0.0 == 0.0 in cycle 3
     CHECK(run.get("le") == (in.x[0] <= in.x[1]));
     CHECK(run.get("ne") == (in.x[0] != in.x[1]));
-    CHECK(bits(run.get("sum5")) == bits(sum5));
+    CHECK(real_bits(run.get("sum5")) == real_bits(sum5));
     CHECK(run.get("nand") == !(in.a && in.b));
     CHECK(run.get("rise") == (edge && !in.b));
   }
@@ -514,19 +509,19 @@ TEST_CASE("plcopen: a foreign function block round trip, sub-charts as function 
   };
   must(run_fbchart("import plcopen " + sample("user_fb.xml") + " -o " + dir.file("one/c.xml")));
   must(run_fbchart("export --to plcopen " + dir.file("one/c.xml") + " -o " + dir.file("one.plc.xml")));
-  const std::string x1 = read_file(dir.file("one.plc.xml"));
+  const std::string x1 = file_contents(dir.file("one.plc.xml"));
   // lag1 and lag2 as function blocks of their own, lag1's output wired to lag2's input.
   CHECK_THAT(x1, Catch::Contains("<pou name=\"Lag_cascade_lag1\" pouType=\"functionBlock\">"));
   CHECK_THAT(x1, Catch::Contains("typeName=\"Lag_cascade_lag2\" instanceName=\"lag2\""));
   must(run_fbchart("import plcopen " + dir.file("one.plc.xml") + " -o " + dir.file("two/c.xml")));
   CHECK(std::filesystem::exists(dir.file("two/Lag_cascade_lag2.xml")));
   must(run_fbchart("export --to plcopen " + dir.file("two/c.xml") + " -o " + dir.file("two.plc.xml")));
-  CHECK(read_file(dir.file("two.plc.xml")) == x1);
+  CHECK(file_contents(dir.file("two.plc.xml")) == x1);
   // And it still computes the cascade: y2 after one cycle of u_in = 8 is 0.25 · 4.
   Diagnostics d;
   const auto c = compile_file(dir.file("two/c.xml"), {}, d);
   REQUIRE(c);
-  Run r(c);
+  ImportRun r(c);
   r.set("u_in", 8.0);
   r.cycle();
   CHECK(r.get("y1") == 4.0);
@@ -574,15 +569,15 @@ TEST_CASE("plcopen: BICO, units and docs survive export -> import -> export", "[
   auto r = run_fbchart("export --to plcopen " + chart + " -o " + dir.file("one.plc.xml"));
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
-  const std::string x1 = read_file(dir.file("one.plc.xml"));
+  const std::string x1 = file_contents(dir.file("one.plc.xml"));
   CHECK_THAT(x1, Catch::Contains("<fbc:bico value=\"r0063\"/>") && Catch::Contains("<fbc:bico value=\"p1503\"/>"));
   r = run_fbchart("import plcopen " + dir.file("one.plc.xml") + " -o " + dir.file("back.xml"));
   REQUIRE(r.exit_code == 0);
-  const std::string back = read_file(dir.file("back.xml"));
+  const std::string back = file_contents(dir.file("back.xml"));
   CHECK_THAT(back, Catch::Contains("<input name=\"omega_r\" type=\"REAL\" unit=\"rad/s\" default=\"0.0\" bico=\"r0063\" doc=\"measured speed\"/>"));
   CHECK_THAT(back, Catch::Contains("bico=\"p1503\" doc=\"torque setpoint\""));
   CHECK_THAT(back, Catch::Contains("<param name=\"gain\" type=\"REAL\" value=\"0.5\" unit=\"N·m·s/rad\" doc=\"damping\"/>"));
   r = run_fbchart("export --to plcopen " + dir.file("back.xml") + " -o " + dir.file("two.plc.xml"));
   REQUIRE(r.exit_code == 0);
-  CHECK(read_file(dir.file("two.plc.xml")) == x1);
+  CHECK(file_contents(dir.file("two.plc.xml")) == x1);
 }

@@ -42,7 +42,7 @@ TEST_CASE("fault watch: the fault is reported at its tick, not at the next trace
     CHECK(r.exit_code == 1);
     CHECK(r.err.rfind("error: numeric fault at t = 0.012 s: fly.FAULT (LOAD_FLYWHEEL) is set", 0) == 0);
     CHECK(r.out.find("ran 'runaway' for 13 ms of 1 s (stopped by a fault): 13 ticks") != std::string::npos);
-    CHECK(read_file(tmp.file("out" + sample) + "/trace.csv").find("# status: incomplete: numeric fault at t = 0.012 s") !=
+    CHECK(file_contents(tmp.file("out" + sample) + "/trace.csv").find("# status: incomplete: numeric fault at t = 0.012 s") !=
           std::string::npos);
   }
 }
@@ -82,5 +82,5 @@ TEST_CASE("fault watch: it watches the plant and drive models' outputs only, how
   CHECK(outputs >= 2);
   CHECK(FaultMonitor(*one).watched() == outputs);
   CHECK(FaultMonitor(*many).watched() == outputs);
-  CHECK(FaultMonitor(*must_compile(read_file(source_dir() + "/bench/deml_loop.xml"))).watched() == 0);
+  CHECK(FaultMonitor(*must_compile(file_contents(source_dir() + "/bench/deml_loop.xml"))).watched() == 0);
 }

@@ -143,7 +143,7 @@ TEST_CASE("experiment: a tracking frequency the chart's instants cannot resolve 
           "[experiment]") {
   // fig15 fits ωr and ωem at 10 Hz at the DCC chart's 1 ms instants (Nyquist 500 Hz), from 3 s to 4 s.
   const std::string path = source_dir() + "/charts/experiments/fig15.xml";
-  const std::string text = read_file(path);
+  const std::string text = file_contents(path);
   auto with = [&](const std::string& from, const std::string& to) {
     std::string t = text;
     t.replace(t.find(from), from.size(), to);

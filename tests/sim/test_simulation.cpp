@@ -42,7 +42,7 @@ void expect_same_result(const RunResult& a, const RunResult& b) {
 
 TEST_CASE("simulate: the ticks between trace rows run as spans, interpreted and native, with the tick-by-tick trace",
           "[sim][native]") {
-  const auto c = must_compile(read_file(source_dir() + "/bench/deml_loop.xml"));
+  const auto c = must_compile(file_contents(source_dir() + "/bench/deml_loop.xml"));
   NativeOptions o;
   o.cache_dir = "off";
   const auto native = build_native(Context(c), o);

@@ -165,18 +165,18 @@ TEST_CASE("sweep: a structural parameter recompiles, the others are set, both gi
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   // 10 ms: the Ts group runs 10 times at 1 ms, 5 at 2 ms; w = rate x 10 ms, summed in float32.
-  CHECK(body(read_file(dir.file("a/sweep.csv"))) ==
+  CHECK(body(file_contents(dir.file("a/sweep.csv"))) ==
         "variant,Ts [s],rate [rad/s],final(runs),final(w) [rad/s],complete\n"
         "0,0.001,1,10,0.010000001,1\n1,0.001,3,10,0.030000003,1\n2,0.002,1,5,0.010000001,1\n3,0.002,3,5,0.030000003,1\n");
   // rate=3 through --set (compiled in) instead of set on a context: the same figures.
   r = run_fbchart("sweep '" + chart + "' --set rate=3 --vary Ts=1ms,2ms --duration 10ms --metric final:runs "
                   "--metric final:w --out '" + dir.file("b") + "'");
   REQUIRE(r.exit_code == 0);
-  CHECK(body(read_file(dir.file("b/sweep.csv"))) ==
+  CHECK(body(file_contents(dir.file("b/sweep.csv"))) ==
         "variant,Ts [s],final(runs),final(w) [rad/s],complete\n0,0.001,10,0.030000003,1\n1,0.002,5,0.030000003,1\n");
-  CHECK(count_of(read_file(dir.file("a/sweep.svg")), "<polyline") == 4);  // 2 figures x 2 rates
+  CHECK(count_of(file_contents(dir.file("a/sweep.svg")), "<polyline") == 4);  // 2 figures x 2 rates
   // Each run a dot: 2 figures x 2 rates x 2 values of Ts, and one beside each legend entry.
-  CHECK(count_of(read_file(dir.file("a/sweep.svg")), "<circle") == 8 + 4);
+  CHECK(count_of(file_contents(dir.file("a/sweep.svg")), "<circle") == 8 + 4);
 }
 
 TEST_CASE("sweep: an experiment's summary figures, the same as fbchart run gives", "[sweep][cli]") {
@@ -184,7 +184,7 @@ TEST_CASE("sweep: an experiment's summary figures, the same as fbchart run gives
   auto r = run_fbchart("sweep charts/experiments/fig13.xml --vary Ts=1ms,2ms --duration 3s --out '" + dir.file("s") + "'");
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
-  const auto table = parse_sweep_csv(read_file(dir.file("s/sweep.csv")), 1, "sweep.csv", &r.err);
+  const auto table = parse_sweep_csv(file_contents(dir.file("s/sweep.csv")), 1, "sweep.csv", &r.err);
   REQUIRE(table);
   REQUIRE(table->rows.size() == 2);
   CHECK(table->header[2] == "chart_error_max [rpm]");
@@ -192,7 +192,7 @@ TEST_CASE("sweep: an experiment's summary figures, the same as fbchart run gives
   r = run_fbchart("run charts/experiments/fig13.xml --set Ts=2ms --duration 3s --out '" + dir.file("r") + "'");
   REQUIRE(r.exit_code == 0);
   std::size_t compared = 0;
-  std::istringstream summary(read_file(dir.file("r/summary.csv")));
+  std::istringstream summary(file_contents(dir.file("r/summary.csv")));
   for (std::string line; std::getline(summary, line);) {
     if (line.empty() || line[0] == '#' || line.rfind("figure,", 0) == 0) continue;
     const std::string name = line.substr(0, line.find(','));
@@ -216,9 +216,9 @@ TEST_CASE("sweep: the table is the same whatever the job count, and merged shard
   REQUIRE(r1.exit_code == 0);
   auto r2 = run_fbchart(common + "--jobs 2 --out '" + dir.file("j2") + "'");
   REQUIRE(r2.exit_code == 0);
-  const std::string single = read_file(dir.file("j1/sweep.csv"));
+  const std::string single = file_contents(dir.file("j1/sweep.csv"));
   CHECK(count_of(body(single), "\n") == 7);
-  CHECK(read_file(dir.file("j2/sweep.csv")) == single);
+  CHECK(file_contents(dir.file("j2/sweep.csv")) == single);
   CHECK_THAT(r1.out, Catch::Contains("6 variant(s) of 300 ms simulated each, 1 job(s)"));
 
   std::string shards;
@@ -228,19 +228,19 @@ TEST_CASE("sweep: the table is the same whatever the job count, and merged shard
     REQUIRE(r.exit_code == 0);
     shards += " '" + dir.file("s" + std::to_string(i)) + "'";
   }
-  CHECK(count_of(body(read_file(dir.file("s3/sweep.csv"))), "\n") == 2);  // header and variant 2
+  CHECK(count_of(body(file_contents(dir.file("s3/sweep.csv"))), "\n") == 2);  // header and variant 2
   auto m = run_fbchart("sweep-merge" + shards + " --out '" + dir.file("merged") + "'");
   INFO(m.err);
   REQUIRE(m.exit_code == 0);
-  CHECK(read_file(dir.file("merged/sweep.csv")) == single);
-  CHECK(read_file(dir.file("merged/sweep.svg")) == read_file(dir.file("j1/sweep.svg")));
+  CHECK(file_contents(dir.file("merged/sweep.csv")) == single);
+  CHECK(file_contents(dir.file("merged/sweep.svg")) == file_contents(dir.file("j1/sweep.svg")));
   m = run_fbchart("sweep-merge '" + dir.file("s1") + "' '" + dir.file("s2") + "' '" + dir.file("s4") + "' --out '" +
                   dir.file("m2") + "'");
   CHECK(m.exit_code == 2);
   CHECK_THAT(m.err, Catch::Contains("shard 3/4 is missing"));
 
   // shard.txt is read from a file: its counts are checked against the bounds and the rows there are.
-  const std::string meta = read_file(dir.file("s2/shard.txt"));
+  const std::string meta = file_contents(dir.file("s2/shard.txt"));
   const auto doctored = [&](const std::string& from, const std::string& to) {
     std::string t = meta;
     t.replace(t.find(from), from.size(), to);
@@ -266,7 +266,7 @@ TEST_CASE("sweep: the table is the same whatever the job count, and merged shard
   for (int i = 1; i <= 4; ++i) {  // all four claim 9 variants: shard 1/4 would hold 0, 4, 8
     const auto claim = [&](const std::string& name, const std::string& from, const std::string& to) {
       const std::string f = dir.file("s" + std::to_string(i) + "/" + name);
-      std::string t = read_file(f);
+      std::string t = file_contents(f);
       t.replace(t.find(from), from.size(), to);
       std::ofstream(f, std::ios::trunc) << t;
     };

@@ -74,7 +74,18 @@ SmallDisk::~SmallDisk() {
   if (mounted_) umount(dir_.c_str());
 }
 
-std::string read_file(const std::string& path) {
+std::vector<std::string> split_at(const std::string& s, char sep) {
+  std::vector<std::string> fields(1);
+  for (const char c : s) {
+    if (c == sep)
+      fields.emplace_back();
+    else
+      fields.back() += c;
+  }
+  return fields;
+}
+
+std::string file_contents(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot read " + path);
   std::ostringstream ss;
@@ -141,8 +152,8 @@ CliResult run_command(const std::string& command) {
   const int status = std::system(cmd.c_str());
   CliResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = read_file(out);
-  r.err = read_file(err);
+  r.out = file_contents(out);
+  r.err = file_contents(err);
   return r;
 }
 

@@ -64,6 +64,8 @@ struct CliResult {
 // Runs the fbchart binary with `args` (a shell-quoted string) in the source folder.
 // env: "NAME=value ..." set for that run only.
 CliResult run_fbchart(const std::string& args, const std::string& env = "");
+// `path` in single quotes, for the shell string run_fbchart takes.
+inline std::string quoted(const std::string& path) { return "'" + path + "'"; }
 
 // Runs a shell command in the source folder.
 CliResult run_command(const std::string& command);
@@ -72,7 +74,10 @@ CliResult run_command(const std::string& command);
 // to `err_file`): for tests that stop it while it runs. waitpid is the caller's.
 pid_t spawn_fbchart(const std::vector<std::string>& args, const std::string& err_file);
 
-std::string read_file(const std::string& path);
+std::string file_contents(const std::string& path);
+
+// The fields of `s` between each `sep`; empty ones are kept, so "a,,b," gives four.
+std::vector<std::string> split_at(const std::string& s, char sep);
 
 // The lines of a text, without their '\n'.
 std::vector<std::string> lines_of(const std::string& text);

@@ -12,6 +12,9 @@ inline std::uint32_t float_bits(float f) {
   return b;
 }
 
+// The bits of a REAL value that the engine hands out as a double.
+inline std::uint32_t real_bits(double v) { return float_bits(static_cast<float>(v)); }
+
 inline float float_from_bits(std::uint32_t b) {
   float f;
   std::memcpy(&f, &b, sizeof f);

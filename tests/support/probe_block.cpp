@@ -13,22 +13,22 @@ ProbeLog& probe_log() {
 
 namespace {
 
-enum : int { ID, X, Y, N };
+enum ProbePin : int { kProbeId, kProbeX, kProbeY, kProbeN };
 
-struct State {
+struct ProbeState {
   std::int32_t n;
 };
 
-void reset(BlockIo&, State& s) { s.n = 0; }
+void probe_reset(BlockIo&, ProbeState& s) { s.n = 0; }
 
-void step(BlockIo& io, State& s) {
+void probe_step(BlockIo& io, ProbeState& s) {
   ProbeLog& log = probe_log();
-  if (log.size < log.ids.size()) log.ids[log.size++] = io.dint(ID);
-  io.set_real(Y, io.real(X));  // pass-through, so a probe can sit in a data path
-  io.set_dint(N, ++s.n);
+  if (log.size < log.ids.size()) log.ids[log.size++] = io.dint(kProbeId);
+  io.set_real(kProbeY, io.real(kProbeX));  // pass-through, so a probe can sit in a data path
+  io.set_dint(kProbeN, ++s.n);
 }
 
-const BlockRegistration reg{with_state<State, reset, step>({
+const BlockRegistration probe_registration{with_state<ProbeState, probe_reset, probe_step>({
     .name = "TEST_PROBE",
     .family = "test",
     .summary = "test-only: logs its ID at every execution, passes X to Y, counts executions in N",

@@ -4,9 +4,9 @@
 namespace fbc::testing {
 namespace {
 
-void step(BlockIo& io) { io.set_real(1, io.real(0)); }
+void required_step(BlockIo& io) { io.set_real(1, io.real(0)); }
 
-const BlockRegistration reg{stateless<step>({
+const BlockRegistration required_registration{stateless<required_step>({
     .name = "TEST_REQ",
     .family = "test",
     .summary = "test-only: Y = U, U required",
