@@ -21,7 +21,10 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/main.cpp PROPERTIES SKIP
 # So a name at file scope, even in an anonymous namespace, must be unique among the test files;
 # shared helpers live in tests/support/. main.cpp defines Catch's runner and stays alone.
 set_target_properties(fbchart_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/main.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+# Catch's runner is not what the tests test, and at -O0 it compiles in half the time (a minute
+# less of CPU under ASan).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/main.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON
+                            COMPILE_OPTIONS -O0)
 # With it, GCC 12 reports its known false positives in libstdc++'s string copy
 # (GCC bug 105651: -Warray-bounds, -Wstringop-overflow/-overread on operator+ of
 # strings) in two test files.

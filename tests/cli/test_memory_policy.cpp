@@ -20,6 +20,8 @@ extern char** environ;
 using namespace fbc::testing;
 
 namespace {
+// Under AddressSanitizer the test below has nothing to run.
+#if !defined(__SANITIZE_ADDRESS__)
 
 struct Child {
   int exit_code = -1;
@@ -58,6 +60,7 @@ bool huge_pages_available() {
   return mode.find("[always]") != std::string::npos || mode.find("[madvise]") != std::string::npos;
 }
 
+#endif
 }  // namespace
 
 TEST_CASE("memory: fbchart asks glibc for huge pages unless GLIBC_TUNABLES is set", "[memory][cli]") {
