@@ -17,7 +17,7 @@ target_precompile_headers(fbchart_tests PRIVATE <catch2/catch.hpp>)
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 # The test files are compiled eight to a translation unit: most of their compile time is code
 # generation for the same templates (fmt, Catch's assertions, std::string), which each file
-# instantiated again; together they take a third of it, and CI builds them twice (plain and ASan).
+# instantiated again; together they take some 40 % of it, and CI builds them twice (plain and ASan).
 # So a name at file scope, even in an anonymous namespace, must be unique among the test files;
 # shared helpers live in tests/support/. main.cpp defines Catch's runner and stays alone.
 set_target_properties(fbchart_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)

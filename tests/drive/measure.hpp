@@ -8,7 +8,7 @@
 
 namespace fbc::testing {
 
-// The drive blocks' sampling time in these tests (the current controller's 125 us), in s.
+// The drive blocks' sampling time in these tests (the current controller's 125 µs), in s.
 constexpr double kTa = 125e-6;
 constexpr double kTwoPi = 2 * std::numbers::pi;
 

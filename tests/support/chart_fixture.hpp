@@ -74,6 +74,7 @@ CliResult run_command(const std::string& command);
 // to `err_file`): for tests that stop it while it runs. waitpid is the caller's.
 pid_t spawn_fbchart(const std::vector<std::string>& args, const std::string& err_file);
 
+// The whole file; throws std::runtime_error when it cannot be read.
 std::string file_contents(const std::string& path);
 
 // The fields of `s` between each `sep`; empty ones are kept, so "a,,b," gives four.
