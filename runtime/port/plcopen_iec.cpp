@@ -73,7 +73,7 @@ const std::vector<Entry> kTable = {
     {"RS", "S, R1 -> Q1", "RSR", "reset dominant, as IEC's RS"},
     {"SR", "S1, R -> Q1", "NOT, AND, RSR", "set dominant: RSR reset by R AND NOT S1"},
     {"R_TRIG", "CLK -> Q", "MFP with T = 0", "a one-cycle pulse on a rising edge; a first cycle with CLK = 1 counts as an edge, as in IEC"},
-    {"F_TRIG", "CLK -> Q", "NOT, AND, OR", "Q = NOT CLK AND (CLK of the previous cycle, FALSE before the first)"},
+    {"F_TRIG", "CLK -> Q", "NOT, NOT, OR, AND", "Q = NOT CLK AND (CLK of the previous cycle, TRUE before the first): a first cycle with CLK = 0 counts as an edge, as in IEC"},
     {"TON", "IN, PT -> Q", "PDE", "PT in s on T; ET has no connector and cannot be read"},
     {"TOF", "IN, PT -> Q", "PDF", "as TON"},
     {"TP", "IN, PT -> Q", "MFP", "as TON; PT = 0 gives a one-cycle pulse where IEC gives none, so a constant PT = 0 is refused"},
@@ -312,10 +312,14 @@ std::optional<Recipe> recipe(std::string_view name, std::optional<DataType> t, c
   if (n == "R_TRIG") return single("MFP", {{"I", iec("CLK")}, {"T", constant("0")}}, {{"Q", {0, "Q"}}});
   if (n == "F_TRIG") {
     Recipe r;
+    // IEC: Q := NOT CLK AND NOT M; M := NOT CLK, M FALSE before the first cycle, so a first cycle
+    // with CLK = FALSE counts as a falling edge. M is held by an OR (its Q starts at 0; a NOT's
+    // starts at 1) and `last` = NOT M of the previous cycle runs first.
+    r.blocks.push_back({"NOT", "last", {{"I", node(2, "Q", true)}}});
     r.blocks.push_back({"NOT", "notclk", {{"I", iec("CLK")}}});
-    r.blocks.push_back({"AND", "", {{"I1", node(0, "Q")}, {"I2", node(2, "Q", true)}}});
-    r.blocks.push_back({"OR", "last", {{"I1", iec("CLK")}, {"I2", constant("0")}}});
-    r.outputs = {{"Q", {1, "Q"}}};
+    r.blocks.push_back({"OR", "m", {{"I1", node(1, "Q")}, {"I2", constant("0")}}});
+    r.blocks.push_back({"AND", "", {{"I1", node(1, "Q")}, {"I2", node(0, "Q")}}});
+    r.outputs = {{"Q", {3, "Q"}}};
     return r;
   }
   if (n == "TON" || n == "TOF" || n == "TP") {

@@ -464,7 +464,9 @@ TEST_CASE("plcopen import: SR, F_TRIG, MUX, GE/LE/NE, a 5-input ADD, negated out
     float x[5];
   };
   // Rounding order matters for the sum: (((1e8 + 1) − 1e8) + 1) + 0.5 in float is 1.5.
-  const In seq[] = {{true, false, 0, {1e8f, 1, -1e8f, 1, 0.5f}}, {true, true, 1, {2, 2, 3, 4, 5}},
+  // The first cycle has CLK = FALSE: IEC's F_TRIG gives TRUE there (its M starts FALSE).
+  const In seq[] = {{false, false, 0, {1, 2, 3, 4, 5}},
+                    {true, false, 0, {1e8f, 1, -1e8f, 1, 0.5f}}, {true, true, 1, {2, 2, 3, 4, 5}},
                     {false, true, 2, {-0.0f, 0.0f, 7, 1, 1}},   {false, false, 3, {3, 1, 9, 0, 0}},
                     {true, false, 1, {1, 3, 9, 0, 0}},          {false, false, 2, {5, 5, 6, 0, 0}}};
   bool q1 = false, m_fall = false, m_rise = false;
@@ -476,10 +478,11 @@ TEST_CASE("plcopen import: SR, F_TRIG, MUX, GE/LE/NE, a 5-input ADD, negated out
     run.set("k", in.k);
     for (int j = 0; j < 5; ++j) run.set(fmt::format("x{}", j + 1), in.x[j]);
     run.cycle();
-    // IEC 61131-3: SR Q1 := S1 OR (NOT R AND Q1); F_TRIG Q := NOT CLK AND M, M := CLK; R_TRIG on an input.
+    // IEC 61131-3: SR Q1 := S1 OR (NOT R AND Q1); F_TRIG Q := NOT CLK AND NOT M, M := NOT CLK (M
+    // FALSE at first); R_TRIG on an input.
     q1 = in.a || (!in.b && q1);
-    const bool fall = !in.a && m_fall;
-    m_fall = in.a;
+    const bool fall = !in.a && !m_fall;
+    m_fall = !in.a;
     const bool edge = in.a && !m_rise;
     m_rise = in.a;
     float sum5 = in.x[0];
