@@ -593,6 +593,10 @@ class Loader {
     d.name = required(e, "name", what);
     check_identifier(e, "name", d.name);
     d.unit = e.attribute("unit").value();
+    // A unit fbchart cannot convert would leave every connection of this name unchecked.
+    if (!d.unit.empty() && !is_known_unit(d.unit))
+      diags_.error(at(e, "unit"), fmt::format("<{}> '{}': unknown unit '{}'; {}", e.name(), d.name, d.unit,
+                                              unknown_unit_hint(d.unit)));
     d.doc = e.attribute("doc").value();
     const auto t = type_attr(e);
     if (t) d.type = *t;

@@ -5,8 +5,12 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <string>
+#include <vector>
 
 #include <fmt/format.h>
+
+#include "engine/text.hpp"
 
 namespace fbc {
 
@@ -66,6 +70,21 @@ const UnitDef* find_unit(std::string_view u) {
     if (d.name == u) return &d;
   return nullptr;
 }
+
+}  // namespace
+
+bool is_known_unit(std::string_view unit) { return find_unit(unit) != nullptr; }
+
+std::string unknown_unit_hint(std::string_view unit) {
+  std::vector<std::string_view> names;
+  for (const auto& d : kUnits) names.push_back(d.name);
+  if (std::string hint = did_you_mean(unit, names); !hint.empty()) return hint;
+  std::string all;
+  for (const auto& d : kUnits) all += (all.empty() ? "" : ", ") + std::string(d.name);
+  return "the units there are: " + all;
+}
+
+namespace {
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);

@@ -22,6 +22,11 @@ struct Quantity {
 // overflow (1e400) and trailing garbage; on failure returns nullopt and says why.
 std::optional<Quantity> parse_quantity(std::string_view text, std::string* why);
 
+// A unit fbchart can convert: one of the spellings in docs/chart-format.md.
+bool is_known_unit(std::string_view unit);
+// For an unknown `unit`: "did you mean 'rpm'?", or the units there are.
+std::string unknown_unit_hint(std::string_view unit);
+
 // Converts q to the unit `target` (a pin's or parameter's unit). A bare number
 // is taken as already in `target`. Fails when the units measure different things.
 std::optional<double> convert_to(const Quantity& q, std::string_view target, std::string* why);
