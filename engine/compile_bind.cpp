@@ -250,6 +250,8 @@ std::optional<Source> Compiler::resolve_output(Scope& sc, const std::string& nam
   auto src = resolve(sc, *decl.from, decl.type, decl.unit,
                      fmt::format("output {}{} ({})", sc.prefix, name, type_name(decl.type)));
   sc.resolving.erase(name);
+  // The output's declared unit is what its readers see, as an input's is (a block's Y has none).
+  if (src) src->unit = src->unit.empty() ? decl.unit : src->unit;
   sc.outputs[name] = src;
   return src;
 }
