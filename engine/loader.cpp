@@ -646,23 +646,14 @@ class Loader {
     c.outputs.push_back(std::move(o));
   }
 
-  // bico="r0063" / bico="p1503[0]": a drive parameter number, with an optional index. An input
-  // reads a signal source (r or p parameter); an output feeds a BICO sink, which is always a p parameter.
+  // bico="r0063" / bico="p1503[0]" (is_drive_parameter).
   void read_bico(const pugi::xml_node& e, std::string_view elem, const std::string& name, std::string_view kinds,
                  std::string& bico, SourceLoc& loc) {
     const auto a = e.attribute("bico");
     if (!a) return;
     loc = at(e, "bico");
     const std::string_view v = a.value();
-    std::size_t k = 1;
-    while (k < v.size() && v[k] >= '0' && v[k] <= '9') ++k;
-    bool ok = !v.empty() && kinds.find(v[0]) != std::string_view::npos && k > 1 && k <= 6;
-    if (ok && k < v.size()) {
-      std::size_t j = k + 1;
-      while (j < v.size() && v[j] >= '0' && v[j] <= '9') ++j;
-      ok = v[k] == '[' && j > k + 1 && j + 1 == v.size() && v[j] == ']';
-    }
-    if (!ok) {
+    if (!is_drive_parameter(v, kinds)) {
       diags_.error(loc, fmt::format("<{}> '{}': bico=\"{}\" is not a drive parameter; write {}, e.g. bico=\"{}\"",
                                     elem, name, v, kinds == "p" ? "p<number>[index]" : "r<number> or p<number>, [index] optional",
                                     kinds == "p" ? "p1503" : "r0063"));

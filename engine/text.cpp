@@ -148,6 +148,18 @@ std::size_t invalid_utf8_at(std::string_view s) {
   return std::string_view::npos;
 }
 
+bool is_drive_parameter(std::string_view v, std::string_view kinds) {
+  std::size_t k = 1;
+  while (k < v.size() && v[k] >= '0' && v[k] <= '9') ++k;
+  bool ok = !v.empty() && kinds.find(v[0]) != std::string_view::npos && k > 1 && k <= 6;
+  if (ok && k < v.size()) {
+    std::size_t j = k + 1;
+    while (j < v.size() && v[j] >= '0' && v[j] <= '9') ++j;
+    ok = v[k] == '[' && j > k + 1 && j + 1 == v.size() && v[j] == ']';
+  }
+  return ok;
+}
+
 bool is_identifier(std::string_view s) {
   return !s.empty() && (std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_') &&
          std::all_of(s.begin(), s.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });

@@ -56,6 +56,11 @@ std::optional<std::string> read_file(const std::string& path);
 // A name a chart takes (and IEC 61131-3 as well): a letter or '_' first, then letters, digits, '_'.
 bool is_identifier(std::string_view s);
 
+// A drive parameter as BICO names it: one of `kinds` ("r", "p" or "rp"), 1 to 5 digits, an optional
+// [index] ("r0063", "p1503[0]"). An input reads a signal source (r or p parameter); an output
+// feeds a BICO sink, which is always a p parameter.
+bool is_drive_parameter(std::string_view v, std::string_view kinds);
+
 }  // namespace fbc
 
 template <>

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <ostream>
 
+#include "engine/text.hpp"
 #include "engine/units.hpp"
 #include "runtime/io/target.hpp"
 
@@ -63,6 +64,16 @@ bool bico_signals_known(const CompiledChart& c, const std::map<std::string, std:
     if (!known) {
       err << fmt::format("error: --bico {}={}: chart '{}' has no interface input or output '{}'\n", name, param,
                          c.name, name);
+      return false;
+    }
+    // As bico= in the chart: an input reads an r or p parameter, an output feeds a p parameter.
+    const bool output = std::any_of(c.outputs.begin(), c.outputs.end(), [&](auto& s) { return s.name == name; });
+    if (!is_drive_parameter(param, output ? "p" : "rp")) {
+      err << fmt::format("error: --bico {}={}: {}; write {}, e.g. --bico {}={}\n", name, param,
+                         output ? fmt::format("output '{}' feeds a BICO sink, which is a p parameter", name)
+                                : fmt::format("'{}' is not a drive parameter", param),
+                         output ? "p<number>[index]" : "r<number> or p<number>, [index] optional", name,
+                         output ? "p1503" : "r0063");
       return false;
     }
   }

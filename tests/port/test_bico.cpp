@@ -48,3 +48,21 @@ TEST_CASE("bico: a malformed parameter, or an r parameter as a sink, is an error
   Diagnostics d3;
   CHECK_FALSE(load_chart_text(chart_with_bico(R"(bico="r63[")", ""), "b.xml", d3));
 }
+
+TEST_CASE("bico: --bico obeys the rule bico= does: a parameter for an input, a p parameter for an output",
+          "[port][cli]") {
+  for (const char* cmd : {"lint --dcc", "export --to openness -o /dev/null"}) {
+    INFO(cmd);
+    auto r = run_fbchart(std::string(cmd) + " charts/deml/deml.xml --bico Tl_ref=r0063");
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Catch::Contains("error: --bico Tl_ref=r0063: output 'Tl_ref' feeds a BICO sink, which is a "
+                                      "p parameter; write p<number>[index], e.g. --bico Tl_ref=p1503"));
+    r = run_fbchart(std::string(cmd) + " charts/deml/deml.xml --bico omega_r=banana");
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Catch::Contains("error: --bico omega_r=banana: 'banana' is not a drive parameter"));
+  }
+  // An input may read a p parameter (a fixed value, p2900 say), an output feeds one.
+  const auto ok = run_fbchart("lint --dcc charts/deml/deml.xml --bico omega_r=p2900 --bico Tl_ref=p1503[1]");
+  INFO(ok.err);
+  CHECK(ok.exit_code == 0);
+}
