@@ -417,10 +417,16 @@ class Exporter {
 
   std::string project(const std::string& pous) const {
     std::string tasks, inputs, outputs, signals, params;
-    for (const auto& g : c_.groups)
+    for (const auto& g : c_.groups) {
+      // IEC runs the task of higher priority (the lower number) first where two are due; fbchart runs
+      // the faster group first, equal times by number: the priority is that place, from 1.
+      const auto before = std::count_if(c_.groups.begin(), c_.groups.end(), [&](const auto& o) {
+        return o.sampling_ns < g.sampling_ns || (o.sampling_ns == g.sampling_ns && o.number < g.number);
+      });
       tasks += fmt::format("          <task name=\"group{}\" interval=\"{}\" priority=\"{}\"><pouInstance name=\"g{}\" "
                            "typeName=\"{}_g{}\"/></task>\n",
-                           g.number, iec_duration(g.sampling_ns), g.number, g.number, c_.name, g.number);
+                           g.number, iec_duration(g.sampling_ns), before + 1, g.number, c_.name, g.number);
+    }
     for (const auto& i : c_.inputs) {
       const std::string v = iec_literal(i.initial, i.type);
       inputs += variable("            ", Var{i.name, i.type, i.unit, i.bico, i.doc, &v, {}});

@@ -287,3 +287,28 @@ TEST_CASE("plcopen: structure of the export, import CLI and its errors", "[port]
   CHECK(r.exit_code == 2);  // a missing input, as every command (tests/cli/test_exit_codes.cpp)
   CHECK_THAT(r.err, Catch::Contains("cannot read '" + dir.file("none.xml") + "'"));
 }
+
+TEST_CASE("plcopen: task priorities give fbchart's order, fastest group first, where groups are numbered otherwise",
+          "[port]") {
+  // Group 1 is the slower one; where both are due, fbchart runs group 2 first, so its task must have the
+  // higher IEC priority (the lower number), and the import must find nothing to warn of.
+  const auto l = load_text(R"(<chart name="p" baseClock="1ms">
+  <runtimeGroups><group number="1" sampling="2ms"/><group number="2" sampling="1ms"/><group number="3" sampling="1ms"/></runtimeGroups>
+  <interface><output name="y" from="slow.Y"/></interface>
+  <blocks>
+    <block type="ADD" name="slow" group="1"><pin name="X1" from="fast.Y"/></block>
+    <block type="ADD" name="fast" group="2"><pin name="X1" value="1"/></block>
+    <block type="ADD" name="also" group="3"><pin name="X1" from="fast.Y"/></block>
+  </blocks>
+</chart>)",
+                           "p.xml");
+  const std::string x = port::plcopen_export(port::make_port_chart(*l.chart, *l.doc));
+  CHECK_THAT(x, Catch::Contains("<task name=\"group1\" interval=\"T#2ms\" priority=\"3\">"));
+  CHECK_THAT(x, Catch::Contains("<task name=\"group2\" interval=\"T#1ms\" priority=\"1\">"));
+  CHECK_THAT(x, Catch::Contains("<task name=\"group3\" interval=\"T#1ms\" priority=\"2\">"));
+  TempDir dir;
+  const auto r = run_fbchart("import plcopen " + dir.write("p.plc.xml", x) + " -o " + dir.file("back.xml"));
+  INFO(r.err);
+  CHECK(r.exit_code == 0);
+  CHECK(r.err.find("priority") == std::string::npos);
+}
