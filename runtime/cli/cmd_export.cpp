@@ -94,6 +94,7 @@ int export_chart(const ExportArgs& a, std::ostream& out, std::ostream& err) {
     // cannot set, names it does not take ...) is refused, as is a chart the API cannot rebuild nested.
     Diagnostics cd;
     const auto again = compile(*doc, copt, cd);
+    lo.nested_names = true;  // the script rebuilds sub-charts nested: each block keeps its own name
     const auto findings = again ? port::lint_dcc(*doc, *again, cd.all(), lo) : std::vector<port::Finding>{};
     const auto nested = port::make_nested(pc, *doc, cd);
     for (const auto& f : findings) err << f.str() << '\n';

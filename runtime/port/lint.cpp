@@ -199,17 +199,18 @@ std::vector<Finding> lint_dcc(const ChartDoc& doc, const CompiledChart& c, const
                    fmt::format("'{}': {} is a simulation-only block (drive/plant set), not a DCC standard block; "
                                "it stands for the real drive or machine and is not ported",
                                b.name, b.type->name)});
-    const bool ok_chars = std::isalpha(static_cast<unsigned char>(b.dcc_name[0])) &&
-                          std::all_of(b.dcc_name.begin(), b.dcc_name.end(), [](char ch) {
+    const std::string instance = o.nested_names ? b.name.substr(b.name.rfind('.') + 1) : b.dcc_name;
+    const bool ok_chars = std::isalpha(static_cast<unsigned char>(instance[0])) &&
+                          std::all_of(instance.begin(), instance.end(), [](char ch) {
                             return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_';
                           });
-    if (b.dcc_name.size() > o.max_name || !ok_chars)
+    if (instance.size() > o.max_name || !ok_chars)
       f.push_back({b.loc, "name",
                    fmt::format("'{}': DCC instance name '{}' {}; DCC takes 1 to {} characters, letters, digits and "
                                "'_', starting with a letter (assumed rule)",
-                               b.name, b.dcc_name,
+                               b.name, instance,
                                !ok_chars ? std::string("has a character DCC rejects")
-                                         : fmt::format("has {} characters", b.dcc_name.size()),
+                                         : fmt::format("has {} characters", instance.size()),
                                o.max_name)});
     bool lreal = false;
     for (const auto& p : b.type->pins) lreal |= p.type == DataType::LREAL;

@@ -30,6 +30,9 @@ struct LintOptions {
   std::string max_groups_basis;
   // Longest instance name taken (assumed, CFC-like).
   std::size_t max_name = 16;
+  // The name rule on each block's own name, for a port that rebuilds sub-charts nested (the
+  // Openness script); otherwise on the flattened name ("load_friction") the other exports write.
+  bool nested_names = false;
   // --bico SIGNAL=PARAM: replace or add to the interface's bico= attributes.
   std::map<std::string, std::string> bico;
 };

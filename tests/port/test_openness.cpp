@@ -454,3 +454,34 @@ TEST_CASE("openness reader: a model built by hand (re-sequenced, nested two deep
   CHECK_THAT(r.err, Catch::Contains("odd/g: the block's type cannot be read (attribute 'Kind'); give it with --type odd/g=TYPE"));
   CHECK_THAT(r.err, Catch::Contains("odd/f (ADD): DCC's block has a connector X fbchart's ADD lacks"));
 }
+
+TEST_CASE("openness: DCC's name rule applies to a block's own name in its nested sub-chart, not the flattened one",
+          "[port][openness]") {
+  TempDir dir;
+  const auto inner = [&](const std::string& block) {
+    dir.write("inner.xml", R"(<chart name="inner" baseClock="250us">
+  <runtimeGroups><group number="1" sampling="1ms"/></runtimeGroups>
+  <interface><input name="u"/><output name="y" from=")" + block + R"(.Y"/></interface>
+  <blocks><block type="MUL" name=")" + block + R"(" group="1"><pin name="X1" input="u"/><pin name="X2" value="2"/></block></blocks>
+</chart>)");
+  };
+  const std::string top = dir.write("top.xml", R"(<chart name="top" baseClock="250us">
+  <runtimeGroups><group number="1" sampling="1ms"/></runtimeGroups>
+  <interface><input name="w"/><output name="t" from="longinstance.y"/></interface>
+  <blocks><subchart name="longinstance" file="inner.xml"><pin name="u" input="w"/></subchart></blocks>
+</chart>)");
+  inner("friction12");  // 10 characters; flattened, longinstance_friction12 has 23
+  auto r = run_fbchart("export --to openness " + top + " -o " + dir.file("a.cs"));
+  INFO(r.err);
+  CHECK(r.exit_code == 0);
+  CHECK_THAT(file_contents(dir.file("a.cs")), Catch::Contains("\"top/longinstance\", \"friction12\", \"MUL\""));
+  // The flattened exports still check the flattened name.
+  r = run_fbchart("lint --dcc " + top);
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.out + r.err, Catch::Contains("DCC instance name 'longinstance_friction12' has 23 characters"));
+  inner("friction_of_bench");  // 17 characters of its own
+  r = run_fbchart("export --to openness " + top + " -o " + dir.file("b.cs"));
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("DCC instance name 'friction_of_bench' has 17 characters"));
+  CHECK_FALSE(std::filesystem::exists(dir.file("b.cs")));
+}
