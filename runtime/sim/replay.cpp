@@ -88,7 +88,24 @@ std::shared_ptr<const Replay> Replay::make(const CompiledChart& c, const TraceTa
   // The columns: each an interface input, in a unit that converts to the input's.
   std::vector<std::string_view> inputs;
   for (const SignalInfo& s : c.inputs) inputs.push_back(s.name);
-  for (const auto& [input, column] : o.map) {
+  for (std::size_t m = 0; m < o.map.size(); ++m) {
+    const auto& [input, column] = o.map[m];
+    // A column drives one input, an input takes one column: a second mapping would be dropped.
+    for (std::size_t e = 0; e < m; ++e) {
+      if (o.map[e].second == column)
+        errors->push_back(fmt::format("{}: error: --inputs-map {}={}: column '{}' is mapped to '{}' already; a column "
+                                      "drives one input",
+                                      path, input, column, column, o.map[e].first));
+      if (o.map[e].first == input)
+        errors->push_back(fmt::format("{}: error: --inputs-map {}={}: input '{}' is mapped to column '{}' already",
+                                      path, input, column, input, o.map[e].second));
+    }
+    const bool named_input_left = column != input && find_input(c, column) &&
+                                  std::none_of(o.map.begin(), o.map.end(), [&](const auto& x) { return x.first == column; });
+    if (named_input_left && t.find(column) >= 0)
+      warnings->push_back(fmt::format("{}: warning: --inputs-map {}={}: column '{}' now drives '{}', so input '{}' of "
+                                      "the same name is not replayed from it (map it too, e.g. {}={})",
+                                      path, input, column, column, input, column, column, column));
     if (!find_input(c, input)) {
       const std::string hint = did_you_mean(input, inputs);
       errors->push_back(fmt::format("{}: error: --inputs-map {}={}: '{}' is not an interface input of chart '{}'; {}",

@@ -192,3 +192,31 @@ TEST_CASE("run --inputs: each error with file:line:column and exit code", "[cli]
     CHECK_THAT(r.err, Catch::Contains("error: cannot read recording"));
   }
 }
+
+TEST_CASE("run --inputs-map: a column drives one input, and an input it takes from its own column is said",
+          "[cli][replay]") {
+  TempDir dir;
+  const auto chart = quoted(dir.write("two.xml", R"(<chart name="two" baseClock="1ms">
+  <runtimeGroups><group number="1" sampling="1ms"/></runtimeGroups>
+  <interface><input name="n"/><input name="x"/><output name="y" from="s.Y"/></interface>
+  <blocks><block type="ADD" name="s" group="1"><pin name="X1" input="n"/><pin name="X2" input="x"/></block></blocks>
+</chart>)"));
+  const auto rec = quoted(dir.write("x.csv", "time [s],x\n0,1\n0.001,2\n0.002,3\n"));
+  const auto run = [&](const std::string& map) {
+    return run_fbchart("run " + chart + " --inputs " + rec + " --inputs-map " + map + " --duration 2ms --force --out " +
+                       quoted(dir.file("o")));
+  };
+  auto r = run("n=x,x=x");
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("x.csv: error: --inputs-map x=x: column 'x' is mapped to 'n' already; a column "
+                                    "drives one input"));
+  r = run("n=x,n=x");
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("--inputs-map n=x: input 'n' is mapped to column 'x' already"));
+  // Mapped away, column x no longer drives input x: a warning says so, and the run goes on.
+  r = run("n=x");
+  INFO(r.err);
+  CHECK(r.exit_code == 0);
+  CHECK_THAT(r.err, Catch::Contains("x.csv: warning: --inputs-map n=x: column 'x' now drives 'n', so input 'x' of the "
+                                    "same name is not replayed from it"));
+}
