@@ -49,8 +49,22 @@ std::shared_ptr<const CompiledChart> build_real_chart(const ChartArgs& a, const 
   const ExperimentSpec& x = *emulated.experiment;
   ChartArgs real_args = a;
   real_args.chart = (std::filesystem::path(a.chart).parent_path() / x.real).lexically_normal().string();
-  real_args.set.clear();  // the overrides name the emulated chart's parameters
+  // The overrides name the emulated chart's parameters. One the real chart has too (the DUT's, say)
+  // is set there as well, so the load error compares like with like; the others are said.
+  real_args.set.clear();
   auto real = build_chart(real_args, err);
+  if (real && !a.set.empty()) {
+    for (const auto& s : a.set) {
+      const std::string name = s.substr(0, s.find('='));
+      if (real->find_param(name))
+        real_args.set.push_back(s);
+      else
+        err << fmt::format("note: --set {}: the real-load chart {} has no parameter '{}', so its run (the load "
+                           "error's and twin's reference) keeps its own\n",
+                           s, real_args.chart, name);
+    }
+    if (!real_args.set.empty()) real = build_chart(real_args, err);
+  }
   if (real)
     for (const std::string* role : {&x.speed_actual, &x.torque_dut})
       if (!real->find_signal(*role)) {

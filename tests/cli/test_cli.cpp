@@ -398,6 +398,15 @@ TEST_CASE("twin: the DUT on the dynamometer against the DUT on the real pendulum
   const auto r = run_fbchart("twin charts/experiments/fig07.xml --out '" + dir.file("none") + "'");
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Catch::Contains("its <experiment> names no real counterpart"));
+  // A --set the real-load chart has no parameter for cannot reach its run: each one says so.
+  const auto kp = run_fbchart("run charts/experiments/fig13.xml --set bench.Kp=0.4 --set bench.dyn.k=5 --duration 10ms "
+                              "--out '" + dir.file("kp") + "'");
+  INFO(kp.err);
+  CHECK(kp.exit_code == 0);
+  for (const char* name : {"bench.Kp=0.4", "bench.dyn.k=5"})
+    CHECK_THAT(kp.err, Catch::Contains(fmt::format("note: --set {}: the real-load chart "
+                                                   "charts/experiments/real/fig13.xml has no parameter",
+                                                   name)));
 }
 
 TEST_CASE("run: a diverging plant stops the run, names block, signal and time, keeps the trace marked incomplete",
