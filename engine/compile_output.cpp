@@ -59,7 +59,7 @@ void Compiler::check_experiment() {
                                           *x.frequency_hz, nyquist, format_duration(g.period_ticks * out_->base_clock_ns),
                                           nyquist));
         if (x.duration_ns) {
-          const std::int64_t from = x.detail_from_ns ? *x.detail_from_ns : *x.duration_ns / 2;
+          const std::int64_t from = fit_from_ns(x, *x.duration_ns);
           const double window = static_cast<double>(*x.duration_ns - from) * 1e-9;
           if (window * *x.frequency_hz < 1)
             diags_.error(x.loc, fmt::format("<experiment>: frequency {} Hz: the fit window ({} to the end, {} s) holds "

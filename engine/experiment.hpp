@@ -26,4 +26,10 @@ struct ExperimentSpec {
   SourceLoc loc;
 };
 
+// Where the tracking figures' fit window starts in a run of duration_ns: at detailFrom, or half-way.
+// It must hold one period of frequency_hz at least.
+inline std::int64_t fit_from_ns(const ExperimentSpec& x, std::int64_t duration_ns) {
+  return x.detail_from_ns ? *x.detail_from_ns : duration_ns / 2;
+}
+
 }  // namespace fbc

@@ -54,6 +54,19 @@ std::optional<RunPlan> plan_run(const CompiledChart& c, const std::string& durat
                        format_duration(p.duration_ns), format_duration(base));
     return std::nullopt;
   }
+  // The experiment's own duration was checked with the chart; another must give the tracking fit a
+  // period too, or its figures would come from a fraction of one, or be left out.
+  if (!duration.empty() && x && x->frequency_hz) {
+    const std::int64_t from = fit_from_ns(*x, p.duration_ns);
+    const double window = static_cast<double>(p.duration_ns - from) * 1e-9, period = 1 / *x->frequency_hz;
+    if (window < period) {
+      err << fmt::format("error: --duration {}: the tracking figures at {} Hz are fitted from {} to the end, {} s, "
+                         "less than one period ({} s); run at least until {} s\n",
+                         duration, *x->frequency_hz, format_duration(from), std::max(window, 0.0), period,
+                         static_cast<double>(from) * 1e-9 + period);
+      return std::nullopt;
+    }
+  }
   p.ticks = p.duration_ns / base;
   if (p.ticks > kMaxTicks) {
     err << fmt::format("error: --duration {} is {} ticks; more than {} is not supported\n",

@@ -3,10 +3,12 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <optional>
 #include <sstream>
 
 #include <Eigen/Dense>
+#include <fmt/format.h>
 
 #include "engine/compiler.hpp"
 #include "runtime/sim/experiment_report.hpp"
@@ -189,4 +191,20 @@ TEST_CASE("parameter mismatch Jm = 1.3·Ĵm, Bm = 2·B̂m: ωr follows F1(s)·ω
   INFO("max |ωr − ωem| = " << scale << " rad/s, max |ωr − F1·ωem| = " << worst << " rad/s");
   CHECK(scale > 0.1);           // the mismatch shows: ωr does not simply equal ωem
   CHECK(worst < 0.02 * scale);  // and F1 predicts it within 2 % of its size
+}
+
+TEST_CASE("Fig. 15: a --duration that leaves the tracking fit less than one period is refused, as in the file",
+          "[deml][experiments][cli]") {
+  // The fit runs from detailFrom = 3 s at 10 Hz: 3.05 s leaves half a period, 1.2 s none.
+  for (const char* d : {"3.05s", "1.2s"}) {
+    TempDir dir;
+    const auto r = run_fbchart(std::string("run charts/experiments/fig15.xml --duration ") + d + " --out " + dir.file("o"));
+    INFO(r.err);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Catch::Contains(fmt::format("error: --duration {}: the tracking figures at 10 Hz are fitted from "
+                                                  "3 s to the end",
+                                                  d)) &&
+                          Catch::Contains("less than one period (0.1 s); run at least until 3.1 s"));
+    CHECK_FALSE(std::filesystem::exists(dir.file("o")));
+  }
 }
