@@ -835,7 +835,14 @@ struct Importer {
         continue;
       }
       Val v = resolve_link(b, pin.links[0], b.current);
-      if (v.k == Val::K::None) continue;
+      if (v.k == Val::K::None) {
+        // Its source was skipped (--partial): the input computes from its default from now on.
+        if (opt.partial)
+          d.warning(pin.loc, fmt::format("{}.{}: what feeds it was skipped, so it keeps its default and the block "
+                                         "computes with that",
+                                         base, pin.formal));
+        continue;
+      }
       if (f == "EN") {
         if (!(v.k == Val::K::Const && v.text == "true"))
           problem(pin.loc, fmt::format("{}.EN: a block that runs only when enabled has no equivalent; connect EN "

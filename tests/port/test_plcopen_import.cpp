@@ -218,6 +218,17 @@ TEST_CASE("plcopen import: what cannot be represented is an error at its place, 
   }
 }
 
+TEST_CASE("plcopen import --partial: a block whose source was skipped is said to compute from its default",
+          "[port][plcopen]") {
+  TempDir dir;
+  const auto r = run_fbchart("import plcopen " + sample("unknown_fb.xml") + " --partial -o " + dir.file("c.xml"));
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  // pid0 (PID_FIXCYCLE) is skipped; ADD_8 read its Y.
+  CHECK_THAT(r.err, Catch::Contains("unknown_fb.xml:187:17: warning: ADD_8.IN1: what feeds it was skipped, so it "
+                                    "keeps its default and the block computes with that"));
+}
+
 TEST_CASE("plcopen import: the CLI writes the chart set, checks it and refuses to overwrite", "[port][plcopen]") {
   TempDir dir;
   const std::string out = dir.file("lags.xml");
