@@ -729,6 +729,16 @@ class Loader {
     c.items.emplace_back(std::move(b));
   }
 
+  // A sub-chart parameter set twice would leave the last one in effect unseen: an error, as for a pin.
+  bool set_once(const std::vector<ParamOverride>& set, const ParamOverride& o, const char* elem,
+                const std::string& owner) {
+    const auto first = std::find_if(set.begin(), set.end(), [&](const ParamOverride& x) { return x.name == o.name; });
+    if (first == set.end()) return true;
+    diags_.error(o.loc, fmt::format("{} {}.{} is set twice (first at line {}); keep one", elem, owner, o.name,
+                                    first->loc.line));
+    return false;
+  }
+
   void read_subchart(const pugi::xml_node& e, ChartDoc& c) {
     check_shape(e);
     SubchartDecl s;
@@ -746,6 +756,7 @@ class Loader {
       const auto src = source_attr(p, false, "param", s.name, o.name);
       if (o.name.empty() || !src) continue;
       o.source = *src;
+      if (!set_once(s.params, o, "<param>", s.name)) continue;
       s.params.push_back(std::move(o));
     }
     s.inputs = read_pins(e, s.name.empty() ? "?" : s.name);
@@ -763,7 +774,15 @@ class Loader {
         const std::string v = required(p, "value", "its value");
         if (o.name.empty() || v.empty()) continue;
         o.source = PinSource{PinSource::Kind::Value, v, at(p, "value")};
+        if (!set_once(use.params, o, "<param>", s.name + "." + use.path)) continue;
         use.params.push_back(std::move(o));
+      }
+      if (const auto same = std::find_if(s.uses.begin(), s.uses.end(), [&](const SubchartUse& x) { return x.path == use.path; });
+          !use.path.empty() && same != s.uses.end()) {
+        diags_.error(use.loc, fmt::format("<use> {}.{} is given twice (first at line {}); keep one, with all its "
+                                          "parameters",
+                                          s.name, use.path, same->loc.line));
+        continue;
       }
       if (!use.file.empty()) use.chart = load_subchart(use.file, at(u, "file"), use.path);
       s.uses.push_back(std::move(use));
