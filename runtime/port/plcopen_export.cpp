@@ -417,15 +417,22 @@ class Exporter {
 
   std::string project(const std::string& pous) const {
     std::string tasks, inputs, outputs, signals, params;
-    for (const auto& g : c_.groups) {
-      // IEC runs the task of higher priority (the lower number) first where two are due; fbchart runs
-      // the faster group first, equal times by number: the priority is that place, from 1.
-      const auto before = std::count_if(c_.groups.begin(), c_.groups.end(), [&](const auto& o) {
-        return o.sampling_ns < g.sampling_ns || (o.sampling_ns == g.sampling_ns && o.number < g.number);
-      });
+    // IEC runs the task of higher priority (the lower number) first where two are due; fbchart runs
+    // the faster group first, equal times by number: a task's priority is its group's place, from 1.
+    std::vector<std::size_t> order(c_.groups.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      const auto& x = c_.groups[a];
+      const auto& y = c_.groups[b];
+      return x.sampling_ns != y.sampling_ns ? x.sampling_ns < y.sampling_ns : x.number < y.number;
+    });
+    std::vector<std::size_t> priority(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) priority[order[k]] = k + 1;
+    for (std::size_t k = 0; k < c_.groups.size(); ++k) {
+      const auto& g = c_.groups[k];
       tasks += fmt::format("          <task name=\"group{}\" interval=\"{}\" priority=\"{}\"><pouInstance name=\"g{}\" "
                            "typeName=\"{}_g{}\"/></task>\n",
-                           g.number, iec_duration(g.sampling_ns), before + 1, g.number, c_.name, g.number);
+                           g.number, iec_duration(g.sampling_ns), priority[k], g.number, c_.name, g.number);
     }
     for (const auto& i : c_.inputs) {
       const std::string v = iec_literal(i.initial, i.type);
