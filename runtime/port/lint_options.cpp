@@ -59,15 +59,13 @@ bool parse_bico(const std::vector<std::string>& args, std::map<std::string, std:
 
 bool bico_signals_known(const CompiledChart& c, const std::map<std::string, std::string>& bico, std::ostream& err) {
   for (const auto& [name, param] : bico) {
-    const bool known = std::any_of(c.inputs.begin(), c.inputs.end(), [&](auto& s) { return s.name == name; }) ||
-                       std::any_of(c.outputs.begin(), c.outputs.end(), [&](auto& s) { return s.name == name; });
-    if (!known) {
+    const bool output = std::any_of(c.outputs.begin(), c.outputs.end(), [&](auto& s) { return s.name == name; });
+    if (!output && std::none_of(c.inputs.begin(), c.inputs.end(), [&](auto& s) { return s.name == name; })) {
       err << fmt::format("error: --bico {}={}: chart '{}' has no interface input or output '{}'\n", name, param,
                          c.name, name);
       return false;
     }
     // As bico= in the chart: an input reads an r or p parameter, an output feeds a p parameter.
-    const bool output = std::any_of(c.outputs.begin(), c.outputs.end(), [&](auto& s) { return s.name == name; });
     if (!is_drive_parameter(param, output ? "p" : "rp")) {
       err << fmt::format("error: --bico {}={}: {}; write {}, e.g. --bico {}={}\n", name, param,
                          output ? fmt::format("output '{}' feeds a BICO sink, which is a p parameter", name)
