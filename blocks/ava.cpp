@@ -6,7 +6,7 @@ namespace {
 
 std::vector<PinSpec> pins(DataType t) {
   return with_qf(t,
-                 {in("X", t, 0, "", "input"), out("Y", t, "", "absolute value |X|"),
+                 {in("X", t, 0, "", "input"), out("Y", t, "", "absolute value |X|").unit_as("X"),
                   out("SN", DataType::BOOL, "", "sign: 1 if X < 0")},
                  "overflow: |X| saturated at the range maximum");
 }

@@ -38,7 +38,7 @@ struct ConvertText {
 };
 
 template <DataType From, DataType To> BlockType convert_type(const ConvertText& t) {
-  std::vector<PinSpec> pins{in("X", From, 0, "", "input"), out("Y", To, "", "converted input")};
+  std::vector<PinSpec> pins{in("X", From, 0, "", "input"), out("Y", To, "", "converted input").unit_as("X")};
   if (narrows(From, To)) pins.push_back(out("QF", DataType::BOOL, "", "X beyond the range of Y: Y saturated"));
   BlockType b = stateless<convert_step<From, To>>({
       .name = t.name,

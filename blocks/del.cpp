@@ -13,7 +13,7 @@ const BlockRegistration reg{with_state<State, reset, step>({
                  "connector N and its maximum.",
     .pins = {in("X", DataType::REAL, 0, "", "input"),
              in("N", DataType::INT, 1, "", "dead time in cycles of TA").range(0, kMaxCycles),
-             out("Y", DataType::REAL, "", "delayed input")},
+             out("Y", DataType::REAL, "", "delayed input").unit_as("X")},
     .states = {{"buf", offsetof(State, buf), DataType::REAL, kMaxCycles + 1}},
     .native = {{step_with<State, step>, "blocks/del.hpp",
                 "fbc::step_with<fbc::blocks::del::State, fbc::blocks::del::step>"}},

@@ -13,7 +13,7 @@ const BlockRegistration reg{stateless<step>({
                  "connector TH and the shifted characteristic.",
     .pins = {in("X", DataType::REAL, 0, "", "input"),
              in("TH", DataType::REAL, 0, "", "half width of the dead zone, TH >= 0").range(0, kRealMax),
-             out("Y", DataType::REAL, "", "output")},
+             out("Y", DataType::REAL, "", "output").unit_as("X TH")},
     .native = {{step, "blocks/dez.hpp", "fbc::blocks::dez::step"}},
 })};
 

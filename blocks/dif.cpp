@@ -14,7 +14,7 @@ const BlockRegistration reg{with_state<State, reset, step>({
                     "connectors and algorithm",
     .pins = {in("X", DataType::REAL, 0, "", "input"),
              time_in("TD", 1000, "derivative action time, TD >= 0"),
-             out("Y", DataType::REAL, "", "output, TD times the rate of change of X")},
+             out("Y", DataType::REAL, "", "output, TD times the rate of change of X").unit_derivative("X", "TD")},
     .states = {{"x", offsetof(State, x)}},
     .native = {{step_with<State, step>, "blocks/dif.hpp",
                 "fbc::step_with<fbc::blocks::dif::State, fbc::blocks::dif::step>"}},

@@ -17,7 +17,7 @@ const BlockRegistration reg{with_state<State, reset, step>({
              in("LL", DataType::REAL, -kRealMax, "", "lower limit"),
              time_in("TI", 1000, "integration time constant, limited to TI >= TA"),
              in("SV", DataType::REAL, 0, "", "setting value"), in("S", DataType::BOOL, 0, "", "set: 1 sets Y = SV"),
-             out("Y", DataType::REAL, "", "output"), out("QU", DataType::BOOL, "", "Y is at the upper limit"),
+             out("Y", DataType::REAL, "", "output").unit_integral("X", "TI"), out("QU", DataType::BOOL, "", "Y is at the upper limit"),
              out("QL", DataType::BOOL, "", "Y is at the lower limit")},
     .states = {{"y", offsetof(State, y)}},
     .native = {{step_with<State, step>, "blocks/int.hpp",

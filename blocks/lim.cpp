@@ -6,7 +6,7 @@ namespace {
 
 std::vector<PinSpec> pins(DataType t) {
   return {in("X", t, 0, "", "input"), in("LU", t, type_max(t), "", "upper limit"),
-          in("LL", t, type_min(t), "", "lower limit"), out("Y", t, "", "output"),
+          in("LL", t, type_min(t), "", "lower limit"), out("Y", t, "", "output").unit_as("X LU LL"),
           out("QU", DataType::BOOL, "", "X is at or above LU"), out("QL", DataType::BOOL, "", "X is at or below LL")};
 }
 

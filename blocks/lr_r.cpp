@@ -12,7 +12,7 @@ const BlockRegistration reg{stateless<step>({
                  "sets QF; NaN gives the substitute value 0 and sets QF (DCC rule: no REAL result is NaN or INF). "
                  "Assumption: DCC names its LREAL blocks with the postfix _LR; no public text names this conversion "
                  "block.",
-    .pins = {in("X", DataType::LREAL, 0, "", "input"), out("Y", DataType::REAL, "", "X as REAL"),
+    .pins = {in("X", DataType::LREAL, 0, "", "input"), out("Y", DataType::REAL, "", "X as REAL").unit_as("X"),
              out("QF", DataType::BOOL, "", "X beyond the range of REAL (or NaN): Y saturated (or 0)")},
     .native = {{step, "blocks/lr_r.hpp", "fbc::blocks::lr_r::step"}},
 })};

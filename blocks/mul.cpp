@@ -7,7 +7,8 @@ namespace {
 BlockFn specialize(const FixedInputs& f) { return f.fixed_at(X3, 1.0) && f.fixed_at(X4, 1.0) ? two : nullptr; }
 
 std::vector<PinSpec> pins(DataType t) {
-  return nary_pins(t, 1, {"factor 1", "factor 2", "factor 3", "factor 4"}, "product");
+  return nary_pins(t, 1, {"factor 1", "factor 2", "factor 3", "factor 4"}, "product", "overflow: Y saturated at the range limit",
+                   /*y_takes_inputs_unit=*/false);
 }
 
 constexpr TypedText kText{.family = "arithmetic",

@@ -6,7 +6,7 @@ namespace {
 
 std::vector<PinSpec> pins(DataType t) {
   return {in("X0", t, 0, "", "output while I = 0"), in("X1", t, 0, "", "output while I = 1"),
-          in("I", DataType::BOOL, 0, "", "switch setting"), out("Y", t, "", "selected input")};
+          in("I", DataType::BOOL, 0, "", "switch setting"), out("Y", t, "", "selected input").unit_as("X0 X1")};
 }
 
 constexpr std::string_view kAlgo = "Y = X0 while I = 0, Y = X1 while I = 1.";

@@ -16,7 +16,7 @@ const BlockRegistration reg{with_state<State, reset, step>({
     .pins = {in("X", DataType::REAL, 0, "", "input"),
              time_in("T", 0, "smoothing time constant, limited to T >= TA"),
              in("SV", DataType::REAL, 0, "", "setting value"), in("S", DataType::BOOL, 0, "", "set: 1 sets Y = SV"),
-             out("Y", DataType::REAL, "", "output")},
+             out("Y", DataType::REAL, "", "output").unit_as("X SV")},
     .states = {{"y", offsetof(State, y)}},
     .native = {{step_with<State, step>, "blocks/pt1.hpp",
                 "fbc::step_with<fbc::blocks::pt1::State, fbc::blocks::pt1::step>"}},

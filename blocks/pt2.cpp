@@ -18,7 +18,7 @@ const BlockRegistration reg{with_state<State, reset, step>({
              time_in("T", 0, "time constant 1/ω0, limited to T >= TA·max(1, 2·D)"),
              in("D", DataType::REAL, 1, "", "damping ratio, 1 = critically damped").range(0, kDMax),
              in("SV", DataType::REAL, 0, "", "setting value"),
-             in("S", DataType::BOOL, 0, "", "set: 1 sets Y = SV"), out("Y", DataType::REAL, "", "output")},
+             in("S", DataType::BOOL, 0, "", "set: 1 sets Y = SV"), out("Y", DataType::REAL, "", "output").unit_as("X SV")},
     .states = {{"y", offsetof(State, y)}, {"v", offsetof(State, v)}},
     .native = {{step_with<State, step>, "blocks/pt2.hpp",
                 "fbc::step_with<fbc::blocks::pt2::State, fbc::blocks::pt2::step>"}},

@@ -10,7 +10,7 @@ const BlockRegistration reg{stateless<step>({
     .summary = "Conversion REAL to LREAL",
     .algorithm = "Y = X, exact: every float32 is a float64. Assumption: DCC names its LREAL blocks with the "
                  "postfix _LR; no public text names this conversion block.",
-    .pins = {in("X", DataType::REAL, 0, "", "input"), out("Y", DataType::LREAL, "", "X as LREAL")},
+    .pins = {in("X", DataType::REAL, 0, "", "input"), out("Y", DataType::LREAL, "", "X as LREAL").unit_as("X")},
     .native = {{step, "blocks/r_lr.hpp", "fbc::blocks::r_lr::step"}},
 })};
 

@@ -20,7 +20,7 @@ const BlockRegistration reg{with_state<State, reset, step>({
              time_in("TU", 0, "ramp-up time for a change of 1.0, 0 = no limit"),
              time_in("TD", 0, "ramp-down time for a change of 1.0, 0 = no limit"),
              in("SV", DataType::REAL, 0, "", "setting value"),
-             in("S", DataType::BOOL, 0, "", "set: 1 sets Y = SV"), out("Y", DataType::REAL, "", "output"),
+             in("S", DataType::BOOL, 0, "", "set: 1 sets Y = SV"), out("Y", DataType::REAL, "", "output").unit_as("X SV"),
              out("QE", DataType::BOOL, "", "Y has reached X")},
     .states = {{"y", offsetof(State, y)}},
     .native = {{step_with<State, step>, "blocks/rge.hpp",

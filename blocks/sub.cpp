@@ -5,7 +5,7 @@ namespace fbc::blocks::sub {
 namespace {
 
 std::vector<PinSpec> pins(DataType t) {
-  return with_qf(t, {in("X1", t, 0, "", "minuend"), in("X2", t, 0, "", "subtrahend"), out("Y", t, "", "difference")});
+  return with_qf(t, {in("X1", t, 0, "", "minuend"), in("X2", t, 0, "", "subtrahend"), out("Y", t, "", "difference").unit_as("X1 X2")});
 }
 
 constexpr TypedText kText{.family = "arithmetic",

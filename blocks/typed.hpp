@@ -50,10 +50,11 @@ inline std::vector<PinSpec> with_qf(DataType t, std::vector<PinSpec> pins,
 // and for INT/DINT the overflow flag QF.
 inline std::vector<PinSpec> nary_pins(DataType t, double def, const std::array<std::string_view, 4>& docs,
                                       std::string_view ydoc,
-                                      std::string_view qf_doc = "overflow: Y saturated at the range limit") {
+                                      std::string_view qf_doc = "overflow: Y saturated at the range limit",
+                                      bool y_takes_inputs_unit = true) {
   return with_qf(t,
                  {in("X1", t, def, "", docs[0]), in("X2", t, def, "", docs[1]), in("X3", t, def, "", docs[2]),
-                  in("X4", t, def, "", docs[3]), out("Y", t, "", ydoc)},
+                  in("X4", t, def, "", docs[3]), y_takes_inputs_unit ? out("Y", t, "", ydoc).unit_as("X1 X2 X3 X4") : out("Y", t, "", ydoc)},
                  qf_doc);
 }
 

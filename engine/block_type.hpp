@@ -19,6 +19,16 @@ namespace fbc {
 
 enum class PinDir : std::uint8_t { In, Out };
 
+// Where an output's unit comes from when it declares none: the compiler infers it from what its
+// inputs read (engine/compile_units.cpp), so traces and plots group a block's output by quantity.
+enum class UnitFlow : std::uint8_t {
+  None,      // no unit (a product, a logic value, a unit the type cannot know)
+  Same,      // the unit its `unit_from` inputs share (ADD, SUB, LIM, PT1, ...)
+  Integral,  // the unit of its `unit_from` input times s where the time connector `unit_time` is
+             // fixed at 1 s (INT: Y = ∫X dt, rad/s -> rad); else that input's unit (Y = ∫X dt / TI)
+  Derivative,  // divided by s where `unit_time` is fixed at 1 s (DIF: rad -> rad/s); else the input's
+};
+
 struct PinSpec {
   std::string_view name;
   PinDir dir = PinDir::In;
@@ -32,7 +42,28 @@ struct PinSpec {
   // A DCC time connector: a REAL in ms (DCC's time data type, docs/dcc.md). A value written on it
   // must carry its unit (10ms, 0.01s): DCC reads a bare number in ms, fbchart's s-based habit in s.
   bool time = false;
+  UnitFlow unit_flow = UnitFlow::None;  // an output's unit, where `unit` is empty
+  std::string_view unit_from{};         // the inputs it follows, by name: "X1 X2 X3 X4"
+  std::string_view unit_time{};         // Integral/Derivative: the time connector that scales
 
+  constexpr PinSpec unit_as(std::string_view inputs) const {
+    PinSpec p = *this;
+    p.unit_flow = UnitFlow::Same;
+    p.unit_from = inputs;
+    return p;
+  }
+  constexpr PinSpec unit_integral(std::string_view input, std::string_view time_pin) const {
+    PinSpec p = *this;
+    p.unit_flow = UnitFlow::Integral;
+    p.unit_from = input;
+    p.unit_time = time_pin;
+    return p;
+  }
+  constexpr PinSpec unit_derivative(std::string_view input, std::string_view time_pin) const {
+    PinSpec p = unit_integral(input, time_pin);
+    p.unit_flow = UnitFlow::Derivative;
+    return p;
+  }
   constexpr PinSpec range(double lo, double hi) const { PinSpec p = *this; p.min = lo; p.max = hi; return p; }
   constexpr PinSpec need() const { PinSpec p = *this; p.required = true; return p; }
 };
@@ -164,6 +195,18 @@ struct BlockType {
   BlockFn (*specialize)(const FixedInputs&) = nullptr;
   // The steps above (step, and those specialize picks) that native code can inline.
   std::vector<NativeStep> native{};
+
+  // True where input `pin` is one an output's unit follows (PinSpec::unit_from names it).
+  bool unit_follows(std::string_view pin) const {
+    for (const auto& p : pins)
+      for (std::string_view list = p.unit_from; !list.empty();) {
+        const std::size_t sp = list.find(' ');
+        if (list.substr(0, sp) == pin) return true;
+        if (sp == std::string_view::npos) break;
+        list.remove_prefix(sp + 1);
+      }
+    return false;
+  }
 
   int pin_index(std::string_view pin) const {
     for (std::size_t k = 0; k < pins.size(); ++k)

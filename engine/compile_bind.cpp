@@ -68,7 +68,15 @@ void Compiler::bind_block(FlatBlock& fb) {
     std::optional<Source> src;
     if (const PinBinding* pb = fb.bindings[k]) {
       if (p.time && !time_literal_has_unit(p, *pb, what)) continue;
-      src = resolve(*fb.scope, pb->source, p.type, p.unit, what);
+      // A literal with a unit on an input an output's unit follows (PROFILE's Y1 = 1500rpm, ADD's
+      // X2 = 0.5rad/s): taken in SI, and its unit flows on (compile_units.cpp).
+      std::string_view unit = p.unit;
+      if (unit.empty() && pb->source.kind == PinSource::Kind::Value && t.unit_follows(p.name)) {
+        std::string why;
+        if (const auto q = parse_quantity(pb->source.text, &why); q && !q->unit.empty()) unit = si_unit(q->unit);
+      }
+      src = resolve(*fb.scope, pb->source, p.type, unit, what);
+      if (src && !unit.empty() && p.unit.empty()) literal_units_.emplace_back(src->slot, std::string(unit));
       if (src && p.time && src->unit.empty() &&
           (pb->source.kind == PinSource::Kind::Param || pb->source.kind == PinSource::Kind::Input)) {
         diags_.error(pb->source.loc, fmt::format("{}: '{}' has no unit; {} is a time connector, which DCC reads in "

@@ -73,6 +73,10 @@ struct CompiledChart {
   std::vector<CompiledGroup> groups;  // in the order they run within a tick
   std::vector<CompiledBlock> blocks;
   std::vector<std::uint32_t> pin_slots;
+  // Per pin, where its type declares no unit: the unit inferred from what it reads or follows
+  // (PinSpec::unit_flow), an index into unit_names (0: none). Empty when nothing was inferred.
+  std::vector<std::uint16_t> pin_units;
+  std::vector<std::string> unit_names;
   std::vector<std::uint8_t> pin_fixed;  // per pin: an input holding a literal nothing writes (FixedInputs)
   std::uint32_t slot_counts[kDataTypeCount] = {};
   std::vector<InitialValue> initial;  // constants, input defaults, output initial values
@@ -99,6 +103,12 @@ struct CompiledChart {
   // The block output that writes slot s (block index, pin index), if one does. A scan: for messages.
   std::optional<std::pair<std::uint32_t, int>> writer_of(Slot s) const;
   const ParamInfo* find_param(std::string_view name) const;
+  // A connector's unit: its type's, else the one inferred for it, else none.
+  std::string_view pin_unit(const CompiledBlock& b, int pin) const {
+    const std::string_view declared = b.type->pins[static_cast<std::size_t>(pin)].unit;
+    if (!declared.empty() || pin_units.empty()) return declared;
+    return unit_names[pin_units[b.pin_begin + static_cast<std::uint32_t>(pin)]];
+  }
   Slot pin_slot(const CompiledBlock& b, int pin) const { return {b.type->pins[pin].type, pin_slots[b.pin_begin + pin]}; }
 };
 

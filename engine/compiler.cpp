@@ -55,6 +55,7 @@ std::shared_ptr<const CompiledChart> Compiler::run() {
   if (diags_.error_count() > errors_before) return nullptr;
   report_feedback();
   finish();
+  infer_units();
   check_experiment();
   if (diags_.error_count() > errors_before) return nullptr;
   return out_;
@@ -92,7 +93,7 @@ std::optional<SignalInfo> CompiledChart::find_signal(std::string_view wanted) co
   const CompiledBlock& cb = blocks[*b];
   const int k = cb.type->pin_index(pin);
   if (k < 0) return std::nullopt;
-  return SignalInfo{std::string(wanted), pin_slot(cb, k), std::string(cb.type->pins[static_cast<std::size_t>(k)].unit)};
+  return SignalInfo{std::string(wanted), pin_slot(cb, k), std::string(pin_unit(cb, k))};
 }
 
 std::vector<std::string> CompiledChart::signal_names() const {

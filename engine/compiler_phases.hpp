@@ -207,6 +207,11 @@ class Compiler {
   // The experiment's signal names must exist; its times must fit the base clock.
   void check_experiment();
 
+  // ---- units: outputs that follow their inputs' (compile_units.cpp) ----------
+  // Fills CompiledChart::pin_units and the units of interface outputs that declare none; warns
+  // where a block's inputs disagree or an inferred unit meets a connector declaring another.
+  void infer_units();
+
   // ---- output --------------------------------------------------------------
   // A name's first 8 bytes, big-endian in an integer: it decides most name
   // comparisons of a sort without touching the strings.
@@ -238,6 +243,7 @@ class Compiler {
   std::vector<int> pin_owner_;
   std::vector<const PinBinding*> pin_binding_;
   std::vector<Slot> fixed_;  // slots of literals nothing writes
+  std::vector<std::pair<Slot, std::string>> literal_units_;  // literals written with a unit on a flowing input
   std::set<std::string> used_overrides_;
   std::vector<int> reader_;
   std::vector<std::size_t> reader_begin_, reader_end_;

@@ -176,6 +176,37 @@ std::optional<double> convert_to(const Quantity& q, std::string_view target, std
   return q.value * from->factor / to->factor;
 }
 
+std::optional<std::string> unit_times_second(std::string_view unit) {
+  if (unit == "1/s") return std::string();
+  for (std::string_view per : {"/s", "/s²", "/s2"})
+    if (unit.size() > per.size() && unit.substr(unit.size() - per.size()) == per) {
+      std::string u(unit.substr(0, unit.size() - per.size()));
+      if (per != "/s") u += "/s";
+      if (is_known_unit(u)) return u;
+    }
+  return std::nullopt;
+}
+
+std::optional<std::string> unit_per_second(std::string_view unit) {
+  if (unit.empty()) return std::nullopt;
+  std::string u = std::string(unit) + "/s";
+  if (unit.size() > 2 && unit.substr(unit.size() - 2) == "/s") u = std::string(unit) + "²";
+  if (is_known_unit(u)) return u;
+  return std::nullopt;
+}
+
+std::string_view si_unit(std::string_view unit) {
+  const UnitDef* d = find_unit(unit);
+  return d ? d->si : std::string_view();
+}
+
+std::optional<double> unit_factor(std::string_view from, std::string_view to) {
+  const UnitDef* a = find_unit(from);
+  const UnitDef* b = find_unit(to);
+  if (!a || !b || a->si != b->si) return std::nullopt;
+  return a->factor / b->factor;
+}
+
 namespace {
 
 // An IEC 61131-3 based integer literal, 2#.., 8#.. or 16#.. (underscores between digits), with

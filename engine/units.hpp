@@ -31,6 +31,17 @@ std::string unknown_unit_hint(std::string_view unit);
 // is taken as already in `target`. Fails when the units measure different things.
 std::optional<double> convert_to(const Quantity& q, std::string_view target, std::string* why);
 
+// The unit of a time integral (rad/s -> rad, m/s² -> m/s, 1/s -> "") or a time derivative (rad ->
+// rad/s, m/s -> m/s²) of a value in `unit`; nullopt where fbchart knows no such unit (rpm·s).
+std::optional<std::string> unit_times_second(std::string_view unit);
+std::optional<std::string> unit_per_second(std::string_view unit);
+
+// The SI unit a known unit converts to ("rpm" -> "rad/s", "ms" -> "s"); empty for an unknown one.
+std::string_view si_unit(std::string_view unit);
+
+// 1 `from` in `to` (1 rpm = 0.10472 rad/s), where both measure the same; else nullopt.
+std::optional<double> unit_factor(std::string_view from, std::string_view to);
+
 // A literal for a signal of type t in unit `unit`: range-checked, integers exact,
 // BOOL as 0/1/true/false. Returns the value as double (exact for every type).
 std::optional<double> parse_literal(std::string_view text, DataType t, std::string_view unit, std::string* why);

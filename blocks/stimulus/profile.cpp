@@ -45,7 +45,7 @@ std::vector<PinSpec> pins() {
   for (int k = 0; k < kPoints; ++k)
     p.push_back(in(kT[k], DataType::REAL, k, "s", "time of point k, ascending").range(0, 1e9));
   for (int k = 0; k < kPoints; ++k) p.push_back(in(kY[k], DataType::REAL, 0, "", "value at point k"));
-  p.push_back(out("Y", DataType::REAL, "", "profile value"));
+  p.push_back(out("Y", DataType::REAL, "", "profile value").unit_as("Y1 Y2 Y3 Y4 Y5 Y6 Y7 Y8"));
   p.push_back(out("T", DataType::LREAL, "s", "time since reset"));
   return p;
 }

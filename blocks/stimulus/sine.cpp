@@ -35,7 +35,8 @@ const BlockRegistration reg{with_state<State, reset, step>({
     .pins = {in("OFFS", DataType::REAL, 0, "", "offset"), in("AMP", DataType::REAL, 1, "", "amplitude"),
              in("F", DataType::REAL, 1, "Hz", "frequency").range(0, 1e6),
              in("PH", DataType::REAL, 0, "rad", "phase at T0"),
-             in("T0", DataType::REAL, 0, "s", "start time").range(0, 1e9), out("Y", DataType::REAL, "", "output"),
+             in("T0", DataType::REAL, 0, "s", "start time").range(0, 1e9),
+             out("Y", DataType::REAL, "", "output").unit_as("OFFS AMP"),
              out("T", DataType::LREAL, "s", "time since reset")},
     .dcc_standard = false,
 })};

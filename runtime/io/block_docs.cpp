@@ -79,6 +79,20 @@ std::string block_list_text() {
   return out;
 }
 
+// A connector's unit, or where an output's comes from (PinSpec::unit_flow).
+std::string unit_text(const PinSpec& p) {
+  if (!p.unit.empty() || p.unit_flow == UnitFlow::None) return std::string(p.unit);
+  std::string from(p.unit_from);
+  for (std::size_t k = from.find(' '); k != std::string::npos; k = from.find(' ', k + 2)) from.replace(k, 1, ", ");
+  switch (p.unit_flow) {
+    case UnitFlow::Same: return fmt::format("as {}", from);
+    case UnitFlow::Integral: return fmt::format("{}'s·s at {} = 1 s, else {}'s", from, p.unit_time, from);
+    case UnitFlow::Derivative: return fmt::format("{}'s/s at {} = 1 s, else {}'s", from, p.unit_time, from);
+    case UnitFlow::None: break;
+  }
+  return {};
+}
+
 std::string block_text(const BlockType& t) {
   std::string out = fmt::format("{} — {}\nfamily: {}{}\n\n", t.name, t.summary, t.family,
                                 t.dcc_standard ? "" : " (simulation only, not a DCC block)");
@@ -86,7 +100,7 @@ std::string block_text(const BlockType& t) {
   for (const auto& p : t.pins) {
     const std::string range = format_range(p);
     out += fmt::format("  {:<3} {:<8} {:<6} {:<14} {:<10} {}{}{}\n", p.dir == PinDir::In ? "in" : "out", p.name,
-                       p.time ? "TS" : type_name(p.type), p.required ? "(required)" : format_default(p), p.unit, p.doc,
+                       p.time ? "TS" : type_name(p.type), p.required ? "(required)" : format_default(p), unit_text(p), p.doc,
                        range.empty() ? "" : " [" + range + "]", "");
   }
   out += fmt::format("\nalgorithm:\n  {}\n", t.algorithm);
@@ -105,7 +119,9 @@ std::string block_reference_markdown() {
       "A time connector is of DCC's time type TS: a REAL in ms, as DCC's PT1.T is (docs/dcc.md, \"Time "
       "connectors\"); a value on it is written with its unit (10ms, 0.01s). TA is the sampling time of the block's "
       "runtime group. REAL is a 32-bit float, as on the converter. The *type* column is the connector's DCC data "
-      "type.\n\n"
+      "type. An output whose *unit* says \"as X\" takes the unit of what its inputs read (a sum of two speeds in "
+      "rad/s is in rad/s): fbchart infers it for traces and plots and warns where the inputs disagree "
+      "(docs/chart-format.md, \"Units\").\n\n"
       "The column *source* says how sure each block is: *confirmed* where a public Siemens text gives its "
       "connectors and algorithm (named in its section, with what it leaves open), *assumed* where none was found "
       "(the port sheet lists the assumed blocks a chart uses), *simulation* for the drive and plant models.\n\n";
@@ -124,7 +140,7 @@ std::string block_reference_markdown() {
       for (const auto& p : t->pins) {
         const std::string range = format_range(p);
         out += fmt::format("| {} | {} | {} | {} | {} | {}{} |\n", p.dir == PinDir::In ? "in" : "out", p.name,
-                           dcc_type(p), p.required ? "required" : format_default(p), p.unit, p.doc,
+                           dcc_type(p), p.required ? "required" : format_default(p), unit_text(p), p.doc,
                            range.empty() ? "" : " (range " + range + ")");
       }
       out += fmt::format("\nAlgorithm: {}\n", t->algorithm);

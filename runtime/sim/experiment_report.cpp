@@ -308,12 +308,19 @@ plot::Figure trace_plot(const TraceTable& t, const std::string& title, const std
 
 void add_unit_panels(plot::Figure& fig, const TraceTable& t, const std::set<std::string>& skip) {
   static const char* kColors[] = {"#1f5fb4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#555555", "#17becf"};
-  std::map<std::string, std::size_t> panel_of;  // one panel per unit
+  std::map<std::string, std::size_t> panel_of;  // one panel per unit, and one for logic values
   for (std::size_t c = 0; c < t.names.size(); ++c) {
     if (skip.count(t.names[c])) continue;
-    const std::string unit = t.units[c];
-    auto [it, fresh] = panel_of.emplace(unit, fig.panels.size());
-    if (fresh) fig.panels.push_back({unit.empty() ? "Signals" : unit, unit.empty() ? "value" : "[" + unit + "]", {}, {}, {}, {}});
+    const std::string& unit = t.units[c];
+    // A column without unit that only holds 0 and 1 is a BOOL (a CSV does not say): its own
+    // panel, not squeezed into a panel of values 1000 times larger.
+    const bool logic = unit.empty() && !t.columns[c].empty() &&
+                       std::all_of(t.columns[c].begin(), t.columns[c].end(), [](double v) { return v == 0 || v == 1; });
+    const std::string key = logic ? std::string("\x01logic") : unit;
+    auto [it, fresh] = panel_of.emplace(key, fig.panels.size());
+    if (fresh)
+      fig.panels.push_back({logic ? "Logic" : unit.empty() ? "Signals" : unit,
+                            logic ? "0/1" : unit.empty() ? "value" : "[" + unit + "]", {}, {}, {}, {}});
     auto& p = fig.panels[it->second];
     p.series.push_back({t.names[c], t.time_of(c), t.columns[c], kColors[p.series.size() % 7], false});
   }

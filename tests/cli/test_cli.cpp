@@ -67,7 +67,8 @@ TEST_CASE("run: a CSV trace with units, one row per sample, and a summary line",
                                       "signal(s) x 20 rows to "));
   const auto csv = csv_lines(file_contents(out + "/trace.csv"));
   REQUIRE(csv.size() == 21);
-  CHECK(csv[0] == "time [s],ramp.Y,w [rad/s],rate [rad/s],ramp.QU");
+  // ramp.Y integrates rate (rad/s) with TI = 1 s: its unit is inferred (engine/compile_units.cpp).
+  CHECK(csv[0] == "time [s],ramp.Y [rad],w [rad/s],rate [rad/s],ramp.QU");
   // Row k is taken after the group's k-th execution at t = k ms: Y = (k+1) * 2 * 0.001 in float32.
   for (int k = 0; k < 20; ++k) {
     const auto f = split_at(csv[static_cast<std::size_t>(k + 1)], ',');

@@ -82,7 +82,7 @@ TEST_CASE("exit codes: options before the chart, a mistyped one named, comma lis
   INFO(r.err);
   CHECK(r.exit_code == 0);
   CHECK(file_contents(tmp.file("o/trace.csv")).find("# set: rate=3\n") != std::string::npos);
-  CHECK(file_contents(tmp.file("o/trace.csv")).find("time [s],w [rad/s],ramp.Y\n") != std::string::npos);
+  CHECK(file_contents(tmp.file("o/trace.csv")).find("time [s],w [rad/s],ramp.Y [rad]\n") != std::string::npos);
   r = run_fbchart("run '" + chart + "' --tracee w");
   CHECK(r.exit_code == 2);
   CHECK(r.err == "error: fbchart run: no option '--tracee'; did you mean '--trace'? (fbchart help run)\n");

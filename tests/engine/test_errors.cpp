@@ -86,7 +86,7 @@ const ErrorCase kCases[] = {
      "unit 'rad/s' does not measure the same as 'ms'"},
     {"bare number on a time connector", HEAD "<block type=\"INT\" name=\"i\"><pin name=\"TI\" value=\"10\"/></block>\n" TAIL,
      "4:43", "i.TI (INT REAL): '10' has no unit; TI is a time connector, which DCC reads in ms: write value=\"10ms\""},
-    {"unit on a unitless pin", HEAD "<block type=\"ADD\" name=\"a\"><pin name=\"X1\" value=\"3ms\"/></block>\n" TAIL,
+    {"unit on a unitless pin", HEAD "<block type=\"MUL\" name=\"a\"><pin name=\"X1\" value=\"3ms\"/></block>\n" TAIL,
      "4:43", "unit 'ms' given for a value without unit"},
     {"value outside the block's range",
      HEAD "<block type=\"INT\" name=\"i\"><pin name=\"TI\" value=\"-1ms\"/></block>\n" TAIL, "4:43",

@@ -129,12 +129,23 @@ CliResult run_harness(const std::string& dll, const std::string& out, const std:
                                  tools().library, dll, out, extra));
 }
 
+// A trace's lines but its comments, the column header without units: the units a chart infers
+// depend on the units its parameters declare, which a chart read back from DCC may not have.
 std::vector<std::string> data_lines(const std::string& file) {
   std::vector<std::string> v;
   std::istringstream in(file_contents(file));
   for (std::string l; std::getline(in, l);)
     if (l.rfind("#", 0) != 0) v.push_back(l);
+  if (!v.empty()) v.front() = std::regex_replace(v.front(), std::regex(" \\[[^\\]]*\\]"), "");
   return v;
+}
+
+// Where two traces first differ ("" where they are equal): CHECK(a == b) of whole traces would
+// print both, megabytes that Catch wraps for minutes.
+std::string first_difference(const std::vector<std::string>& a, const std::vector<std::string>& b) {
+  for (std::size_t k = 0; k < std::min(a.size(), b.size()); ++k)
+    if (a[k] != b[k]) return fmt::format("line {}: '{}' against '{}'", k + 1, a[k], b[k]);
+  return a.size() == b.size() ? "" : fmt::format("{} lines against {}", a.size(), b.size());
 }
 
 // A shipped DCC chart to port: a chart of charts/deml, or the DCC sub-chart of an experiment.
@@ -291,8 +302,8 @@ TEST_CASE("openness: every shipped DCC chart's script compiles against the stub 
     const auto a = data_lines(dir.file("a/trace.csv")), b = data_lines(dir.file("b/trace.csv")),
                c = data_lines(dir.file("c/trace.csv"));
     REQUIRE(a.size() > 100);
-    CHECK(a == b);
-    CHECK(a == c);
+    CHECK(first_difference(a, b) == "");
+    CHECK(first_difference(a, c) == "");
   }
 }
 

@@ -123,3 +123,34 @@ TEST_CASE("an experiment without the dynamometer's roles: a plot of every traced
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Catch::Contains("<experiment>: reference is given without actual"));
 }
+
+TEST_CASE("a plot groups by quantity: units inferred through SUB, PT1 and LIM, BOOLs in a panel of their own",
+          "[sim][experiments][units][issue33]") {
+  TempDir dir;
+  const std::string chart = dir.write("q.xml", R"(<chart name="q" baseClock="1ms">
+  <runtimeGroups><group number="1" sampling="1ms"/></runtimeGroups>
+  <parameters>
+    <param name="w_ref" value="10" unit="rad/s"/>
+    <param name="F_max" value="2kN" unit="N"/>
+  </parameters>
+  <blocks>
+    <block type="PT1" name="w"><pin name="X" param="w_ref"/><pin name="T" value="50ms"/></block>
+    <block type="SUB" name="e"><pin name="X1" param="w_ref"/><pin name="X2" from="w.Y"/></block>
+    <block type="MUL" name="f"><pin name="X1" from="e.Y"/><pin name="X2" value="400"/></block>
+    <block type="LIM" name="f_lim"><pin name="X" from="f.Y"/><pin name="LU" param="F_max"/></block>
+  </blocks>
+  <experiment duration="300ms" reference="w_ref" actual="w.Y" trace="e.Y,f_lim.Y,f_lim.QU"/>
+</chart>
+)");
+  const auto r = run_fbchart("run " + quoted(chart) + " --out " + quoted(dir.file("o")));
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  std::string header;
+  for (const auto& l : csv_lines(file_contents(dir.file("o/trace.csv"))))
+    if (header.empty() && !l.empty() && l[0] != '#') header = l;
+  CHECK(header == "time [s],w_ref [rad/s],w.Y [rad/s],e.Y [rad/s],f_lim.Y [N],f_lim.QU");
+  const std::string svg = file_contents(dir.file("o/plot.svg"));
+  // The error joins the speeds' panel, the limited force has its own, the flag the logic panel.
+  CHECK_THAT(svg, Catch::Contains(">rad/s<") && Catch::Contains(">N<") && Catch::Contains(">Logic<"));
+  CHECK_THAT(svg, !Catch::Contains(">Signals<"));
+}
