@@ -10,6 +10,7 @@
 #include "engine/compiler.hpp"
 #include "engine/text.hpp"
 #include "engine/units.hpp"
+#include "runtime/io/input_file.hpp"
 
 namespace fbc {
 
@@ -26,30 +27,13 @@ namespace {
 
 constexpr std::uintmax_t kMaxSetFileBytes = 1 << 20;  // a parameter file is a page or two
 
-// A parameter file: a regular file (a FIFO or a device would block or never end) of at most max bytes.
-std::optional<std::string> read_text_file(const std::string& path, std::uintmax_t max, std::string* why) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    *why = std::filesystem::exists(path, ec) ? fmt::format("'{}' is not a regular file", path)
-                                             : fmt::format("cannot read '{}': no such file", path);
-    return std::nullopt;
-  }
-  if (std::filesystem::file_size(path, ec) > max) {
-    *why = fmt::format("'{}' is over {} bytes: not a parameter file", path, max);
-    return std::nullopt;
-  }
-  auto text = read_file(path);
-  if (!text) *why = fmt::format("cannot read '{}'", path);
-  return text;
-}
-
 }  // namespace
 
 std::vector<std::string> all_overrides(const ChartArgs& a, Diagnostics& d) {
   std::vector<std::string> out;
   for (const auto& file : a.set_files) {
     std::string why;
-    const auto text = read_text_file(file, kMaxSetFileBytes, &why);
+    const auto text = read_input_file(file, kMaxSetFileBytes, "parameter file", &why);
     if (!text) {
       d.error({intern_file_name(file), 0, 0}, fmt::format("--set-file: {}", why));
       continue;

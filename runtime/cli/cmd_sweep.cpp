@@ -31,6 +31,7 @@
 #include "runtime/sim/fault_monitor.hpp"
 #include "runtime/sim/simulation.hpp"
 #include "runtime/sim/sweep.hpp"
+#include "runtime/sim/sweep_variants.hpp"
 #include "runtime/io/format.hpp"
 #include "runtime/io/trace.hpp"
 
@@ -49,6 +50,7 @@ constexpr const char* kPartialNote = "partial: the rows of the variants finished
 struct SweepArgs {
   ChartArgs chart;
   std::vector<std::string> vary;
+  std::string variants;             // a CSV table, one variant per row
   std::string duration;             // empty: the experiment's, else 1 s
   std::vector<std::string> trace;   // signals: max, min, rms, final of each
   std::vector<std::string> metric;  // KIND:SIGNAL or KIND:A-B
@@ -82,19 +84,30 @@ void print_table(const SweepTable& t, const std::string& path, std::ostream& out
 constexpr const char* kColors[] = {"#1f5fb4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2",
                                    "#17becf"};
 
-// The figures against the first parameter, one panel each, one line per
-// combination of the other parameters; empty cells (a figure a run did not give) are left out.
+// The figures against the first parameter, one panel each, one line per combination of the other
+// parameters (a table's variants: one cloud of points); empty cells (a figure a run did not give)
+// are left out, and a figure no variant gives has no panel.
 std::string plot_table(const SweepTable& t, const std::string& chart) {
   plot::Figure f;
   f.title = fmt::format("sweep of chart '{}': {} variant(s)", chart, t.rows.size());
   if (t.params == 0) return plot::render_svg(f);
+  const bool table = std::any_of(t.comments.begin(), t.comments.end(),
+                                 [](const std::string& c) { return c.starts_with("sweep variants:"); });
+  // A time in s below 1 s (a sampling time) is shown in ms: 1, 2, 4 ms, not 0.0010 ... 0.0040 s.
+  double x_scale = 1;
   f.x_label = t.header[1];
+  if (f.x_label.ends_with(" [s]") &&
+      std::all_of(t.rows.begin(), t.rows.end(), [](const auto& r) { return std::abs(std::strtod(r[1].c_str(), nullptr)) < 1; })) {
+    x_scale = 1000;
+    f.x_label.replace(f.x_label.size() - 3, 3, "ms]");
+  }
   std::vector<std::string> keys;  // the other parameters' values, in order of appearance
   std::map<std::string, std::size_t> key_index;
   std::vector<std::size_t> row_key;
   for (const auto& r : t.rows) {
     std::string key;
-    for (std::size_t p = 2; p <= t.params; ++p) key += fmt::format("{}{}={}", key.empty() ? "" : ", ", t.header[p], r[p]);
+    for (std::size_t p = 2; p <= t.params && !table; ++p)
+      key += fmt::format("{}{}={}", key.empty() ? "" : ", ", t.header[p], r[p]);
     auto [it, fresh] = key_index.emplace(key, keys.size());
     if (fresh) keys.push_back(key);
     row_key.push_back(it->second);
@@ -103,6 +116,7 @@ std::string plot_table(const SweepTable& t, const std::string& chart) {
   f.panel_height = std::max(f.panel_height, plot::panel_height_for(std::min<std::size_t>(keys.size(), 24)));
   for (std::size_t col = t.params + 1; col < t.header.size(); ++col) {
     if (t.header[col] == "complete") continue;  // the run's status, not a figure
+    if (std::all_of(t.rows.begin(), t.rows.end(), [&](const auto& r) { return r[col].empty(); })) continue;
     plot::Panel panel{t.header[col], t.header[col], {}, {}, {}, {}};
     for (std::size_t k = 0; k < keys.size(); ++k) {
       plot::Series se;
@@ -111,12 +125,13 @@ std::string plot_table(const SweepTable& t, const std::string& chart) {
       se.color = kColors[k % std::size(kColors)];
       se.dashed = k / std::size(kColors) % 2 == 1;
       se.markers = true;  // each point is a run
+      se.joined = !table;  // a table's variants are points in no order
       panel.series.push_back(std::move(se));
     }
     for (std::size_t r = 0; r < t.rows.size(); ++r) {
       if (t.rows[r][col].empty()) continue;
       plot::Series& se = panel.series[row_key[r]];
-      se.x.push_back(std::strtod(t.rows[r][1].c_str(), nullptr));
+      se.x.push_back(std::strtod(t.rows[r][1].c_str(), nullptr) * x_scale);
       se.y.push_back(std::strtod(t.rows[r][col].c_str(), nullptr));
     }
     f.panels.push_back(std::move(panel));
@@ -160,30 +175,20 @@ std::optional<double> unit_factor(const std::string& from, const std::string& to
 
 int sweep(const SweepArgs& a, std::ostream& out, std::ostream& err) {
   std::string why;
-  if (a.vary.empty()) {
-    err << "error: nothing to sweep: give --vary NAME=v1,v2,... (or NAME=from:to:step)\n";
+  if (a.vary.empty() == a.variants.empty()) {
+    err << (a.vary.empty() ? "error: nothing to sweep: give --vary NAME=v1,v2,... (or NAME=from:to:step), or "
+                             "--variants FILE.csv (a variant per row)\n"
+                           : "error: --vary and --variants both give the variants; give one of them\n");
     return kExitInvalid;
-  }
-  std::vector<VaryParam> vary;
-  for (const auto& v : a.vary) {
-    auto p = parse_vary(v, &why);
-    if (!p) {
-      err << "error: " << why << '\n';
-      return kExitInvalid;
-    }
-    for (const auto& q : vary)
-      if (q.name == p->name) {
-        err << fmt::format("error: --vary {} is given twice; put all its values in one list\n", p->name);
-        return kExitInvalid;
-      }
-    vary.push_back(std::move(*p));
   }
   // Counted before any value is checked: checking compiles the chart once per value.
-  const auto count = variant_count(vary, &why);
-  if (!count) {
-    err << "error: " << why << '\n';
+  const auto plan = a.variants.empty() ? grid_plan(a.vary, &why) : table_plan(a.variants, &why);
+  if (!plan) {
+    err << error_line(why, a.variants) << '\n';
     return kExitInvalid;
   }
+  const std::vector<VaryParam>& vary = plan->params;
+  const std::optional<std::size_t> count = plan->count;
   std::size_t shard_i = 1, shard_n = 1;
   if (!a.shard.empty() && !parse_shard(a.shard, shard_i, shard_n)) {
     err << fmt::format("error: --shard {}: write i/N with 1 <= i <= N, e.g. --shard 2/8\n", a.shard);
@@ -195,6 +200,7 @@ int sweep(const SweepArgs& a, std::ostream& out, std::ostream& err) {
   // Every value of every parameter, checked by compiling it: the same checks
   // and the same value as --set gives.
   std::vector<Varied> varied;
+  const std::string option = plan->table ? fmt::format("--variants {}: column", a.variants) : "--vary";
   for (const auto& v : vary) {
     const ParamInfo* p = base->find_param(v.name);
     if (!p) {
@@ -202,37 +208,42 @@ int sweep(const SweepArgs& a, std::ostream& out, std::ostream& err) {
       const auto& bound = base->bound_params;
       if (const auto b = std::find_if(bound.begin(), bound.end(), [&](auto& x) { return x.first == v.name; });
           b != bound.end()) {
-        err << fmt::format("error: --vary {}: '{}' is bound to parameter '{}' of the including chart; vary that one\n",
-                           v.name, v.name, b->second);
+        err << fmt::format("error: {} {}: '{}' is bound to parameter '{}' of the including chart; vary that one\n",
+                           option, v.name, v.name, b->second);
         return kExitInvalid;
       }
       std::vector<std::string_view> names;
       for (const auto& q : base->params) names.push_back(q.name);
       const std::string hint = did_you_mean(v.name, names);
-      err << fmt::format("error: --vary {}: chart '{}' has no parameter '{}'{}\n", v.name, base->name, v.name,
+      err << fmt::format("error: {} {}: chart '{}' has no parameter '{}'{}\n", option, v.name, base->name, v.name,
                          hint.empty() ? "; fbchart check lists them" : "; " + hint);
       return kExitInvalid;
     }
     if (!p->unread.empty()) {
-      err << fmt::format("error: --vary {}: parameter '{}' changes nothing: {}\n", v.name, v.name, p->unread);
+      err << fmt::format("error: {} {}: parameter '{}' changes nothing: {}\n", option, v.name, v.name, p->unread);
       return kExitInvalid;
     }
     for (const auto& s : a.chart.set)
       if (s.substr(0, s.find('=')) == v.name) {
-        err << fmt::format("error: --vary {} and --set {} name the same parameter\n", v.name, s);
+        err << fmt::format("error: {} {} and --set {} name the same parameter\n", option, v.name, s);
         return kExitInvalid;
       }
     Varied w{v.name, p->unit, p->type, p->structural, {}};
+    std::map<std::string, double> checked;  // a table repeats values: each compiled once
     for (const auto& text : v.values) {
-      ChartArgs one = a.chart;
-      one.set.push_back(v.name + "=" + text);
-      std::ostringstream diag;
-      const auto c = build_chart(one, diag);
-      if (!c) {
-        err << fmt::format("error: --vary {}={}:\n{}", v.name, text, diag.str());
-        return kExitInvalid;
+      auto at = checked.find(text);
+      if (at == checked.end()) {
+        ChartArgs one = a.chart;
+        one.set.push_back(v.name + "=" + text);
+        std::ostringstream diag;
+        const auto c = build_chart(one, diag);
+        if (!c) {
+          err << fmt::format("error: {} {}={}:\n{}", option, v.name, text, diag.str());
+          return kExitInvalid;
+        }
+        at = checked.emplace(text, c->find_param(v.name)->value).first;
       }
-      w.values.push_back({text, c->find_param(v.name)->value});
+      w.values.push_back({text, at->second});
     }
     varied.push_back(std::move(w));
   }
@@ -284,9 +295,9 @@ int sweep(const SweepArgs& a, std::ostream& out, std::ostream& err) {
         real_param[p] = q;
         real_factor[p] = *f;
       } else {
-        err << fmt::format("note: --vary {}: the real-load chart {} {}, so its run (the load error's reference) keeps "
+        err << fmt::format("note: {} {}: the real-load chart {} {}, so its run (the load error's reference) keeps "
                            "its own in every variant\n",
-                           varied[p].name, base->experiment->real,
+                           option, varied[p].name, base->experiment->real,
                            q ? fmt::format("has '{}' in {}, which measures something other than {}", varied[p].name,
                                            q->unit, varied[p].unit)
                              : fmt::format("has no parameter '{}'", varied[p].name));
@@ -322,6 +333,7 @@ int sweep(const SweepArgs& a, std::ostream& out, std::ostream& err) {
   // The sweep's identity heads its tables; a shard's says which shard it is.
   SweepShape shape;
   shape.vary = a.vary;
+  shape.variants = plan->identity;
   shape.duration = format_duration(base_plan->duration_ns);
   if (experiment) shape.figures = {"the experiment's summary"};
   for (const auto& m : specs) shape.figures.push_back(m.label());
@@ -468,7 +480,7 @@ int sweep(const SweepArgs& a, std::ostream& out, std::ostream& err) {
   auto worker = [&] {
     for (std::size_t j; (j = next++) < mine.size() && !failed;) {
       const std::size_t k = mine[j];
-      const auto idx = variant_indices(vary, k);
+      const auto idx = plan->indices(k);
       std::string fail;
       const auto c = compiled_for(idx, false, &fail);
       auto metrics = c ? MetricSet::bind(*c, specs, &fail) : std::nullopt;
@@ -724,6 +736,7 @@ int merge(const MergeArgs& a, std::ostream& out, std::ostream& err) {
     err << "error: " << why << '\n';
     return kExitInvalid;
   }
+  merged->comments = first_identity;  // the plot tells a table's variants from a grid's by it
   const std::string head = comment_head(first_identity);
   const auto set = OutputSet::open(a.out, {kManifest, {kCsv, kShard, kSvg, kPartial}}, a.force, &why);
   if (!set || !set->add(kCsv, head + merged->csv(), &why) ||
@@ -744,6 +757,9 @@ const CommandRegistration reg{
        add_chart_options(cmd, a->chart);
        cmd.add_option("--vary", a->vary,
                       "NAME=v1,v2,... or NAME=from:to:step (units allowed); several: every combination");
+       cmd.add_option("--variants", a->variants,
+                      "a CSV table of variants: a header of parameter names ('NAME [unit]' allowed), one row per "
+                      "variant (Monte Carlo, designed experiments)");
        cmd.add_option("--duration", a->duration, "simulated time of each variant (default: the experiment's, else 1 s)");
        cmd.add_option("--trace", a->trace, "signals whose max, min, rms and final value are tabulated");
        cmd.add_option("--metric", a->metric,

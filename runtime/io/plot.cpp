@@ -197,12 +197,19 @@ std::string render_svg(const Figure& f) {
                        18, top + h / 2, xml_text(panel.y_label));
     // data
     for (const auto& s : panel.series) {
-      const auto pts = decimate(s, xr.lo, xr.hi, static_cast<int>(w));
+      // Dots alone are every point in range (a pixel column's envelope would drop the inside of a cloud).
+      std::vector<std::pair<double, double>> pts;
+      if (s.joined) pts = decimate(s, xr.lo, xr.hi, static_cast<int>(w));
+      else
+        for (std::size_t k = 0; k < s.x.size() && k < s.y.size(); ++k)
+          if (s.x[k] >= xr.lo && s.x[k] <= xr.hi && std::isfinite(s.y[k])) pts.emplace_back(s.x[k], s.y[k]);
       if (pts.empty()) continue;
-      out += fmt::format("<polyline clip-path=\"url(#clip{})\" fill=\"none\" stroke=\"{}\" stroke-width=\"{}\"{} points=\"",
-                         p, s.color, s.width, s.dashed ? " stroke-dasharray=\"6,4\"" : "");
-      for (const auto& [x, y] : pts) out += fmt::format("{:.1f},{:.1f} ", X(x), Y(y));
-      out += "\"/>\n";
+      if (s.joined) {
+        out += fmt::format("<polyline clip-path=\"url(#clip{})\" fill=\"none\" stroke=\"{}\" stroke-width=\"{}\"{} points=\"",
+                           p, s.color, s.width, s.dashed ? " stroke-dasharray=\"6,4\"" : "");
+        for (const auto& [x, y] : pts) out += fmt::format("{:.1f},{:.1f} ", X(x), Y(y));
+        out += "\"/>\n";
+      }
       if (s.markers)
         for (const auto& [x, y] : pts)
           out += fmt::format("<circle clip-path=\"url(#clip{})\" cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"3\" fill=\"{}\"/>\n", p,

@@ -16,6 +16,7 @@ struct Series {
   bool dashed = false;
   double width = 1.4;
   bool markers = false;  // a dot at every point: values of separate runs (a sweep's), not a signal in time
+  bool joined = true;    // a line through the points; false: the dots alone (runs in no order)
 };
 
 struct Panel {

@@ -290,6 +290,7 @@ std::string SweepTable::aligned() const {
 
 std::vector<std::string> sweep_identity(std::vector<std::string> lines, const SweepShape& shape) {
   for (const auto& v : shape.vary) lines.push_back("sweep vary: " + v);
+  if (!shape.variants.empty()) lines.push_back(shape.variants);
   lines.push_back("sweep duration: " + shape.duration);
   std::string figures = "sweep figures:";
   for (const auto& f : shape.figures) figures += " " + f;

@@ -114,6 +114,7 @@ std::optional<SweepTable> parse_sweep_csv(std::string_view text, std::size_t par
 // or --out: they change how fast, or where, never what.
 struct SweepShape {
   std::vector<std::string> vary;     // "Ts=1ms,2ms,4ms" as given
+  std::string variants;              // a table's identity line (VariantPlan::identity), else empty
   std::string duration;              // "6 s"
   std::vector<std::string> figures;  // labels, or {"the experiment's summary"}
   std::vector<std::string> options;  // "--dataflow", "--strict"

@@ -5,6 +5,8 @@
 #include <fmt/format.h>
 
 #include <catch2/catch.hpp>
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -81,15 +83,26 @@ TEST_CASE("docs/sweeps.md: the GNU parallel and the Slurm array sweeps merge int
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   const std::string single = file_contents(one.dir.file("single/sweep.csv"));
-  CHECK_THAT(single, Catch::Contains("\n# sweep vary: dyn.k=20:200:20\n"));
+  CHECK_THAT(single, Catch::Contains("\n# sweep vary: dyn.Jm_hat=0.006:0.018:0.002\n"));
+  // The example measures something: its figure moves by more than half across the variants (the
+  // emulation error with the inertia estimate off, against it right).
+  double lo = 1e300, hi = 0;
+  for (const auto& line : csv_lines(single))
+    if (!line.empty() && std::isdigit(static_cast<unsigned char>(line[0]))) {
+      const auto cells = split_at(line, ',');
+      const double v = std::stod(cells[cells.size() - 2]);
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  CHECK(hi > 1.5 * lo);
 
   Workdir gnu;
   r = gnu.run(parallel);
   INFO(r.out + r.err);
   REQUIRE(r.exit_code == 0);
-  CHECK(file_contents(gnu.dir.file("out/k_kp/sweep.csv")) == single);
-  CHECK(file_contents(gnu.dir.file("out/k_kp/sweep.svg")) == file_contents(one.dir.file("single/sweep.svg")));
-  CHECK(fs::exists(gnu.dir.file("out/k_kp/shard8/shard.txt")));
+  CHECK(file_contents(gnu.dir.file("out/jm_h/sweep.csv")) == single);
+  CHECK(file_contents(gnu.dir.file("out/jm_h/sweep.svg")) == file_contents(one.dir.file("single/sweep.svg")));
+  CHECK(fs::exists(gnu.dir.file("out/jm_h/shard8/shard.txt")));
 
   // Slurm: the array's range from its #SBATCH line, each task's variables as Slurm sets them.
   std::smatch m;
@@ -111,5 +124,5 @@ TEST_CASE("docs/sweeps.md: the GNU parallel and the Slurm array sweeps merge int
   r = cluster.run(*merge);
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
-  CHECK(file_contents(cluster.dir.file("out/k_kp/sweep.csv")) == single);
+  CHECK(file_contents(cluster.dir.file("out/jm_h/sweep.csv")) == single);
 }
