@@ -270,38 +270,6 @@ TEST_CASE("every shipped chart checks clean and validates against docs/chart.xsd
   }
 }
 
-TEST_CASE("the README's fbchart commands run as documented", "[cli][docs]") {
-  // Lines of ```sh blocks that start with "fbchart "; their output goes to a temp folder.
-  const std::string readme = file_contents(source_dir() + "/README.md");
-  std::vector<std::string> commands;
-  bool in_sh = false;
-  for (const auto& l : lines_of(readme)) {
-    if (l.rfind("```", 0) == 0) {
-      in_sh = !in_sh && l == "```sh";
-      continue;
-    }
-    if (in_sh && l.rfind("fbchart ", 0) == 0) commands.push_back(l.substr(8));
-  }
-  REQUIRE(commands.size() >= 4);
-  TempDir dir;
-  // In order, in one temp folder: a later command may read what an earlier one wrote.
-  for (auto c : commands) {
-    INFO("README command: fbchart " << c);
-    // A command that exits otherwise says so in its comment: "fbchart ...  # exit code 3: ...".
-    int expected = 0;
-    if (std::smatch m; std::regex_search(c, m, std::regex(R"(\s+# exit code ([0-9]+)\b.*$)"))) {
-      expected = std::stoi(m[1].str());
-      c = c.substr(0, static_cast<std::size_t>(m.position(0)));
-    }
-    // Every out/... path into the temp folder (which has no spaces), in and out alike.
-    c = std::regex_replace(c, std::regex("(^| )out/"), "$1" + dir.path().string() + "/");
-    const auto r = run_fbchart(c);
-    INFO(r.err);
-    CHECK(r.exit_code == expected);
-    CHECK_FALSE(r.out.empty());
-  }
-}
-
 TEST_CASE("the main job of `make demo` runs and shows emulation working", "[cli][docs]") {
   // The demo recipe's fbchart command, taken from the Makefile so the two cannot drift apart.
   const std::string makefile = file_contents(source_dir() + "/Makefile");

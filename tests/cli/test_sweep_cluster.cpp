@@ -124,5 +124,5 @@ TEST_CASE("docs/sweeps.md: the GNU parallel and the Slurm array sweeps merge int
   r = cluster.run(*merge);
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
-  CHECK(file_contents(cluster.dir.file("out/jm_h/sweep.csv")) == single);
+  CHECK(file_contents(cluster.dir.file("out/slurm/sweep.csv")) == single);
 }
