@@ -125,6 +125,11 @@ const CommandRegistration reg{
        cmd.add_option("--program", a->opt.program, "import this program only (needed when no task names one)");
        cmd.add_option("--sampling", a->opt.sampling, "cycle time of a program no task runs (default 10ms)");
        cmd.add_flag("--partial", a->opt.partial, "import what can be mapped, each skipped item a warning");
+       cmd.add_option("--order", a->opt.order,
+                      "run sequence of blocks without executionOrderId: auto (the writing tool's rule), file "
+                      "(Beremiz since 2022-10-28, OpenPLC Editor), sheet (Beremiz before)")
+           .one_of({"auto", "file", "sheet"})
+           .capture_default_str();
        cmd.add_flag("--mapping,--markdown", a->mapping,
                     "print the IEC standard functions and the free blocks they become (a Markdown table)");
        cmd.add_flag("--force", a->force, "overwrite the output files");

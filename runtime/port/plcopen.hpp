@@ -24,6 +24,10 @@ struct PlcopenImportOptions {
   std::string program;                   // the program to import when no task names one
   std::string sampling = "10ms";         // its cycle when no task gives one (said as a warning)
   bool partial = false;                  // skip what cannot be mapped, each as a warning
+  // The run sequence of an FBD body without executionOrderId: "auto" (the rule of the tool and
+  // version that wrote the file, docs/porting.md), "file" (the file's order: Beremiz since
+  // 2022-10-28, the OpenPLC Editor of 2024) or "sheet" (top to bottom, left to right: Beremiz before).
+  std::string order = "auto";
 };
 
 // Where a line of a written file came from in the PLCopen file.

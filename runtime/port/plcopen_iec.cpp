@@ -27,6 +27,10 @@ std::string typed(std::string_view base, std::optional<DataType> t) {
     case DataType::REAL: return std::string(base);
     case DataType::INT: return std::string(base) + "_I";
     case DataType::DINT: return std::string(base) + "_D";
+    case DataType::SINT: return std::string(base) + "_SI";
+    case DataType::USINT: return std::string(base) + "_US";
+    case DataType::UINT: return std::string(base) + "_UI";
+    case DataType::UDINT: return std::string(base) + "_UD";
     default: return {};
   }
 }
@@ -181,14 +185,14 @@ std::optional<Recipe> recipe(std::string_view name, std::optional<DataType> t, c
   auto need = [&](std::size_t count) { return ins.size() == count; };
   auto numeric = [&](std::string_view base) -> std::optional<Recipe> {
     const std::string ty = typed(base, t);
-    if (ty.empty()) return fail(why, fmt::format("{} on {}: no free block (REAL, INT and DINT only)", n, type_text(t)));
+    if (ty.empty()) return fail(why, fmt::format("{} on {}: no free block (REAL, SINT, USINT, INT, UINT, DINT and UDINT only)", n, type_text(t)));
     return Recipe{{{ty, "", {}}}, {}, {}, {}};
   };
   if (n == "ADD" || n == "MUL" || n == "MAX" || n == "MIN") {
     if (ins.size() < 2) return fail(why, fmt::format("{} needs two inputs or more, it has {}", n, ins.size()));
     const std::string base = n == "MAX" ? "MAS" : n == "MIN" ? "MIS" : n;
     const std::string ty = typed(base, t);
-    if (ty.empty()) return fail(why, fmt::format("{} on {}: no free block (REAL, INT and DINT only)", n, type_text(t)));
+    if (ty.empty()) return fail(why, fmt::format("{} on {}: no free block (REAL, SINT, USINT, INT, UINT, DINT and UDINT only)", n, type_text(t)));
     return extensible(ty, "X", "Y", ins);
   }
   if (n == "AND" || n == "OR" || n == "XOR") {
@@ -412,6 +416,53 @@ std::optional<double> duration_ns(std::string_view s, std::string* why) {
 }
 
 }  // namespace
+
+std::optional<double> interval_ns(std::string_view text, std::string* why) {
+  const std::string u = upper(text);
+  if (u.rfind("P", 0) != 0) {
+    std::string w;
+    const auto lit = parse_literal(text, &w);
+    if (!lit || !lit->time) {
+      if (why) *why = fmt::format("'{}' is not a cycle time: write T#10ms (or, as CODESYS does, PT0.01S)", text);
+      return std::nullopt;
+    }
+    return std::stod(lit->text) * 1e9;
+  }
+  // xs:duration: P [nD] [T [nH] [nM] [nS]], the seconds with a fraction.
+  double ns = 0;
+  bool in_time = false, any = false;
+  for (std::size_t k = 1; k < u.size();) {
+    if (u[k] == 'T' && !in_time) {
+      in_time = true;
+      ++k;
+      continue;
+    }
+    std::size_t e = k;
+    while (e < u.size() && (std::isdigit(static_cast<unsigned char>(u[e])) || u[e] == '.')) ++e;
+    if (e == k || e == u.size()) break;
+    const double v = std::stod(u.substr(k, e - k));
+    const char unit = u[e];
+    double f = 0;
+    if (!in_time && unit == 'D') f = 86400e9;
+    else if (in_time && unit == 'H') f = 3600e9;
+    else if (in_time && unit == 'M') f = 60e9;
+    else if (in_time && unit == 'S') f = 1e9;
+    if (f == 0) {
+      if (why)
+        *why = fmt::format("'{}' is not a cycle time: an XML duration of days, hours, minutes and seconds "
+                           "(PT0.05S) has no '{}' {}",
+                           text, unit, in_time ? "after T" : "before T");
+      return std::nullopt;
+    }
+    ns += v * f;
+    any = true;
+    k = e + 1;
+    if (k == u.size()) return ns;
+  }
+  if (why && any) *why = fmt::format("'{}' is not a cycle time: malformed XML duration (write PT0.05S)", text);
+  if (why && !any) *why = fmt::format("'{}' is not a cycle time: an XML duration names a span (PT0.05S)", text);
+  return std::nullopt;
+}
 
 std::optional<Literal> parse_literal(std::string_view text, std::string* why) {
   Literal lit;

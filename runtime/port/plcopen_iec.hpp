@@ -77,6 +77,11 @@ std::string upper(std::string_view s);
 bool looks_literal(std::string_view text);
 std::optional<Literal> parse_literal(std::string_view text, std::string* why);
 
+// A task's interval in ns: IEC's T#20ms / t#1.5s, or the XML Schema duration CODESYS writes
+// (PT0.05S, PT1M30S, P1DT2H). nullopt, with why, for anything else, years or months (no fixed length),
+// or a negative span.
+std::optional<double> interval_ns(std::string_view text, std::string* why);
+
 // The markdown table of docs/porting.md.
 std::string mapping_markdown();
 

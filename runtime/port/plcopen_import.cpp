@@ -153,6 +153,9 @@ struct Body {
   std::map<std::string, int> copy_of;           // variable -> the node that holds it between cycles
   std::map<int, std::vector<int>> copies_at;    // place -> those nodes, run there
   std::set<int> emitted_copies;
+  // Where the nodes of each place begin in the chart's sequence, once emitted: a copy made later
+  // (for an output read at the end) for a place already emitted goes in there.
+  std::map<int, std::size_t> place_pos;
   int current = 0;                              // the place being built
   std::map<std::string, Val> var_cache;
   std::set<std::string> resolving;
@@ -192,6 +195,18 @@ struct Importer {
       if (g.name == n) return &g;
     return nullptr;
   }
+  std::set<const Var*> unknown_type_reported;
+  // Whether an operand of block e reads a variable of a type the file declares nowhere.
+  bool reads_undeclared_type(Body& b, const Elem* e) {
+    for (const auto& pin : e->inputs) {
+      if (pin.links.size() != 1) continue;
+      const auto src = b.by_id.find(pin.links[0].ref);
+      if (src == b.by_id.end() || src->second->kind != ElemKind::InVariable) continue;
+      const Var* v = var_of(b, src->second->expression);
+      if (v && v->derived && !p.pou(v->type) && !iec::is_standard(upper(v->type))) return true;
+    }
+    return false;
+  }
   std::string global_list(const std::string& n) const {
     const auto it = p.global_list.find(n);
     return it == p.global_list.end() ? std::string() : it->second;
@@ -210,10 +225,12 @@ struct Importer {
   }
 
   std::string type_problem(const Var& v) {
-    if (v.array_or_struct) return fmt::format("variable '{}': {} types have no equivalent in a chart", v.name, v.type);
-    return fmt::format("variable '{}': type {} is not one fbchart has (BOOL, INT, DINT, REAL, LREAL, and TIME as "
-                       "REAL seconds)",
-                       v.name, v.type);
+    const std::string declared = v.alias.empty() ? "" : fmt::format(" (its type {} is declared as {})", v.alias, v.type);
+    if (v.array_or_struct)
+      return fmt::format("variable '{}'{}: {} types have no equivalent in a chart", v.name, declared, v.type);
+    return fmt::format("variable '{}'{}: type {} is not one fbchart has (BOOL, SINT, USINT, INT, UINT, DINT, UDINT, "
+                       "BYTE, WORD, DWORD, REAL, LREAL, and TIME as REAL seconds)",
+                       v.name, declared, v.type);
   }
 
   // ---- the variables a body sees ----
@@ -252,7 +269,10 @@ struct Importer {
 
   // The value a block at place `reader` reads from variable `expr`: what was assigned to it, or
   // where the assignment comes later in the cycle, the previous cycle's.
-  Val resolve_var(Body& b, const std::string& expr, const SourceLoc& at, int reader) {
+  // held: the reader is an assignment (out := cnt), whose variable holds the value as of its place
+  // in the cycle; a block that writes it later must not be read directly then (a chart's output
+  // shows a slot as the cycle ends), but through a copy taken at that place.
+  Val resolve_var(Body& b, const std::string& expr, const SourceLoc& at, int reader, bool held = false) {
     Val base = var_value(b, expr, at);
     const auto w = b.write_after.find(expr);
     if (base.k == Val::K::None || !is_identifier(expr) || w == b.write_after.end() || w->second <= reader) return base;
@@ -274,6 +294,22 @@ struct Importer {
       starts_as(fbc::parse_literal(base.text, *t, "", &why).value_or(0), "the constant assigned to it");
       return base;
     }
+    if (base.k == Val::K::Node && b.chart->nodes[static_cast<std::size_t>(base.node)].rank >= reader && held) {
+      // An assignment before its source block runs holds the previous cycle's value: a copy taken
+      // at the assignment's place, which the block then overwrites only for later readers.
+      const Node& src = b.chart->nodes[static_cast<std::size_t>(base.node)];
+      double start = 0;
+      if (src.bt)
+        for (const auto& ps : src.bt->pins)
+          if (ps.name == base.pin) start = ps.init;
+      starts_as(start, "the block output assigned to it");
+      const int copy = copy_node(b, fmt::format("{}@{}", expr, reader), base, reader, at);
+      if (copy < 0) return {};
+      Val out = base;
+      out.node = copy;
+      out.pin = base.type == DataType::BOOL ? "Q" : "Y";
+      return out;
+    }
     if (base.k == Val::K::Node && b.chart->nodes[static_cast<std::size_t>(base.node)].rank >= reader) {
       // Its block runs at or after the reader: reading that block is reading the previous cycle.
       const Node& src = b.chart->nodes[static_cast<std::size_t>(base.node)];
@@ -281,6 +317,18 @@ struct Importer {
       if (src.bt)
         for (const auto& ps : src.bt->pins)
           if (ps.name == base.pin) start = ps.init;
+      // A variable that starts at 0 where the block output starts elsewhere (osc := NOT(osc), osc
+      // FALSE, NOT's Q starting at 1): the reader reads a copy taken where the assignment stands,
+      // which starts at 0 as the variable does, so the first cycle sees the variable's initial value.
+      std::string why;
+      if (const auto iv = fbc::parse_literal(init, *t, "", &why); iv && *iv == 0 && start != 0) {
+        const int copy = copy_node(b, expr, base, w->second, at);
+        if (copy < 0) return {};
+        Val out = base;
+        out.node = copy;
+        out.pin = base.type == DataType::BOOL ? "Q" : "Y";
+        return out;
+      }
       starts_as(start, "the block output assigned to it");
       return base;
     }
@@ -308,14 +356,26 @@ struct Importer {
     }
     const int saved = b.current;
     b.current = place;
-    const int n = add_node(b, type, b.prefix + var + "_held", at);
+    // var may carry its place ("cnt@0", a copy for one assignment): the block is named for the variable.
+    const int n = add_node(b, type, b.prefix + var.substr(0, var.find('@')) + "_held", at);
     b.current = saved;
     Node& node = b.chart->nodes[static_cast<std::size_t>(n)];
     node.pins.push_back({type == "BSW" ? "I0" : "X0", v});
     node.pin_locs.push_back(at);
-    node.comment = fmt::format("holds '{}' as assigned, for the blocks that read it earlier in the cycle", var);
+    node.comment = var.find('@') == std::string::npos
+                       ? fmt::format("holds '{}' as assigned, for the blocks that read it earlier in the cycle", var)
+                       : fmt::format("'{}' as it was before this cycle's assignment, where an assignment reads it "
+                                     "before its block runs",
+                                     var.substr(0, var.find('@')));
     b.copy_of[var] = n;
     b.copies_at[place].push_back(n);
+    if (const auto at_place = b.place_pos.find(place); at_place != b.place_pos.end()) {
+      // Its place has run already: it goes where that place's nodes begin in the sequence.
+      auto& seq = b.chart->sequence;
+      seq.insert(seq.begin() + static_cast<std::ptrdiff_t>(at_place->second), n);
+      b.emitted_copies.insert(n);
+      for (auto it = std::next(at_place); it != b.place_pos.end(); ++it) ++it->second;
+    }
     return n;
   }
 
@@ -357,9 +417,11 @@ struct Importer {
       return {};
     }
     if (v->derived) {
-      problem(at, fmt::format("'{}' is an instance of function block '{}', not a value: read one of its outputs "
-                              "('{}.<output>')",
-                              expr, v->type, expr));
+      // A type declared nowhere was said at its declaration; an instance is no value.
+      if (p.pou(v->type) || iec::is_standard(upper(v->type)))
+        problem(at, fmt::format("'{}' is an instance of function block '{}', not a value: read one of its outputs "
+                                "('{}.<output>')",
+                                expr, v->type, expr));
       return {};
     }
     bool time = false;
@@ -412,7 +474,8 @@ struct Importer {
           problem(w->loc, fmt::format("assignment to '{}' has {} connections; it needs one", expr, w->in.links.size()));
         } else {
           const auto when = wb.write_after.find(expr);
-          out = resolve_link(wb, w->in.links[0], when == wb.write_after.end() ? kEndOfCycle : when->second);
+          out = resolve_link(wb, w->in.links[0], when == wb.write_after.end() ? kEndOfCycle : when->second,
+                             /*held=*/true);
           if (out.k == Val::K::Node && wb.chart != b.chart) {
             problem(at, fmt::format("'{}' is written inside function block '{}' and read outside it", expr, wb.pou->name));
             out = {};
@@ -475,7 +538,7 @@ struct Importer {
   }
 
   // The value on a connection: a block's output, a variable, a connector's.
-  Val resolve_link(Body& b, const plc::Link& l, int reader) {
+  Val resolve_link(Body& b, const plc::Link& l, int reader, bool held = false) {
     const auto it = b.by_id.find(l.ref);
     if (it == b.by_id.end()) {
       problem(l.loc, fmt::format("refLocalId {} names no element of POU '{}'", l.ref, b.pou->name));
@@ -489,12 +552,12 @@ struct Importer {
           problem(e->loc, fmt::format("negated inVariable '{}': negate the block input instead", e->expression));
           return {};
         }
-        return resolve_var(b, e->expression, e->loc, reader);
+        return resolve_var(b, e->expression, e->loc, reader, held);
       case ElemKind::InOutVariable:
-        if (e->in.links.size() == 1) return resolve_link(b, e->in.links[0], reader);
-        return resolve_var(b, e->expression, e->loc, reader);
+        if (e->in.links.size() == 1) return resolve_link(b, e->in.links[0], reader, held);
+        return resolve_var(b, e->expression, e->loc, reader, held);
       case ElemKind::Connector:  // CODESYS's CFC wires through connectors readers name directly
-        if (e->in.links.size() == 1) return resolve_link(b, e->in.links[0], reader);
+        if (e->in.links.size() == 1) return resolve_link(b, e->in.links[0], reader, held);
         problem(e->loc, fmt::format("connector '{}' needs one connection", e->name));
         return {};
       case ElemKind::Continuation: {
@@ -507,7 +570,7 @@ struct Importer {
           problem(c->second->loc, fmt::format("connector '{}' needs one connection", e->name));
           return {};
         }
-        return resolve_link(b, c->second->in.links[0], reader);
+        return resolve_link(b, c->second->in.links[0], reader, held);
       }
       default:
         problem(l.loc, fmt::format("a connection reads <{}> (localId {}), which gives no value", e->tag, l.ref));
@@ -603,7 +666,8 @@ struct Importer {
       const auto pt = link_type(b, pin.links[0], &lit_int, &untyped);
       integer = integer || lit_int;
       if (pt && !t) t = pt;
-      if (pt && untyped && !lit_int && !real_literal) real_literal = &pin;  // 0.5: a REAL or an LREAL
+      // 0.5: a REAL or an LREAL (TRUE and FALSE are untyped too, but BOOL)
+      if (pt && untyped && !lit_int && *pt != DataType::BOOL && !real_literal) real_literal = &pin;
       // Two operands of their own types that differ: IEC has no such call (ADD of INT and REAL).
       if (pt && !untyped && !iec::is_function_block(name)) {
         if (!first_typed) {
@@ -769,6 +833,10 @@ struct Importer {
       return;
     }
     auto r = iec::recipe(t, operand, formals, &why);
+    if (!r && !operand && reads_undeclared_type(b, e)) {  // said once, at the variable's declaration
+      x.failed = true;
+      return;
+    }
     if (!r && !operand) {
       // Say what the operands are, so the user sees which type fbchart lacks.
       std::string what;
@@ -992,6 +1060,7 @@ struct Importer {
   void emit_all(Body& b) {
     for (std::size_t j = 0; j < b.order.size(); ++j) {
       b.current = static_cast<int>(j);
+      b.place_pos[static_cast<int>(j)] = b.chart->sequence.size();
       emit(b, b.order[j]);
       emit_copies(b, static_cast<int>(j) + 1);
     }
@@ -1124,11 +1193,14 @@ struct Importer {
                                    e.tag));
     }
     // Only a call can compute something; an instance never called is an unused declaration.
+    // A type declared nowhere is neither a data type nor a function block: never guessed, never dropped.
     for (const auto& v : pou.vars)
-      if (v.derived && !iec::is_standard(upper(v.type)) && !p.pou(v.type) && !b.instance_elem.count(v.name))
-        d.warning(v.loc, fmt::format("variable '{}': function block type '{}' is neither an IEC standard one nor "
-                                     "declared in this file; the body never calls it, so it is left out",
-                                     v.name, v.type));
+      if (v.derived && !iec::is_standard(upper(v.type)) && !p.pou(v.type) && !b.instance_elem.count(v.name) &&
+          unknown_type_reported.insert(&v).second)
+        problem(v.loc, fmt::format("variable '{}': type '{}' is declared nowhere in the file: no <dataType> of that "
+                                   "name, no function block, no IEC standard one; declare it (TYPE {} : INT in "
+                                   "<dataTypes>) or import the library that has it",
+                                   v.name, v.type, v.type));
     report_unused(pou, b);
     order_body(b);
   }
@@ -1179,6 +1251,36 @@ struct Importer {
   // sheet order (top to bottom, left to right, then the file's order), each first running the
   // blocks its value comes from through wires, then the blocks nothing reads. A variable is
   // assigned where its assignment stands, so a block before it reads the previous cycle's value.
+  // Which rule orders a body's blocks where executionOrderId does not (docs/porting.md, "Run
+  // sequence"): CODESYS's networks; Beremiz's sheet order up to its Python 3 port of 2022-10-28
+  // (commit 8b360aee, whose comparator, operator.eq under cmp_to_key, never says "less" and so
+  // leaves the file's order), the file's order since, and in the OpenPLC Editor of 2024 built on it.
+  enum class Rule { Codesys, Sheet, File };  // Codesys: numbered strictly, else networks in file order (fbchart too)
+  Rule order_rule(std::string* why) const {
+    if (opt.order == "sheet" || opt.order == "file") {
+      *why = "--order " + opt.order;
+      return opt.order == "sheet" ? Rule::Sheet : Rule::File;
+    }
+    if (p.product == "fbchart") {  // its export numbers every element, in the chart's run sequence
+      *why = "written by fbchart, which numbers each element in its run sequence";
+      return Rule::Codesys;
+    }
+    if (upper(p.product + " " + p.product_version).find("CODESYS") != std::string::npos) {
+      *why = "written by CODESYS (its fileHeader), which runs a body's networks in their order";
+      return Rule::Codesys;
+    }
+    if (!p.saved.empty() && p.saved < "2022-10-28") {
+      *why = fmt::format("saved {}, when Beremiz still ran them in sheet order (top to bottom, left to right); "
+                         "--order file for today's Beremiz",
+                         p.saved.substr(0, 10));
+      return Rule::Sheet;
+    }
+    *why = fmt::format("{}, so as Beremiz since 2022-10-28 and the OpenPLC Editor run them: in the file's order "
+                       "(--order sheet for an older Beremiz)",
+                       p.saved.empty() ? "the file has no date" : "saved " + p.saved.substr(0, 10));
+    return Rule::File;
+  }
+
   void order_body(Body& b) {
     const Pou& pou = *b.pou;
     std::vector<const Elem*> blocks, writes;
@@ -1186,18 +1288,21 @@ struct Importer {
       if (e.kind == ElemKind::Block) blocks.push_back(&e);
       if (e.kind == ElemKind::OutVariable || e.kind == ElemKind::InOutVariable) writes.push_back(&e);
     }
+    std::string why;
+    const Rule rule = order_rule(&why);
+    // CODESYS numbers every element of a CFC body; Beremiz runs its numbered elements (> 0) first.
     std::set<long> ids;
-    bool numbered = !blocks.empty();
+    bool numbered = !blocks.empty() && rule == Rule::Codesys;
     for (const Elem* e : blocks) numbered = numbered && e->exec_order >= 0 && ids.insert(e->exec_order).second;
     for (const Elem* e : writes)
       if (e->exec_order >= 0) numbered = numbered && ids.insert(e->exec_order).second;
     numbered = numbered && !(ids.size() == 1 && *ids.begin() == 0 && blocks.size() > 1);
-    if (!numbered && blocks.size() > 1 && !order_note) {
-      d.note(pou.body_loc, fmt::format("POU '{}': the blocks carry no executionOrderId of their own, so they run as "
-                                       "Beremiz runs them: each assignment in sheet order (top to bottom, left to "
-                                       "right, then the file's order, which is CODESYS's network order), after the "
-                                       "blocks its value is wired from",
-                                       pou.name));
+    const bool unnumbered = std::any_of(blocks.begin(), blocks.end(), [](const Elem* e) { return e->exec_order <= 0; }) ||
+                            std::any_of(writes.begin(), writes.end(), [](const Elem* e) { return e->exec_order <= 0; });
+    if (!numbered && unnumbered && blocks.size() + writes.size() > 2 && !order_note) {
+      d.note(pou.body_loc, fmt::format("POU '{}': blocks without an executionOrderId run by the rule of the tool that "
+                                       "wrote the file: {}; each assignment after the blocks its value is wired from",
+                                       pou.name, why));
       order_note = true;
     }
     std::set<const Elem*> stack;
@@ -1238,8 +1343,22 @@ struct Importer {
         if (w->exec_order < 0 && !b.write_after.count(w->expression)) b.write_after[w->expression] = static_cast<int>(b.order.size());
       return;
     }
-    std::stable_sort(writes.begin(), writes.end(), sheet);
-    std::stable_sort(blocks.begin(), blocks.end(), sheet);
+    // Beremiz's PLCGenerator: the elements numbered above 0 by their number, then the assignments,
+    // then the blocks nothing assigned pulled in, each list in sheet or file order.
+    std::vector<const Elem*> first;
+    if (rule != Rule::Codesys) {
+      for (const auto* list : {&writes, &blocks})
+        for (const Elem* e : *list)
+          if (e->exec_order > 0) first.push_back(e);
+      std::stable_sort(first.begin(), first.end(), [](auto* x, auto* y) { return x->exec_order < y->exec_order; });
+      std::erase_if(writes, [](const Elem* e) { return e->exec_order > 0; });
+      std::erase_if(blocks, [](const Elem* e) { return e->exec_order > 0; });
+    }
+    if (rule != Rule::File) {
+      std::stable_sort(writes.begin(), writes.end(), sheet);
+      std::stable_sort(blocks.begin(), blocks.end(), sheet);
+    }
+    for (const Elem* e : first) e->kind == ElemKind::Block ? pull(e) : assign(e);
     for (const Elem* w : writes) assign(w);
     for (const Elem* e : blocks) pull(e);
   }
@@ -1530,13 +1649,14 @@ struct Importer {
     std::stable_sort(sorted.begin(), sorted.end(), [](auto* a, auto* b) { return a->priority < b->priority; });
     std::set<int> taken;
     for (const auto* t : sorted) {
-      std::string iv = t->interval;
-      const auto lit = iec::parse_literal(iv, nullptr);
-      if (!lit || !lit->time || std::stod(lit->text) <= 0) {
-        problem(t->loc, fmt::format("task '{}': interval '{}' is not a cycle time (write T#10ms)", t->name, t->interval));
+      std::string why;
+      const auto span = iec::interval_ns(t->interval, &why);
+      if (!span || *span <= 0) {
+        problem(t->loc, fmt::format("task '{}': {}", t->name,
+                                    span ? fmt::format("interval '{}' is no positive cycle time", t->interval) : why));
         continue;
       }
-      const auto ns = static_cast<std::int64_t>(std::llround(std::stod(lit->text) * 1e9));
+      const auto ns = static_cast<std::int64_t>(std::llround(*span));
       intervals.push_back(ns);
       int number = static_cast<int>(c.groups.size()) + 1;
       if (t->name.rfind("group", 0) == 0 && is_identifier(t->name) && std::all_of(t->name.begin() + 5, t->name.end(), ::isdigit) &&
@@ -1553,8 +1673,8 @@ struct Importer {
     for (const auto* a : sorted)
       for (const auto* b : sorted)
         if (group_of_task.count(a) && group_of_task.count(b) && a->priority < b->priority) {
-          const auto ia = iec::parse_literal(a->interval, nullptr), ib = iec::parse_literal(b->interval, nullptr);
-          if (ia && ib && std::stod(ia->text) > std::stod(ib->text))
+          const auto ia = iec::interval_ns(a->interval, nullptr), ib = iec::interval_ns(b->interval, nullptr);
+          if (ia && ib && *ia > *ib)
             d.warning(a->loc, fmt::format("task '{}' has a higher priority than the faster task '{}': where both are due "
                                           "IEC runs '{}' first, fbchart the faster group",
                                           a->name, b->name, a->name));

@@ -125,6 +125,26 @@ struct Reader {
     if (n == "derived") {
       v.type = t.attribute("name").value();
       v.derived = true;
+      // A <dataTypes> name is no function block: its base type, through aliases of aliases.
+      for (int depth = 0; depth < 16; ++depth) {
+        const auto it = p.data_types.find(iec::upper(v.type));
+        if (it == p.data_types.end()) break;
+        if (v.alias.empty()) v.alias = it->second.name;
+        v.derived = false;
+        if (it->second.elementary) {
+          v.type = it->second.base;
+          break;
+        }
+        if (!p.data_types.count(iec::upper(it->second.base)) && it->second.base != it->second.name) {
+          const bool kind = it->second.base == "array" || it->second.base == "struct" || it->second.base == "enum" ||
+                            it->second.base == "pointer";
+          v.type = it->second.base;
+          v.array_or_struct = kind;
+          v.derived = !kind && it->second.base != "string" && it->second.base != "wstring";
+          break;
+        }
+        v.type = it->second.base;
+      }
     } else if (n == "array" || n == "struct" || n == "pointer" || n == "enum" || n == "subrangeSigned" ||
                n == "subrangeUnsigned") {
       v.type = std::string(n);
@@ -308,7 +328,11 @@ struct Reader {
       task.single = t.attribute("single").value();
       task.priority = t.attribute("priority").as_int();
       task.loc = at(t);
-      for (const auto& i : children(t, "pouInstance")) task.instances.push_back({i.attribute("name").value(), i.attribute("typeName").value()});
+      // CODESYS writes a program's instance with typeName="": its name is the program's.
+      for (const auto& i : children(t, "pouInstance"))
+        task.instances.push_back({i.attribute("name").value(), *i.attribute("typeName").value()
+                                                                   ? i.attribute("typeName").value()
+                                                                   : i.attribute("name").value()});
       p.tasks.push_back(std::move(task));
     }
     // Program instances outside any task (pouInstance directly in the resource) run in no task.
@@ -349,11 +373,34 @@ struct Reader {
     p.schema = ns.find("tc6_0201") != std::string::npos ? "2.01" : "2.00";
     p.loc = at(project);
     p.name = child(project, "contentHeader").attribute("name").value();
+    const auto file_header = child(project, "fileHeader");
+    p.product = file_header.attribute("productName").value();
+    p.product_version = file_header.attribute("productVersion").value();
+    p.saved = child(project, "contentHeader").attribute("modificationDateTime").value();
+    if (p.saved.empty()) p.saved = file_header.attribute("creationDateTime").value();
     // The project's description: contentHeader's Comment (the schema's place), else a documentation.
     const auto header = child(project, "contentHeader");
     p.chart_doc = child(header, "Comment") ? one_line(child(header, "Comment").text().get()) : documentation(header);
     add_data(project, nullptr);
     const auto types = child(project, "types");
+    for (const auto& list : children(types, "dataTypes"))
+      for (const auto& dt : children(list, "dataType")) {
+        Project::DataTypeDecl decl{dt.attribute("name").value(), {}, false, at(dt)};
+        const auto base = child(dt, "baseType").first_child();
+        const std::string_view kind = local(base);
+        if (kind == "derived") decl.base = base.attribute("name").value();
+        else if (kind == "subrangeSigned" || kind == "subrangeUnsigned") {
+          decl.base = local(child(base, "baseType").first_child());  // its range is not kept: a note says so
+          decl.elementary = true;
+        } else if (kind == "array" || kind == "struct" || kind == "enum" || kind == "pointer" || kind == "string" ||
+                   kind == "wstring") {
+          decl.base = std::string(kind);
+        } else {
+          decl.base = std::string(kind);
+          decl.elementary = true;
+        }
+        p.data_types[iec::upper(decl.name)] = std::move(decl);
+      }
     for (const auto& pous : children(types, "pous"))
       for (const auto& e : children(pous, "pou")) read_pou(e);
     for (const auto& cs : children(child(project, "instances"), "configurations"))

@@ -21,6 +21,7 @@ struct Var {
   std::string type;     // "REAL", "BOOL", ...; for a function block instance its type name
   bool derived = false; // type is a user or standard function block (<derived name="..."/>)
   bool array_or_struct = false;
+  std::string alias;    // the <dataTypes> name it was declared with (HMI_INT), where `type` is its base (INT)
   std::string initial;  // the initial value's text, empty if none
   bool constant = false;
   VarKind kind = VarKind::Local;
@@ -112,7 +113,18 @@ struct Project {
   std::vector<Var> globals;  // of every resource and configuration
   std::map<std::string, std::string> global_list;  // global name -> its globalVars name ("inputs", ...)
   std::vector<Unknown> unknown;  // addData and pragmas the importer must not ignore silently
+  // <dataTypes> by name, upper case: what each is ("INT" for TYPE HMI_INT : INT, "enum", "struct", ...).
+  struct DataTypeDecl {
+    std::string name, base;  // base: an elementary type, a derived name, or the kind (array, struct, enum ...)
+    bool elementary = false;
+    SourceLoc loc;
+  };
+  std::map<std::string, DataTypeDecl> data_types;
   std::int64_t base_clock_ns = 0;  // fbchart's addData
+  // Who wrote it: fileHeader's productName and productVersion ("CODESYS", "CODESYS V3.5 SP14"; Beremiz
+  // and the OpenPLC Editor write the user's own product there), and when it was last saved
+  // (contentHeader's modificationDateTime, else fileHeader's creationDateTime: "2024-11-04T10:03:17").
+  std::string product, product_version, saved;
   std::string chart_doc;
   SourceLoc loc;
 

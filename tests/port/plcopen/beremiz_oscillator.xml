@@ -1,0 +1,12 @@
+<?xml version='1.0' encoding='utf-8'?>
+<project xmlns="http://www.plcopen.org/xml/tc6_0201" xmlns:xhtml="http://www.w3.org/1999/xhtml">
+  <fileHeader companyName="Unknown" productName="Unnamed" productVersion="1" creationDateTime="2024-05-21T14:02:11"/>
+  <contentHeader name="Unnamed" modificationDateTime="2024-05-21T14:47:53"><coordinateInfo><fbd><scaling x="10" y="10"/></fbd><ld><scaling x="10" y="10"/></ld><sfc><scaling x="10" y="10"/></sfc></coordinateInfo></contentHeader>
+  <types><dataTypes></dataTypes><pous><pou name="program0" pouType="program"><interface><localVars><variable name="osc"><type><BOOL/></type><initialValue><simpleValue value="FALSE"/></initialValue></variable></localVars></interface>
+  <body><FBD>
+<inVariable localId="1" height="30" width="50"><position x="10" y="10"/><connectionPointOut><relPosition x="50" y="15"/></connectionPointOut><expression>osc</expression></inVariable>
+<block localId="2" typeName="NOT" height="60" width="60"><position x="100" y="20"/><inputVariables><variable formalParameter="IN"><connectionPointIn><relPosition x="0" y="30"/><connection refLocalId="1"><position x="100" y="50"/><position x="60" y="50"/></connection></connectionPointIn></variable></inputVariables><inOutVariables/><outputVariables><variable formalParameter="OUT"><connectionPointOut><relPosition x="60" y="30"/></connectionPointOut></variable></outputVariables></block>
+<outVariable localId="3" height="30" width="50"><position x="300" y="30"/><connectionPointIn><relPosition x="0" y="15"/><connection refLocalId="2" formalParameter="OUT"><position x="300" y="45"/><position x="200" y="45"/></connection></connectionPointIn><expression>osc</expression></outVariable>
+  </FBD></body></pou></pous></types>
+  <instances><configurations><configuration name="config"><resource name="resource1"><task name="task0" priority="0" interval="T#20ms"><pouInstance name="instance0" typeName="program0"/></task></resource></configuration></configurations></instances>
+</project>

@@ -1,0 +1,131 @@
+// PLCopen import as the writing tool runs it (issue 34): the run sequence by the rule of the tool
+// and version that wrote the file, <dataTypes> aliases, BOOL literals, CODESYS's task form. Each
+// sample in tests/port/plcopen is written in the tool's form; the cycles expected are worked out
+// from the tool's documented rule (the sample README says which), not from fbchart.
+#include <catch2/catch.hpp>
+
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "tests/support/chart_fixture.hpp"
+
+using namespace fbc::testing;
+
+namespace {
+
+std::string plcopen_sample(const std::string& name) { return source_dir() + "/tests/port/plcopen/" + name; }
+
+// Imports `file` (with `options`) into dir/name.xml and runs it for `cycles` of 20 ms, tracing
+// `signals`: each traced row, its cells after the time.
+std::vector<std::vector<std::string>> imported_run(const TempDir& dir, const std::string& name, const std::string& file,
+                                                   const std::string& options, int cycles, const std::string& signals) {
+  auto r = run_fbchart(fmt::format("import plcopen {} {} -o {}", quoted(file), options, quoted(dir.file(name + ".xml"))));
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  r = run_fbchart(fmt::format("run {} --duration {}ms --trace {} -o {}", quoted(dir.file(name + ".xml")), 20 * cycles,
+                              signals, quoted(dir.file(name + "_run"))));
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& line : csv_lines(file_contents(dir.file(name + "_run/trace.csv")))) {
+    if (line.empty() || line[0] == '#' || line.rfind("time", 0) == 0) continue;
+    auto cells = split_at(line, ',');
+    cells.erase(cells.begin());
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+}  // namespace
+
+TEST_CASE("plcopen import: a Beremiz counter runs in today's file order, or in sheet order as Beremiz did before "
+          "2022-10-28",
+          "[port][plcopen][issue34]") {
+  // cnt := ADD(cnt, 1) first in the file, out := cnt above it on the sheet. Beremiz since its
+  // Python 3 port (commit 8b360aee, 2022-10-28) keeps the file's order: out = cnt = n in cycle n.
+  // Before, it sorted by place: out := cnt ran first, so out = n − 1.
+  TempDir dir;
+  const std::string file = plcopen_sample("beremiz_counter.xml");
+  const auto today = imported_run(dir, "today", file, "", 5, "out,cnt");
+  REQUIRE(today.size() == 5);
+  for (int n = 1; n <= 5; ++n) {
+    CHECK(today[n - 1][0] == std::to_string(n));
+    CHECK(today[n - 1][1] == std::to_string(n));
+  }
+  const auto before = imported_run(dir, "sheet", file, "--order sheet", 5, "out,cnt");
+  REQUIRE(before.size() == 5);
+  for (int n = 1; n <= 5; ++n) {
+    CHECK(before[n - 1][0] == std::to_string(n - 1));
+    CHECK(before[n - 1][1] == std::to_string(n));
+  }
+  // The same file saved in 2021 is read by the rule of its time, and the note says why.
+  std::string old = file_contents(file);
+  old.replace(old.find("modificationDateTime=\"2024"), 26, "modificationDateTime=\"2021");
+  const std::string old_file = dir.write("old.xml", old);
+  const auto r = run_fbchart("import plcopen " + quoted(old_file) + " -o " + quoted(dir.file("old_chart.xml")));
+  CHECK(r.exit_code == 0);
+  CHECK_THAT(r.err, Catch::Contains("saved 2021-05-21, when Beremiz still ran them in sheet order"));
+  CHECK(imported_run(dir, "old_auto", old_file, "", 3, "out,cnt") == std::vector<std::vector<std::string>>(before.begin(), before.begin() + 3));
+  // --order takes only its three values.
+  CHECK(run_fbchart("import plcopen " + quoted(file) + " --order random").exit_code == 2);
+}
+
+TEST_CASE("plcopen import: <dataTypes> aliases are their base type, TRUE and FALSE are BOOL, an undeclared type is "
+          "one error at its declaration",
+          "[port][plcopen][issue34]") {
+  TempDir dir;
+  // q := AND(TRUE, en) with en TRUE; sel_out (of LEVEL, an alias of HMI_INT, an alias of INT) :=
+  // SEL(FALSE, level, 3) = level = 5.
+  const auto rows = imported_run(dir, "types", plcopen_sample("beremiz_types.xml"), "", 2, "q,sel_out");
+  REQUIRE(rows.size() == 2);
+  CHECK(rows[1] == std::vector<std::string>{"1", "5"});
+  CHECK_THAT(file_contents(dir.file("types.xml")), Catch::Contains("<param name=\"level\" type=\"INT\" value=\"5\"/>"));
+
+  const auto r = run_fbchart("import plcopen " + quoted(plcopen_sample("beremiz_unknown_type.xml")));
+  CHECK(r.exit_code == 2);
+  CHECK(r.out.empty());
+  const auto lines = lines_of(r.err);
+  REQUIRE(lines.size() == 2);  // the one error and the count: nothing it causes is said again
+  CHECK_THAT(lines[0], Catch::EndsWith("beremiz_unknown_type.xml:5:100: error: variable 'level': type 'HMI_INT' is "
+                                       "declared nowhere in the file: no <dataType> of that name, no function block, "
+                                       "no IEC standard one; declare it (TYPE HMI_INT : INT in <dataTypes>) or import "
+                                       "the library that has it"));
+}
+
+TEST_CASE("plcopen import: CODESYS's task with an XML duration (PT0.05S) and typeName=\"\"", "[port][plcopen][issue34]") {
+  TempDir dir;
+  const auto r = run_fbchart("import plcopen " + quoted(plcopen_sample("codesys_tasks.xml")) + " -o " +
+                             quoted(dir.file("c.xml")));
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const std::string chart = file_contents(dir.file("c.xml"));
+  CHECK_THAT(chart, Catch::Contains("<group number=\"1\" sampling=\"50 ms\"/>"));
+  CHECK_THAT(chart, Catch::Contains("task 'MainTask' (priority 1, interval PT0.05S)"));
+  // XML durations as the schema writes them; years and months have no fixed length.
+  std::string bad = file_contents(plcopen_sample("codesys_tasks.xml"));
+  bad.replace(bad.find("PT0.05S"), 7, "P1M");
+  const auto b = run_fbchart("import plcopen " + quoted(dir.write("bad.xml", bad)));
+  CHECK(b.exit_code == 2);
+  CHECK_THAT(b.err, Catch::Contains("task 'MainTask': 'P1M' is not a cycle time: an XML duration of days, hours, "
+                                    "minutes and seconds (PT0.05S) has no 'M' before T"));
+}
+
+TEST_CASE("plcopen import: a variable read before it is assigned starts at its initial value, behind a feedback pin "
+          "too",
+          "[port][plcopen][issue34]") {
+  // osc := NOT(osc), osc FALSE at start: IEC gives TRUE, FALSE, TRUE, ... from cycle 1. NOT's Q
+  // starts at 1 in fbchart, so reading it directly would run one cycle late.
+  TempDir dir;
+  const auto rows = imported_run(dir, "osc", plcopen_sample("beremiz_oscillator.xml"), "", 4, "osc");
+  REQUIRE(rows.size() == 4);
+  for (int n = 1; n <= 4; ++n) CHECK(rows[n - 1][0] == (n % 2 == 1 ? "1" : "0"));
+  // Initialised TRUE, NOT's own start serves: FALSE from cycle 1.
+  std::string text = file_contents(plcopen_sample("beremiz_oscillator.xml"));
+  text.replace(text.find("value=\"FALSE\""), 13, "value=\"TRUE\"");
+  const auto t = imported_run(dir, "osc_true", dir.write("osc_true_src.xml", text), "", 2, "osc");
+  REQUIRE(t.size() == 2);
+  CHECK(t[0][0] == "0");
+  CHECK(t[1][0] == "1");
+}
