@@ -97,6 +97,18 @@ foreach(cs ${FBCHART_CS_SOURCES})
   file(WRITE ${CMAKE_BINARY_DIR}/generated/${cs_name}.inc.tmp "R\"FBCS(${cs_text})FBCS\"\n")
   configure_file(${CMAKE_BINARY_DIR}/generated/${cs_name}.inc.tmp ${CMAKE_BINARY_DIR}/generated/${cs_name}.inc COPYONLY)
 endforeach()
+# The ST bodies of the DCC function blocks the PLCopen export declares (runtime/port/st/TYPE.st), in
+# one table: <build>/generated/st_bodies.inc holds {"TYPE", R"FBST(...)FBST"}, ...
+file(GLOB FBCHART_ST_SOURCES CONFIGURE_DEPENDS runtime/port/st/*.st)
+set(st_table "")
+foreach(st ${FBCHART_ST_SOURCES})
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${st})
+  file(READ ${st} st_text)
+  get_filename_component(st_name ${st} NAME_WE)
+  string(APPEND st_table "{\"${st_name}\", R\"FBST(${st_text})FBST\"},\n")
+endforeach()
+file(WRITE ${CMAKE_BINARY_DIR}/generated/st_bodies.inc.tmp "${st_table}")
+configure_file(${CMAKE_BINARY_DIR}/generated/st_bodies.inc.tmp ${CMAKE_BINARY_DIR}/generated/st_bodies.inc COPYONLY)
 target_include_directories(runtime PRIVATE ${CMAKE_BINARY_DIR}/generated)
 # fbchart --version: the commit (at every build), the compiler and the build type (native code's bits
 # depend on both).

@@ -10,7 +10,10 @@
 
 #include <algorithm>
 #include <map>
+#include <optional>
 #include <set>
+#include <sstream>
+#include <string_view>
 
 #include "engine/units.hpp"
 #include "runtime/io/format.hpp"
@@ -60,11 +63,19 @@ bool reserved(const std::string& name) {
       "RETURN",   "RS",        "R_TRIG",   "SEL",      "SIN",     "SINT",     "SQRT",      "SR",      "STEP",
       "STRING",   "SUB",       "TAN",      "TASK",     "THEN",    "TIME",     "TO",        "TOD",     "TOF",
       "TON",      "TP",        "TRUE",     "TRUNC",    "TYPE",    "UDINT",    "UINT",      "ULINT",   "UNTIL",
-      "USINT",    "VAR",       "WHILE",    "WITH",     "WORD",    "XOR",      "WSTRING",   "TRANSITION"};
+      "USINT",    "VAR",       "WHILE",    "WITH",     "WORD",    "XOR",      "WSTRING",   "TRANSITION",
+      // EN and ENO are every call's; the blocks of IEC 61131-3's Annex F, which matiec's library has.
+      "EN",       "ENO",       "RAMP",     "HYSTERESIS", "INTEGRAL", "DERIVATIVE", "PID", "LIMITALARM",
+      "ANALOG_LIMITALARM", "RTC", "SEMA",  "SHL",      "SHR",     "ROL",      "ROR",       "LEN",     "LEFT",
+      "RIGHT",    "MID",       "CONCAT",   "INSERT",   "DELETE",  "REPLACE",  "FIND",      "BCD_TO_INT",
+      "INT_TO_BCD", "NOW",    "MUX",      "SET",      "RESET",   "INTERVAL", "PRIORITY",  "SINGLE",  "ON",
+      "READ_ONLY", "READ_WRITE", "RETAIN", "NON_RETAIN", "OVERLAP", "REF", "NULL", "THIS", "SUPER"};
   return kWords.count(u) > 0 || u.rfind("END_", 0) == 0 || u.rfind("VAR_", 0) == 0;
 }
 
-std::string safe_name(const std::string& name) { return reserved(name) ? name + "_" : name; }
+// A name IEC reserves (a keyword, a standard function or block, EN) gets "_v": IEC allows no name
+// that ends in '_' (matiec refuses limit_); the chart's own name rides along in addData.
+std::string safe_name(const std::string& name) { return reserved(name) ? name + "_v" : name; }
 
 std::string fb_type(const BlockType& t) { return fmt::format("DCC_{}", t.name); }
 
@@ -97,9 +108,72 @@ std::string signal_global(const PortChart& c, int block, int pin) {
   return fmt::format("{}_{}", b.dcc_name, b.type->pins[static_cast<std::size_t>(pin)].name);
 }
 
-// The function block type a DCC block type is declared as: its connectors, their defaults and units.
+// The ST bodies of runtime/port/st/TYPE.st, by DCC type (the REAL forms), and FINITE, DCC's
+// rule for a REAL result as a function.
+constexpr std::pair<std::string_view, std::string_view> kStBodies[] = {
+#include "st_bodies.inc"
+};
+
+struct StBody {
+  std::string locals;  // <variable> elements of its VAR ... END_VAR
+  std::string text;    // the statements
+  bool uses_ta = false;  // reads TA_MS, its group's sampling time in ms
+};
+
+std::optional<StBody> st_body(std::string_view type) {
+  for (const auto& [name, text] : kStBodies) {
+    if (name != type) continue;
+    StBody b;
+    std::string_view rest = text;
+    const auto var = rest.find("\nVAR\n"), end = rest.find("\nEND_VAR\n");
+    if (var != std::string_view::npos && end != std::string_view::npos && var < end) {
+      std::istringstream decls{std::string(rest.substr(var + 5, end - var - 5))};
+      for (std::string line; std::getline(decls, line);) {
+        const auto colon = line.find(':'), semi = line.find(';');
+        if (colon == std::string::npos || semi == std::string::npos) continue;
+        auto trim = [](std::string s) {
+          s.erase(0, s.find_first_not_of(' '));
+          s.erase(s.find_last_not_of(' ') + 1);
+          return s;
+        };
+        b.locals += fmt::format("            <variable name=\"{}\"><type><{}/></type></variable>\n",
+                                trim(line.substr(0, colon)), trim(line.substr(colon + 1, semi - colon - 1)));
+      }
+      b.text = std::string(rest.substr(0, var + 1)) + std::string(rest.substr(end + 9));
+    } else {
+      b.text = std::string(rest);
+    }
+    b.uses_ta = b.text.find("TA_MS") != std::string::npos;
+    return b;
+  }
+  return std::nullopt;
+}
+
+std::string st_element(const std::string& text) {
+  return fmt::format("<body>\n          <ST>\n            <xhtml:p><![CDATA[{}]]></xhtml:p>\n          </ST>\n"
+                     "        </body>",
+                     text);
+}
+
+// DCC_FINITE(V): the function the bodies give each REAL result through.
+std::string finite_pou() {
+  return fmt::format("      <pou name=\"DCC_FINITE\" pouType=\"function\">\n        <interface>\n"
+                     "          <returnType><REAL/></returnType>\n          <inputVars>\n"
+                     "            <variable name=\"V\"><type><REAL/></type></variable>\n          </inputVars>\n"
+                     "        </interface>\n        {}\n      </pou>\n",
+                     st_element(st_body("FINITE")->text));
+}
+
+// The function block type a DCC block type is declared as: its connectors, their defaults and units,
+// and where runtime/port/st has it, the body that computes what the block computes.
 std::string dcc_type_pou(const BlockType& t) {
+  const auto body = st_body(t.name);
   std::string ins, outs;
+  if (body && body->uses_ta) {
+    const std::string init = "1.0";
+    Var ta{"TA_MS", DataType::REAL, "ms", {}, "the sampling time of the instance's runtime group, in ms", &init, {}};
+    ins += variable("            ", ta);
+  }
   for (const auto& p : t.pins) {
     Var v{std::string(p.name), p.type, std::string(p.unit), {}, std::string(p.doc), nullptr, {}};
     if (p.dir == PinDir::In) {
@@ -110,6 +184,17 @@ std::string dcc_type_pou(const BlockType& t) {
       outs += variable("            ", v);
     }
   }
+  if (body)
+    return fmt::format("      <pou name=\"{}\" pouType=\"functionBlock\">\n        <interface>\n"
+                       "          <inputVars>\n{}          </inputVars>\n          <outputVars>\n{}          </outputVars>\n"
+                       "{}"
+                       "        </interface>\n        {}\n        {}\n"
+                       "        <documentation><xhtml:p>DCC free block {}: {}. The body computes what fbchart's block "
+                       "computes (docs/blocks.md), in REAL.</xhtml:p></documentation>\n      </pou>\n",
+                       fb_type(t), ins, outs,
+                       body->locals.empty() ? "" : "          <localVars>\n" + body->locals + "          </localVars>\n",
+                       st_element(body->text), fbc_data("dccType", fmt::format("name=\"{}\"", t.name)), t.name,
+                       html_escape(std::string(t.summary)));
   return fmt::format("      <pou name=\"{}\" pouType=\"functionBlock\">\n        <interface>\n"
                      "          <inputVars>\n{}          </inputVars>\n          <outputVars>\n{}          </outputVars>\n"
                      "        </interface>\n        {}\n"
@@ -148,9 +233,15 @@ struct Conn {
 struct Body {
   std::string vars_in, blocks, vars_out, locals;
   std::set<std::string> externals;
-  std::map<int, int> id;  // key -> localId
-  int next_id = 1, row = 0, seq = 0;
+  std::map<int, int> id;   // key -> localId
+  std::map<int, int> row;  // key -> its row on the sheet, fixed before any block is written
+  int next_id = 1, seq = 0;
 };
+
+// The sheet's geometry: a block's inputs on its left edge, its outputs on its right, 20 apart; a
+// variable's point on its edge. Beremiz's generator reads a connection's last point (where the
+// wire leaves its source) and, without a formalParameter, finds the output there.
+constexpr double kBlockWidth = 120, kPin = 20, kVarWidth = 80;
 
 class Exporter {
  public:
@@ -182,7 +273,12 @@ class Exporter {
 
   std::string run() {
     std::string pous;
-    for (const auto& [name, t] : types_) pous += dcc_type_pou(*t);
+    bool finite = false;
+    for (const auto& [name, t] : types_) {
+      pous += dcc_type_pou(*t);
+      if (const auto b = st_body(t->name); b && b->text.find("DCC_FINITE") != std::string::npos) finite = true;
+    }
+    if (finite) pous += finite_pou();
     if (nv_) {
       for (std::size_t k = nv_->charts.size(); k-- > 1;) pous += subchart_pou(static_cast<int>(k));
     }
@@ -249,38 +345,73 @@ class Exporter {
     return n;
   }
 
+  static double block_y(const Body& body, int key) { return kRow * (1 + 3 * body.row.at(key)); }
+
+  // Where output `formal` of the block or sub-chart instance `key` sits on the sheet.
+  std::pair<double, double> output_point(const Body& body, int key, const std::string& formal) const {
+    int k = 0, found = 0;
+    if (key >= 0) {
+      for (const auto& p : c_.blocks[static_cast<std::size_t>(key)].type->pins)
+        if (p.dir == PinDir::Out) {
+          if (p.name == formal) found = k;
+          ++k;
+        }
+    } else {
+      for (const auto& f : chart(-1 - key).ifaces)
+        if (!f.input) {
+          if (f.name == formal) found = k;
+          ++k;
+        }
+    }
+    return {2 * kColumn + kBlockWidth, block_y(body, key) + kPin * (1 + found)};
+  }
+
   void block(Body& body, int key, const std::string& type, const std::string& inst, const std::string& original,
              const std::vector<std::pair<std::string, Conn>>& ins, const std::vector<std::string>& outs,
              const std::string& comment = {}) {
     const int id = body.id.at(key);
-    const double x = 2 * kColumn, y = kRow * (1 + 3 * body.row++);
+    const double x = 2 * kColumn, y = block_y(body, key);
     std::string in_text, out_text;
     int in_row = 0;
     for (const auto& [name, cn] : ins) {
       if (cn.kind == Conn::Kind::None) {
         in_text += fmt::format("              <variable formalParameter=\"{}\"><connectionPointIn/></variable>\n", name);
-      } else if (cn.kind == Conn::Kind::Wire) {
-        in_text += fmt::format("              <variable formalParameter=\"{}\"><connectionPointIn><connection "
-                               "refLocalId=\"{}\" formalParameter=\"{}\"/></connectionPointIn></variable>\n",
-                               name, body.id.at(cn.key), cn.formal);
+        ++in_row;
+        continue;
+      }
+      const double px = x, py = y + kPin * (1 + in_row);
+      const std::string at = fmt::format("<relPosition x=\"0\" y=\"{}\"/>", kPin * (1 + in_row));
+      ++in_row;
+      if (cn.kind == Conn::Kind::Wire) {
+        const auto [sx, sy] = output_point(body, cn.key, cn.formal);
+        in_text += fmt::format("              <variable formalParameter=\"{}\"><connectionPointIn>{}<connection "
+                               "refLocalId=\"{}\" formalParameter=\"{}\"><position x=\"{}\" y=\"{}\"/>"
+                               "<position x=\"{}\" y=\"{}\"/></connection></connectionPointIn></variable>\n",
+                               name, at, body.id.at(cn.key), cn.formal, px, py, sx, sy);
       } else {
         if (cn.variable) body.externals.insert(cn.expr);
         const int v = body.next_id++;
-        body.vars_in += fmt::format("          <inVariable localId=\"{}\"><position x=\"{}\" y=\"{}\"/><connectionPointOut/>"
+        const double vx = x - kColumn, vy = py - kPin / 2;
+        body.vars_in += fmt::format("          <inVariable localId=\"{}\" width=\"{}\" height=\"{}\"><position x=\"{}\" "
+                                    "y=\"{}\"/><connectionPointOut><relPosition x=\"{}\" y=\"{}\"/></connectionPointOut>"
                                     "<expression>{}</expression></inVariable>\n",
-                                    v, x - kColumn, y + kRow * 0.5 * in_row++, html_escape(cn.expr));
-        in_text += fmt::format("              <variable formalParameter=\"{}\"><connectionPointIn><connection "
-                               "refLocalId=\"{}\"/></connectionPointIn></variable>\n",
-                               name, v);
+                                    v, kVarWidth, kPin, vx, vy, kVarWidth, kPin / 2, html_escape(cn.expr));
+        in_text += fmt::format("              <variable formalParameter=\"{}\"><connectionPointIn>{}<connection "
+                               "refLocalId=\"{}\"><position x=\"{}\" y=\"{}\"/><position x=\"{}\" y=\"{}\"/>"
+                               "</connection></connectionPointIn></variable>\n",
+                               name, at, v, px, py, vx + kVarWidth, vy + kPin / 2);
       }
     }
-    for (const auto& o : outs)
-      out_text += fmt::format("              <variable formalParameter=\"{}\"><connectionPointOut/></variable>\n", o);
-    body.blocks += fmt::format("          <block localId=\"{}\" typeName=\"{}\" instanceName=\"{}\" executionOrderId=\"{}\">"
-                               "<position x=\"{}\" y=\"{}\"/>\n            <inputVariables>\n{}            </inputVariables>\n"
+    for (std::size_t k = 0; k < outs.size(); ++k)
+      out_text += fmt::format("              <variable formalParameter=\"{}\"><connectionPointOut><relPosition x=\"{}\" "
+                              "y=\"{}\"/></connectionPointOut></variable>\n",
+                              outs[k], kBlockWidth, kPin * static_cast<double>(1 + k));
+    body.blocks += fmt::format("          <block localId=\"{}\" width=\"{}\" height=\"{}\" typeName=\"{}\" "
+                               "instanceName=\"{}\" executionOrderId=\"{}\"><position x=\"{}\" y=\"{}\"/>\n            <inputVariables>\n{}            </inputVariables>\n"
                                "            <inOutVariables/>\n            <outputVariables>\n{}            </outputVariables>\n"
                                "{}          </block>\n",
-                               id, type, inst, ++body.seq, x, y, in_text, out_text,
+                               id, kBlockWidth, kPin * static_cast<double>(1 + std::max(ins.size(), outs.size())), type,
+                               inst, ++body.seq, x, y, in_text, out_text,
                                comment.empty() ? std::string()
                                                : fmt::format("            <documentation><xhtml:p>{}</xhtml:p></documentation>\n",
                                                              html_escape(comment)));
@@ -295,10 +426,15 @@ class Exporter {
   void out_var(Body& body, const Conn& from, const std::string& name, bool global) {
     if (global) body.externals.insert(name);
     const int id = body.next_id++;
-    body.vars_out += fmt::format("          <outVariable localId=\"{}\"><position x=\"{}\" y=\"{}\"/><connectionPointIn>"
-                                 "<connection refLocalId=\"{}\" formalParameter=\"{}\"/></connectionPointIn>"
+    const auto [sx, sy] = output_point(body, from.key, from.formal);
+    const double vx = 4 * kColumn, vy = kRow * id;
+    body.vars_out += fmt::format("          <outVariable localId=\"{}\" width=\"{}\" height=\"{}\"><position x=\"{}\" "
+                                 "y=\"{}\"/><connectionPointIn><relPosition x=\"0\" y=\"{}\"/>"
+                                 "<connection refLocalId=\"{}\" formalParameter=\"{}\"><position x=\"{}\" y=\"{}\"/>"
+                                 "<position x=\"{}\" y=\"{}\"/></connection></connectionPointIn>"
                                  "<expression>{}</expression></outVariable>\n",
-                                 id, 4 * kColumn, kRow * id, body.id.at(from.key), from.formal, html_escape(name));
+                                 id, kVarWidth, kPin, vx, vy, kPin / 2, body.id.at(from.key), from.formal, vx,
+                                 vy + kPin / 2, sx, sy, html_escape(name));
   }
 
   // The statements of chart k that run in group g (a sub-chart: all of its own), with their connectors.
@@ -310,7 +446,11 @@ class Exporter {
     } else {
       for (const int b : c_.groups[static_cast<std::size_t>(g)].blocks) items.push_back({false, b});
     }
-    for (const auto& it : items) body.id[it.chart ? -1 - it.index : it.index] = body.next_id++;
+    for (const auto& it : items) {
+      const int key = it.chart ? -1 - it.index : it.index;
+      body.id[key] = body.next_id++;
+      body.row[key] = static_cast<int>(body.row.size());
+    }
     for (const auto& it : items) {
       if (it.chart) {
         const NestedChart& sub = chart(it.index);
@@ -345,20 +485,33 @@ class Exporter {
         }
         ins.push_back({std::string(ps.name), cn});
       }
+      // A body that integrates or differentiates reads its group's sampling time.
+      if (const auto sb = st_body(b.type->name); sb && sb->uses_ta)
+        ins.push_back({"TA_MS", {Conn::Kind::Expr, 0, {},
+                                 iec_literal(static_cast<double>(c_.groups[static_cast<std::size_t>(b.group)].sampling_ns) * 1e-6,
+                                             DataType::REAL),
+                                 false}});
       const std::string local = nv_ ? nv_->local_name[static_cast<std::size_t>(it.index)] : b.dcc_name;
       block(body, it.index, fb_type(*b.type), instance_name(taken, local), local, ins, outs, b.comment);
     }
   }
 
+  // The <externalVars> lists of a body: the parameters (constant globals) in one marked constant,
+  // as IEC requires of an external that names a constant; none where a body names no global.
   std::string externals(const Body& body) const {
-    std::string ext;
+    std::string vars, constants;
     for (const auto& e : body.externals) {
       DataType t = DataType::REAL;
       for (const auto& [n, gt] : global_type_)
         if (safe_name(n) == e) t = gt;
-      ext += "  " + variable("          ", Var{e, t, {}, {}, {}, nullptr, {}});
+      const bool constant = std::any_of(c_.params.begin(), c_.params.end(),
+                                        [&](const auto& p) { return safe_name(p.dcc_name) == e; });
+      (constant ? constants : vars) += "  " + variable("          ", Var{e, t, {}, {}, {}, nullptr, {}});
     }
-    return ext;
+    std::string out;
+    if (!vars.empty()) out += "          <externalVars>\n" + vars + "          </externalVars>\n";
+    if (!constants.empty()) out += "          <externalVars constant=\"true\">\n" + constants + "          </externalVars>\n";
+    return out;
   }
 
   std::string program_pou(int gi) {
@@ -383,7 +536,7 @@ class Exporter {
         leaving(o.from.index, o.from.pin, safe_name(o.name));
     return fmt::format("      <pou name=\"{}_g{}\" pouType=\"program\">\n        <interface>\n"
                        "          <localVars>\n{}          </localVars>\n"
-                       "          <externalVars>\n{}          </externalVars>\n        </interface>\n"
+                       "{}        </interface>\n"
                        "        <body>\n          <FBD>\n{}{}{}          </FBD>\n        </body>\n"
                        "        <documentation><xhtml:p>Runtime group {} of chart {}: its blocks in run sequence "
                        "(executionOrderId), every {}.</xhtml:p></documentation>\n      </pou>\n",
@@ -423,7 +576,7 @@ class Exporter {
     return fmt::format("      <pou name=\"{}\" pouType=\"functionBlock\">\n        <interface>\n"
                        "          <inputVars>\n{}          </inputVars>\n          <outputVars>\n{}          </outputVars>\n"
                        "          <localVars>\n{}          </localVars>\n"
-                       "          <externalVars>\n{}          </externalVars>\n        </interface>\n"
+                       "{}        </interface>\n"
                        "        <body>\n          <FBD>\n{}{}{}          </FBD>\n        </body>\n        {}\n"
                        "        <documentation><xhtml:p>Sub-chart instance {} of chart {}.</xhtml:p></documentation>\n"
                        "      </pou>\n",
@@ -479,15 +632,20 @@ class Exporter {
         "y=\"1\"/></ld><sfc><scaling x=\"1\" y=\"1\"/></sfc></coordinateInfo>\n  </contentHeader>\n"
         "  <types>\n    <dataTypes/>\n    <pous>\n{}    </pous>\n  </types>\n"
         "  <instances>\n    <configurations>\n      <configuration name=\"drive\">\n        <resource name=\"dcc\">\n{}"
-        "          <globalVars name=\"inputs\">\n{}          </globalVars>\n"
-        "          <globalVars name=\"outputs\">\n{}          </globalVars>\n"
-        "          <globalVars name=\"signals\">\n{}          </globalVars>\n"
-        "          <globalVars name=\"parameters\" constant=\"true\">\n{}          </globalVars>\n"
+        "{}{}{}{}"
         "          {}\n        </resource>\n      </configuration>\n    </configurations>\n  </instances>\n</project>\n",
         FBCHART_VERSION, c_.name, nv_ ? ", sub-charts as function blocks" : "",
         c_.name, c_.doc.empty() ? std::string() : fmt::format("    <Comment>{}</Comment>\n", html_escape(c_.doc)), pous,
-        tasks, inputs, outputs, signals, params,
+        tasks, global_list("inputs", inputs, false), global_list("outputs", outputs, false),
+        global_list("signals", signals, false), global_list("parameters", params, true),
         fbc_data("baseClock", fmt::format("ns=\"{}\"", c_.base_clock_ns)));
+  }
+
+  // A <globalVars> list; none where it would be empty (matiec refuses an empty VAR_GLOBAL).
+  static std::string global_list(const char* name, const std::string& vars, bool constant) {
+    if (vars.empty()) return {};
+    return fmt::format("          <globalVars name=\"{}\"{}>\n{}          </globalVars>\n", name,
+                       constant ? " constant=\"true\"" : "", vars);
   }
 
   const PortChart& c_;

@@ -949,6 +949,10 @@ struct Importer {
                                          base, pin.formal));
         continue;
       }
+      // fbchart's export passes a DCC type's body its group's sampling time (TA_MS): in a chart the
+      // group gives it.
+      if (f == "TA_MS")
+        if (const Pou* fb = p.pou(e->type_name); fb && !fb->dcc_type.empty()) continue;
       if (f == "EN") {
         if (!(v.k == Val::K::Const && v.text == "true"))
           problem(pin.loc, fmt::format("{}.EN: a block that runs only when enabled has no equivalent; connect EN "

@@ -14,6 +14,7 @@
 #include "runtime/port/nested.hpp"
 #include "runtime/port/openness.hpp"
 #include "runtime/port/plcopen.hpp"
+#include "runtime/port/plcopen_iec.hpp"
 #include "runtime/port/port_model.hpp"
 #include "runtime/port/port_sheet.hpp"
 #include "tests/support/chart_fixture.hpp"
@@ -276,14 +277,20 @@ TEST_CASE("plcopen: structure of the export, import CLI and its errors", "[port]
   CHECK_THAT(x, Catch::Contains("<task name=\"group1\" interval=\"T#1ms\" priority=\"1\"><pouInstance name=\"g1\" "
                                 "typeName=\"wired_g1\"/></task>"));
   CHECK_THAT(x, Catch::Contains("<task name=\"group2\" interval=\"T#16ms\""));
-  CHECK_THAT(x, Catch::Contains("<block localId=\"2\" typeName=\"DCC_LIM\" instanceName=\"lim\" executionOrderId=\"2\">"));
+  CHECK_THAT(x, Catch::Contains("<block localId=\"2\" width=\"120\" height=\"80\" typeName=\"DCC_LIM\" "
+                                "instanceName=\"lim\" executionOrderId=\"2\">"));
   // Each DCC type is declared as a function block with its connectors; each instance as a variable.
   CHECK_THAT(x, Catch::Contains("<pou name=\"DCC_LIM\" pouType=\"functionBlock\">"));
   CHECK_THAT(x, Catch::Contains("<variable name=\"LU\"><type><REAL/></type><initialValue><simpleValue value=\"3.4028235e+38\"/>"));
   CHECK_THAT(x, Catch::Contains("<variable name=\"lim\"><type><derived name=\"DCC_LIM\"/></type></variable>"));
   CHECK_THAT(x, Catch::Contains("<expression>lim_Y</expression></outVariable>"));  // into group 2 by a global
-  CHECK_THAT(x, Catch::Contains("<variable formalParameter=\"X\"><connectionPointIn><connection refLocalId=\"1\" "
-                                "formalParameter=\"Y\"/></connectionPointIn></variable>"));
+  // Every connection has its points (Beremiz's generator reads the last), the source's output point last.
+  CHECK_THAT(x, Catch::Contains("<variable formalParameter=\"X\"><connectionPointIn><relPosition x=\"0\" y=\"20\"/>"
+                                "<connection refLocalId=\"1\" formalParameter=\"Y\"><position x=\"520\" y=\"180\"/>"
+                                "<position x=\"640\" y=\"60\"/></connection></connectionPointIn></variable>"));
+  // A DCC type with a body of runtime/port/st computes there; DCC_FINITE, its rule for REAL results, is declared once.
+  CHECK_THAT(x, Catch::Contains("<pou name=\"DCC_FINITE\" pouType=\"function\">"));
+  CHECK_THAT(x, Catch::Contains("<ST>\n            <xhtml:p><![CDATA[(* LIM, REAL:"));
   CHECK_THAT(x, Catch::Contains("<expression>7.3</expression>"));
   TempDir dir;
   const std::string p = dir.write("x.xml", x);
@@ -384,4 +391,37 @@ TEST_CASE("plcopen: every global has a name of its own whatever its case, and na
   port::plcopen_export(port::make_port_chart(*k.chart, *k.doc), k.doc.get(), &note);
   CHECK(note == "names an IEC tool reads as one variable (IEC 61131-3 names ignore case): 'K' and 'k'; rename one of "
                 "each");
+}
+
+TEST_CASE("plcopen export: what Beremiz's generator and matiec need, for every shipped DCC chart", "[port][plcopen][issue34]") {
+  // docs/porting.md records the by-hand proof with Beremiz and matiec; here, what runs without them.
+  for (const std::string chart : {"charts/deml/deml.xml", "charts/deml/loads/linear.xml", "charts/deml/loads/pendulum.xml"}) {
+    INFO(chart);
+    const auto l = load_text(file_contents(source_dir() + "/" + chart), source_dir() + "/" + chart);
+    const std::string x = port::plcopen_export(port::make_port_chart(*l.chart, *l.doc), l.doc.get());
+    // Every DCC function block has a body (the generator stops on one without).
+    CHECK(x.find("Declared without a body") == std::string::npos);
+    CHECK(count_of(x, "pouType=\"functionBlock\"") == count_of(x, "<body>") - count_of(x, "pouType=\"program\"") -
+                                                          count_of(x, "pouType=\"function\""));
+    // IEC names: none ends in '_' (limit_ is refused), no instance or variable is named EN or after a keyword.
+    std::smatch m;
+    for (auto it = x.cbegin(); std::regex_search(it, x.cend(), m, std::regex(R"re((?:name|instanceName)="([^"]*)")re"));
+         it = m.suffix().first) {
+      const std::string n = m[1];
+      CHECK_FALSE(n.empty());
+      if (!n.empty()) CHECK(n.back() != '_');
+      CHECK(fbc::port::iec::upper(n) != "EN");
+    }
+    // No empty VAR_GLOBAL, and the parameters as external constants.
+    CHECK_FALSE(std::regex_search(x, std::regex(R"(<globalVars name="[a-z]+">\s*</globalVars>)")));
+    CHECK_FALSE(std::regex_search(x, std::regex(R"(<externalVars>\s*</externalVars>)")));
+    CHECK_THAT(x, Catch::Contains("<externalVars constant=\"true\">"));
+    // Every connection carries its points.
+    CHECK(x.find("\"/></connectionPointIn>") == std::string::npos);
+  }
+  // The DCC INT body reads its group's sampling time, which the program passes in ms.
+  const auto d = load_text(file_contents(source_dir() + "/charts/deml/deml.xml"), source_dir() + "/charts/deml/deml.xml");
+  const std::string x = port::plcopen_export(port::make_port_chart(*d.chart, *d.doc), d.doc.get());
+  CHECK_THAT(x, Catch::Contains("<variable name=\"TA_MS\"><type><REAL/></type>"));
+  CHECK_THAT(x, Catch::Contains("<variable formalParameter=\"TA_MS\">"));
 }

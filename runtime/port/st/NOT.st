@@ -1,0 +1,2 @@
+(* NOT: Q = NOT I (blocks/not.hpp). *)
+Q := NOT I;
