@@ -37,10 +37,12 @@ std::string iec_literal(double v, DataType t) {
   return e == std::string::npos ? s + ".0" : s.substr(0, e) + ".0" + s.substr(e);
 }
 
+// In ms, a fraction where needed (T#0.125ms): matiec reads no us or ns unit (T#125us is refused).
 std::string iec_duration(std::int64_t ns) {
   if (ns % 1'000'000 == 0) return fmt::format("T#{}ms", ns / 1'000'000);
-  if (ns % 1'000 == 0) return fmt::format("T#{}us", ns / 1'000);
-  return fmt::format("T#{}ns", ns);
+  std::string frac = fmt::format("{:06d}", ns % 1'000'000);
+  frac.erase(frac.find_last_not_of('0') + 1);
+  return fmt::format("T#{}.{}ms", ns / 1'000'000, frac);
 }
 
 std::string fbc_data(const std::string& what, const std::string& attrs) {
