@@ -626,6 +626,13 @@ struct Importer {
       bool time = false;
       return v ? chart_type(*v, &time) : std::nullopt;
     }
+    // An in-out variable passes on its variable's value: the declared type decides (following its
+    // link would go round a loop, acc := ADD(acc, 1), and take the literal's INT for a DINT).
+    if (e->kind == ElemKind::InOutVariable && is_identifier(e->expression))
+      if (const Var* v = var_of(b, e->expression)) {
+        bool time = false;
+        if (const auto t = chart_type(*v, &time)) return t;
+      }
     if ((e->kind == ElemKind::InOutVariable || e->kind == ElemKind::Connector) && e->in.links.size() == 1)
       return link_type(b, e->in.links[0], integer_literal, untyped_literal);
     if (e->kind == ElemKind::Continuation) {
@@ -649,6 +656,18 @@ struct Importer {
     }
     if (iec::is_function_block(t)) return DataType::BOOL;  // Q, Q1 of RS, SR, triggers and timers
     return iec::result_type(t, operand_type(b, e));
+  }
+
+  // The declared type of a variable that block e's output is assigned to, if one is.
+  std::optional<DataType> assigned_type(Body& b, const Elem* e) {
+    for (const Elem& w : b.pou->elems)
+      if ((w.kind == ElemKind::OutVariable || w.kind == ElemKind::InOutVariable) && w.in.links.size() == 1 &&
+          w.in.links[0].ref == e->id && is_identifier(w.expression))
+        if (const Var* v = var_of(b, w.expression)) {
+          bool time = false;
+          if (const auto t = chart_type(*v, &time); t && is_arith_integer(*t)) return t;
+        }
+    return std::nullopt;
   }
 
   std::optional<DataType> operand_type(Body& b, const Elem* e) {
@@ -685,7 +704,9 @@ struct Importer {
       b.operand_mismatch[e] = {fmt::format("{} is {} and {} is a REAL literal", first_typed->formal,
                                            type_name(*first_type), real_literal->formal),
                                *first_type, DataType::REAL};
-    if (!t && integer) t = DataType::INT;  // whole-number literals only: IEC's ANY_INT, INT as a default
+    // Whole-number literals only (IEC's ANY_INT): the type of the variable the result is assigned
+    // to, as Beremiz's generator types it from the connection, else INT.
+    if (!t && integer) t = assigned_type(b, e).value_or(DataType::INT);
     b.typing.erase(e);
     b.operand_cache[e] = t;
     return t;

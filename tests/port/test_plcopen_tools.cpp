@@ -129,3 +129,19 @@ TEST_CASE("plcopen import: a variable read before it is assigned starts at its i
   CHECK(t[0][0] == "0");
   CHECK(t[1][0] == "1");
 }
+
+TEST_CASE("plcopen import: an in-out variable takes its declared type, literal operands the type they are assigned to",
+          "[port][plcopen][issue34]") {
+  // As Beremiz's own tests/projects/mqtt_client: acc := ADD(acc, 1) through an in-out variable of
+  // DINT, r := MOD(acc, 50), out := SEL(GT(r, 24), 24, 666) into a DINT. Following the in-out's loop
+  // typed ADD by its literal (INT), and SEL of two literals was INT where out is DINT.
+  TempDir dir;
+  const auto rows = imported_run(dir, "dint", plcopen_sample("beremiz_dint_counter.xml"), "", 30, "acc,r,out");
+  REQUIRE(rows.size() == 30);
+  for (int n = 1; n <= 30; ++n) {
+    INFO("cycle " << n);
+    CHECK(rows[n - 1] == std::vector<std::string>{std::to_string(n), std::to_string(n % 50), n % 50 > 24 ? "666" : "24"});
+  }
+  const std::string chart = file_contents(dir.file("dint.xml"));
+  CHECK_THAT(chart, Catch::Contains("<block type=\"ADD_D\"") && Catch::Contains("<block type=\"NSW_D\""));
+}
