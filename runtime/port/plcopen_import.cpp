@@ -196,6 +196,7 @@ struct Importer {
     return nullptr;
   }
   std::set<const Var*> unknown_type_reported;
+  std::set<std::string> library_noted;
   // Whether an operand of block e reads a variable of a type the file declares nowhere.
   bool reads_undeclared_type(Body& b, const Elem* e) {
     for (const auto& pin : e->inputs) {
@@ -1218,6 +1219,12 @@ struct Importer {
                                    e.tag));
     }
     // Only a call can compute something; an instance never called is an unused declaration.
+    // A type the file takes from a tool's library, said once.
+    for (const auto& v : pou.vars)
+      if (!v.library.empty() && library_noted.insert(upper(v.alias)).second)
+        d.note(v.loc, fmt::format("type {} of variable '{}' is not declared in the file: {} declares it as {}, and "
+                                  "it is read so",
+                                  v.alias, v.name, v.library, v.type));
     // A type declared nowhere is neither a data type nor a function block: never guessed, never dropped.
     for (const auto& v : pou.vars)
       if (v.derived && !iec::is_standard(upper(v.type)) && !p.pou(v.type) && !b.instance_elem.count(v.name) &&

@@ -129,7 +129,10 @@ struct Reader {
       for (int depth = 0; depth < 16; ++depth) {
         const auto it = p.data_types.find(iec::upper(v.type));
         if (it == p.data_types.end()) break;
-        if (v.alias.empty()) v.alias = it->second.name;
+        if (v.alias.empty()) {
+          v.alias = it->second.name;
+          v.library = it->second.library;
+        }
         v.derived = false;
         if (it->second.elementary) {
           v.type = it->second.base;
@@ -383,6 +386,14 @@ struct Reader {
     p.chart_doc = child(header, "Comment") ? one_line(child(header, "Comment").text().get()) : documentation(header);
     add_data(project, nullptr);
     const auto types = child(project, "types");
+    // Beremiz adds the data types of its svghmi library (svghmi/pous.xml, commit 9eb53af3) to a project
+    // that uses the HMI; its plc.xml names them without declaring them. The file's own win.
+    for (const auto& [name, base] : {std::pair{"HMI_SINT", "SINT"}, {"HMI_INT", "INT"}, {"HMI_DINT", "DINT"},
+                                     {"HMI_LINT", "LINT"}, {"HMI_USINT", "USINT"}, {"HMI_UINT", "UINT"},
+                                     {"HMI_UDINT", "UDINT"}, {"HMI_ULINT", "ULINT"}, {"HMI_REAL", "REAL"},
+                                     {"HMI_BOOL", "BOOL"}, {"HMI_NODE", "BOOL"}})
+      p.data_types[name] = {name, base, true, {}, "Beremiz's svghmi library (svghmi/pous.xml)"};
+    p.data_types["HMI_STRING"] = {"HMI_STRING", "string", false, {}, "Beremiz's svghmi library (svghmi/pous.xml)"};
     for (const auto& list : children(types, "dataTypes"))
       for (const auto& dt : children(list, "dataType")) {
         Project::DataTypeDecl decl{dt.attribute("name").value(), {}, false, at(dt)};

@@ -22,6 +22,7 @@ struct Var {
   bool derived = false; // type is a user or standard function block (<derived name="..."/>)
   bool array_or_struct = false;
   std::string alias;    // the <dataTypes> name it was declared with (HMI_INT), where `type` is its base (INT)
+  std::string library;  // the library that declares that name, where the file does not
   std::string initial;  // the initial value's text, empty if none
   bool constant = false;
   VarKind kind = VarKind::Local;
@@ -118,6 +119,7 @@ struct Project {
     std::string name, base;  // base: an elementary type, a derived name, or the kind (array, struct, enum ...)
     bool elementary = false;
     SourceLoc loc;
+    std::string library;  // where a type the file does not declare comes from ("Beremiz's svghmi library")
   };
   std::map<std::string, DataTypeDecl> data_types;
   std::int64_t base_clock_ns = 0;  // fbchart's addData

@@ -88,10 +88,10 @@ TEST_CASE("plcopen import: <dataTypes> aliases are their base type, TRUE and FAL
   CHECK(r.out.empty());
   const auto lines = lines_of(r.err);
   REQUIRE(lines.size() == 2);  // the one error and the count: nothing it causes is said again
-  CHECK_THAT(lines[0], Catch::EndsWith("beremiz_unknown_type.xml:5:100: error: variable 'level': type 'HMI_INT' is "
+  CHECK_THAT(lines[0], Catch::EndsWith("beremiz_unknown_type.xml:5:100: error: variable 'level': type 'PUMP_LEVEL' is "
                                        "declared nowhere in the file: no <dataType> of that name, no function block, "
-                                       "no IEC standard one; declare it (TYPE HMI_INT : INT in <dataTypes>) or import "
-                                       "the library that has it"));
+                                       "no IEC standard one; declare it (TYPE PUMP_LEVEL : INT in <dataTypes>) or "
+                                       "import the library that has it"));
 }
 
 TEST_CASE("plcopen import: CODESYS's task with an XML duration (PT0.05S) and typeName=\"\"", "[port][plcopen][issue34]") {
@@ -144,4 +144,24 @@ TEST_CASE("plcopen import: an in-out variable takes its declared type, literal o
   }
   const std::string chart = file_contents(dir.file("dint.xml"));
   CHECK_THAT(chart, Catch::Contains("<block type=\"ADD_D\"") && Catch::Contains("<block type=\"NSW_D\""));
+}
+
+TEST_CASE("plcopen import: the svghmi types Beremiz adds to a project are read as its library declares them",
+          "[port][plcopen][issue34]") {
+  // HMI_INT and HMI_BOOL, named in plc.xml but declared in Beremiz's svghmi/pous.xml: shown :=
+  // MUL(setpoint, 2) = 42 with setpoint 21, released := NOT(pressed) = FALSE with pressed TRUE.
+  TempDir dir;
+  const auto rows = imported_run(dir, "hmi", plcopen_sample("beremiz_svghmi.xml"), "", 2, "shown,released");
+  REQUIRE(rows.size() == 2);
+  CHECK(rows[1] == std::vector<std::string>{"42", "0"});
+  const auto r = run_fbchart("import plcopen " + quoted(plcopen_sample("beremiz_svghmi.xml")));
+  CHECK(r.exit_code == 0);
+  CHECK_THAT(r.err, Catch::Contains("note: type HMI_INT of variable 'setpoint' is not declared in the file: Beremiz's "
+                                    "svghmi library (svghmi/pous.xml) declares it as INT, and it is read so"));
+  // The file's own declaration wins over the library's.
+  std::string own = file_contents(plcopen_sample("beremiz_svghmi.xml"));
+  own.replace(own.find("<dataTypes>"), 11, "<dataTypes><dataType name=\"HMI_INT\"><baseType><DINT/></baseType></dataType>");
+  const auto o = run_fbchart("import plcopen " + quoted(dir.write("own.xml", own)));
+  CHECK(o.exit_code == 0);
+  CHECK_THAT(o.out, Catch::Contains("<param name=\"setpoint\" type=\"DINT\" value=\"21\"/>"));
 }

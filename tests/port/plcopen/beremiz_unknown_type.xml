@@ -2,7 +2,7 @@
 <project xmlns="http://www.plcopen.org/xml/tc6_0201" xmlns:xhtml="http://www.w3.org/1999/xhtml">
   <fileHeader companyName="Unknown" productName="Unnamed" productVersion="1" creationDateTime="2024-05-21T14:02:11"/>
   <contentHeader name="Unnamed" modificationDateTime="2024-05-21T14:47:53"><coordinateInfo><fbd><scaling x="10" y="10"/></fbd><ld><scaling x="10" y="10"/></ld><sfc><scaling x="10" y="10"/></sfc></coordinateInfo></contentHeader>
-  <types><dataTypes></dataTypes><pous><pou name="program0" pouType="program"><interface><localVars><variable name="level"><type><derived name="HMI_INT"/></type><initialValue><simpleValue value="5"/></initialValue></variable>
+  <types><dataTypes></dataTypes><pous><pou name="program0" pouType="program"><interface><localVars><variable name="level"><type><derived name="PUMP_LEVEL"/></type><initialValue><simpleValue value="5"/></initialValue></variable>
 <variable name="q"><type><INT/></type></variable></localVars></interface>
   <body><FBD>
 <inVariable localId="1" height="30" width="50"><position x="10" y="10"/><connectionPointOut><relPosition x="50" y="15"/></connectionPointOut><expression>level</expression></inVariable>
