@@ -81,6 +81,10 @@ std::string safe_name(const std::string& name) { return reserved(name) ? name + 
 
 std::string fb_type(const BlockType& t) { return fmt::format("DCC_{}", t.name); }
 
+// A DCC connector as a variable of its DCC_ function block: PIC's EN would be every call's enable
+// input, so it is EN_v (the import reads it back).
+std::string pin_var(std::string_view pin) { return safe_name(std::string(pin)); }
+
 struct Var {
   std::string name;
   DataType type = DataType::REAL;
@@ -177,7 +181,7 @@ std::string dcc_type_pou(const BlockType& t) {
     ins += variable("            ", ta);
   }
   for (const auto& p : t.pins) {
-    Var v{std::string(p.name), p.type, std::string(p.unit), {}, std::string(p.doc), nullptr, {}};
+    Var v{pin_var(p.name), p.type, std::string(p.unit), {}, std::string(p.doc), nullptr, {}};
     if (p.dir == PinDir::In) {
       const std::string init = iec_literal(p.init, p.type);
       v.initial = &init;
@@ -329,7 +333,7 @@ class Exporter {
         }
         const int w = nv_ ? child_toward(*nv_, chart_of(s.index), at) : 0;
         if (w == at) {
-          x = {Conn::Kind::Wire, s.index, std::string(pin(s.index, s.pin).name), {}, false};
+          x = {Conn::Kind::Wire, s.index, pin_var(pin(s.index, s.pin).name), {}, false};
         } else {
           const int i = output_iface(w, s.index, s.pin);
           x = {Conn::Kind::Wire, -1 - w, i >= 0 ? chart(w).ifaces[static_cast<std::size_t>(i)].name : "?", {}, false};
@@ -355,7 +359,7 @@ class Exporter {
     if (key >= 0) {
       for (const auto& p : c_.blocks[static_cast<std::size_t>(key)].type->pins)
         if (p.dir == PinDir::Out) {
-          if (p.name == formal) found = k;
+          if (pin_var(p.name) == formal) found = k;
           ++k;
         }
     } else {
@@ -476,7 +480,7 @@ class Exporter {
       for (std::size_t p = 0; p < b.type->pins.size(); ++p) {
         const PinSpec& ps = b.type->pins[p];
         if (ps.dir == PinDir::Out) {
-          outs.emplace_back(ps.name);
+          outs.emplace_back(pin_var(ps.name));
           continue;
         }
         Conn cn = conn(b.in[p], ps.type, k, g);
@@ -485,7 +489,7 @@ class Exporter {
           if (f.kind == Feed::Kind::Iface)
             cn = {Conn::Kind::Expr, 0, {}, safe_name(chart(f.chart).ifaces[static_cast<std::size_t>(f.iface)].name), false};
         }
-        ins.push_back({std::string(ps.name), cn});
+        ins.push_back({pin_var(ps.name), cn});
       }
       // A body that integrates or differentiates reads its group's sampling time.
       if (const auto sb = st_body(b.type->name); sb && sb->uses_ta)
@@ -525,7 +529,7 @@ class Exporter {
     auto leaving = [&](int block, int p, const std::string& name) {
       const int w = nv_ ? child_toward(*nv_, chart_of(block), 0) : 0;
       if (w == 0) {
-        out_var(body, {Conn::Kind::Wire, block, std::string(pin(block, p).name), {}, false}, name, true);
+        out_var(body, {Conn::Kind::Wire, block, pin_var(pin(block, p).name), {}, false}, name, true);
         return;
       }
       const int i = output_iface(w, block, p);

@@ -755,11 +755,16 @@ struct Importer {
       }
       iec::Recipe r;
       r.blocks.push_back({std::string(bt->name), "", {}});
+      // fbchart's export writes a connector IEC reserves with "_v" (PIC's EN as EN_v).
+      const auto formal = [](std::string_view n) {
+        const std::string u = upper(n);
+        return u == "EN" || u == "ENO" || u == "ON" ? u + "_V" : u;
+      };
       for (const auto& ps : bt->pins)
         if (ps.dir == PinDir::In)
-          r.blocks[0].pins.push_back({std::string(ps.name), iec::Arg{iec::Arg::Kind::Iec, upper(std::string(ps.name)), -1, {}, false, {}}});
+          r.blocks[0].pins.push_back({std::string(ps.name), iec::Arg{iec::Arg::Kind::Iec, formal(ps.name), -1, {}, false, {}}});
         else
-          r.outputs.push_back({upper(std::string(ps.name)), {0, std::string(ps.name)}});
+          r.outputs.push_back({formal(ps.name), {0, std::string(ps.name)}});
       x.nodes.push_back(add_node(b, std::string(bt->name), base, e->loc));
       for (const auto& [formal, where] : r.outputs) {
         Val o;

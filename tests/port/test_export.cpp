@@ -425,3 +425,23 @@ TEST_CASE("plcopen export: what Beremiz's generator and matiec need, for every s
   CHECK_THAT(x, Catch::Contains("<variable name=\"TA_MS\"><type><REAL/></type>"));
   CHECK_THAT(x, Catch::Contains("<variable formalParameter=\"TA_MS\">"));
 }
+
+TEST_CASE("plcopen export: PIC's EN is EN_v (IEC reserves EN for every call), and comes back as EN", "[port][plcopen][issue34]") {
+  const char* kPi = R"(<chart name="pi" baseClock="1ms">
+  <runtimeGroups><group number="1" sampling="1ms"/></runtimeGroups>
+  <interface><input name="w" type="REAL"/><input name="on" type="BOOL"/><output name="y" from="pic.Y"/></interface>
+  <blocks><block type="PIC" name="pic"><pin name="W1" input="w"/><pin name="KP" value="2"/><pin name="TN" value="20ms"/><pin name="EN" input="on"/></block></blocks>
+</chart>
+)";
+  const auto l = load_text(kPi, "pi.xml");
+  const std::string x = port::plcopen_export(port::make_port_chart(*l.chart, *l.doc));
+  CHECK_THAT(x, Catch::Contains("<variable name=\"EN_v\"><type><BOOL/></type>"));
+  CHECK_THAT(x, Catch::Contains("<variable formalParameter=\"EN_v\">"));
+  CHECK_THAT(x, Catch::Contains("IF NOT EN_v THEN"));  // the body reads it so
+  CHECK(x.find("name=\"EN\"") == std::string::npos);
+  Diagnostics d;
+  const auto back = port::plcopen_import(x, "pi.plcopen.xml", {}, d);
+  INFO(diag_text(d));
+  REQUIRE_FALSE(back.files.empty());
+  CHECK_THAT(back.files[0].second, Catch::Contains("<pin name=\"EN\" param=\"on\"/>") || Catch::Contains("<pin name=\"EN\" input=\"on\"/>"));
+}
