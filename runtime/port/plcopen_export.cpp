@@ -345,8 +345,11 @@ class Exporter {
   }
 
   static std::string instance_name(std::set<std::string>& taken, const std::string& name) {
-    std::string n = safe_name(name);
-    while (taken.count(iec::upper(n))) n += "_";
+    // A name taken (a global, another instance, whatever its case) gets _b, _b2, ...: IEC allows no
+    // name that ends in '_'.
+    const std::string base = safe_name(name);
+    std::string n = base;
+    for (int k = 1; taken.count(iec::upper(n)); ++k) n = base + (k == 1 ? "_b" : fmt::format("_b{}", k));
     taken.insert(iec::upper(n));
     return n;
   }

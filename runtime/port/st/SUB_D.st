@@ -1,0 +1,13 @@
+(* SUB_D: Y = X1 - X2, exact (in LINT) and saturated at the range of DINT; QF while saturated
+   (blocks/sub.hpp, DCC's integer rule). *)
+VAR
+  s : LINT;
+END_VAR
+s := DINT_TO_LINT(X1) - DINT_TO_LINT(X2);
+IF s > 2147483647 THEN
+  Y := LINT_TO_DINT(2147483647); QF := TRUE;
+ELSIF s < -2147483648 THEN
+  Y := LINT_TO_DINT(-2147483648); QF := TRUE;
+ELSE
+  Y := LINT_TO_DINT(s); QF := FALSE;
+END_IF;
