@@ -19,6 +19,11 @@ namespace fbc::port {
 // than one group, the chart is written flattened, as the compiler runs it, and *note says why.
 std::string plcopen_export(const PortChart& c, const ChartDoc* doc = nullptr, std::string* note = nullptr);
 
+// The DCC types the export gives an ST body (runtime/port/st/TYPE.st, FINITE the helper function),
+// and a body's text as the file holds it. Throws nothing.
+std::vector<std::string_view> st_body_types();
+std::string_view st_body_source(std::string_view type);
+
 struct PlcopenImportOptions {
   std::string chart_file = "chart.xml";  // name of the chart file; sub-charts are written beside it
   std::string program;                   // the program to import when no task names one

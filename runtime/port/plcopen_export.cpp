@@ -120,6 +120,22 @@ constexpr std::pair<std::string_view, std::string_view> kStBodies[] = {
 #include "st_bodies.inc"
 };
 
+}  // namespace
+
+std::vector<std::string_view> st_body_types() {
+  std::vector<std::string_view> v;
+  for (const auto& [name, text] : kStBodies) v.push_back(name);
+  return v;
+}
+
+std::string_view st_body_source(std::string_view type) {
+  for (const auto& [name, text] : kStBodies)
+    if (name == type) return text;
+  return {};
+}
+
+namespace {
+
 struct StBody {
   std::string locals;  // <variable> elements of its VAR ... END_VAR
   std::string text;    // the statements
