@@ -151,6 +151,7 @@ std::optional<StBody> st_body(std::string_view type) {
     if (var != std::string_view::npos && end != std::string_view::npos && var < end) {
       std::istringstream decls{std::string(rest.substr(var + 5, end - var - 5))};
       for (std::string line; std::getline(decls, line);) {
+        // name : TYPE;  or  name : TYPE := value;
         const auto colon = line.find(':'), semi = line.find(';');
         if (colon == std::string::npos || semi == std::string::npos) continue;
         auto trim = [](std::string s) {
@@ -158,8 +159,14 @@ std::optional<StBody> st_body(std::string_view type) {
           s.erase(s.find_last_not_of(' ') + 1);
           return s;
         };
-        b.locals += fmt::format("            <variable name=\"{}\"><type><{}/></type></variable>\n",
-                                trim(line.substr(0, colon)), trim(line.substr(colon + 1, semi - colon - 1)));
+        const auto assign = line.find(":=", colon + 1);
+        const std::string type = trim(line.substr(colon + 1, (assign == std::string::npos ? semi : assign) - colon - 1));
+        const std::string init =
+            assign == std::string::npos
+                ? std::string()
+                : fmt::format("<initialValue><simpleValue value=\"{}\"/></initialValue>", trim(line.substr(assign + 2, semi - assign - 2)));
+        b.locals += fmt::format("            <variable name=\"{}\"><type><{}/></type>{}</variable>\n",
+                                trim(line.substr(0, colon)), type, init);
       }
       b.text = std::string(rest.substr(0, var + 1)) + std::string(rest.substr(end + 9));
     } else {

@@ -60,7 +60,7 @@ TEST_CASE("ST bodies: each names only its block's connectors, its locals and IEC
     }
     if (const auto var = code.find("VAR\n"); var != std::string::npos) {
       const std::string decls = code.substr(var + 4, code.find("END_VAR") - var - 4);
-      const std::regex decl(R"(([A-Za-z_][A-Za-z0-9_]*)\s*:)");
+      const std::regex decl(R"(([A-Za-z_][A-Za-z0-9_]*)\s*:(?!=))");
       for (std::sregex_iterator it(decls.begin(), decls.end(), decl), end; it != end; ++it) {
         const std::string u = upper((*it)[1].str());
         CHECK_FALSE(pins.count(u));  // `ti` beside input TI is one name to IEC
