@@ -1,0 +1,2 @@
+(* AND_BY: QS = IS1 AND IS2 AND IS3 AND IS4, bit by bit on BYTE (blocks/bitwise.hpp). *)
+QS := IS1 AND IS2 AND IS3 AND IS4;

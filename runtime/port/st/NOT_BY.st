@@ -1,0 +1,2 @@
+(* NOT_BY: QS = NOT IS, bit by bit on BYTE (blocks/bitwise.hpp). *)
+QS := NOT IS;
