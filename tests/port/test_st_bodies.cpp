@@ -34,7 +34,7 @@ std::string st_code(std::string_view text) {
 bool iec_word(const std::string& u) {
   static const std::set<std::string> kWords = {
       "IF", "THEN", "ELSIF", "ELSE", "END_IF", "AND", "OR", "XOR", "NOT", "TRUE", "FALSE", "VAR", "END_VAR", "MOD",
-      "ABS", "MAX", "MIN", "SIN", "COS", "TRUNC", "REAL", "LREAL", "BOOL", "INT", "DINT", "LINT", "SINT", "USINT",
+      "ABS", "MAX", "MIN", "SIN", "COS", "TAN", "ATAN", "EXP", "LN", "SQRT", "TRUNC", "REAL", "LREAL", "BOOL", "INT", "DINT", "LINT", "SINT", "USINT",
       "UINT", "UDINT", "DCC_FINITE", "TA_MS"};
   return kWords.count(u) > 0 || u.find("_TO_") != std::string::npos;
 }
