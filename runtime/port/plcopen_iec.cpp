@@ -81,7 +81,9 @@ const std::vector<Entry> kTable = {
     {"TON", "IN, PT -> Q", "PDE", "PT in s on T; ET has no connector and cannot be read"},
     {"TOF", "IN, PT -> Q", "PDF", "as TON"},
     {"TP", "IN, PT -> Q", "MFP", "as TON; PT = 0 gives a one-cycle pulse where IEC gives none, so a constant PT = 0 is refused"},
-    {"CTU, CTD, CTUD", "", "(none)", "no free block counts", false},
+    {"CTU", "CU, R, PV -> Q, CV", "MFP, NCM_I, AND, NSW_I, ADD_I, NSW_I, NCM_I, OR", "as matiec's library counts (lib/counter.txt, Beremiz's and the OpenPLC Editor's): CV counts the rising edges of CU while CV < PV (a first cycle with CU = 1 counts), R sets it to 0, Q = CV >= PV; INT only. CODESYS counts on to 32767"},
+    {"CTD", "CD, LD, PV -> Q, CV", "MFP, NCM_I, AND, NSW_I, SUB_I, NSW_I, NCM_I, OR", "as matiec's library counts: CV counts the rising edges of CD down while CV > 0, LD loads PV, Q = CV <= 0; INT only. CODESYS counts on to -32768"},
+    {"CTUD", "", "(none)", "not mapped yet: use a CTU and a CTD", false},
     {"EXPT, LOG, ASIN, ACOS, SHL, SHR, ROL, ROR", "", "(none)", "no free block", false},
     {"string functions (LEN, CONCAT ...)", "", "(none)", "fbchart has no strings", false},
     {"other conversions (BOOL_TO_INT, REAL_TO_SINT, TO_REAL ...)", "", "(none)", "no free block; the types beyond BOOL, INT, DINT, REAL, LREAL have none", false},
@@ -314,6 +316,24 @@ std::optional<Recipe> recipe(std::string_view name, std::optional<DataType> t, c
     return r;
   }
   if (n == "R_TRIG") return single("MFP", {{"I", iec("CLK")}, {"T", constant("0")}}, {{"Q", {0, "Q"}}});
+  if (n == "CTU" || n == "CTD") {
+    // As the counters of matiec's library run them (lib/counter.txt, which Beremiz and the OpenPLC
+    // Editor compile with): CTU: IF R THEN CV := 0 ELSIF the rising edge of CU AND CV < PV THEN
+    // CV := CV + 1; Q := CV >= PV. CTD: IF LD THEN CV := PV ELSIF the edge of CD AND CV > 0 THEN
+    // CV := CV - 1; Q := CV <= 0. The edge is R_TRIG's (MFP, T = 0).
+    const bool up = n == "CTU";
+    Recipe r;
+    r.blocks.push_back({"MFP", "edge", {{"I", iec(up ? "CU" : "CD")}, {"T", constant("0")}}});
+    r.blocks.push_back({"NCM_I", "room", {{"X1", node(5, "Y", true)}, {"X2", up ? iec("PV") : constant("0")}}});
+    r.blocks.push_back({"AND", "counts", {{"I1", node(0, "Q")}, {"I2", node(1, up ? "QL" : "QU")}}});
+    r.blocks.push_back({"NSW_I", "step", {{"I", node(2, "Q")}, {"X0", constant("0")}, {"X1", constant("1")}}});
+    r.blocks.push_back({up ? "ADD_I" : "SUB_I", "count", {{"X1", node(5, "Y", true)}, {"X2", node(3, "Y")}}});
+    r.blocks.push_back({"NSW_I", "", {{"I", iec(up ? "R" : "LD")}, {"X0", node(4, "Y")}, {"X1", up ? constant("0") : iec("PV")}}});
+    r.blocks.push_back({"NCM_I", "cmp", {{"X1", node(5, "Y")}, {"X2", up ? iec("PV") : constant("0")}}});
+    r.blocks.push_back({"OR", "q", {{"I1", node(6, up ? "QU" : "QL")}, {"I2", node(6, "QE")}}});
+    r.outputs = {{"Q", {7, "Q"}}, {"CV", {5, "Y"}}};
+    return r;
+  }
   if (n == "F_TRIG") {
     Recipe r;
     // IEC: Q := NOT CLK AND NOT M; M := NOT CLK, M FALSE before the first cycle, so a first cycle
@@ -331,7 +351,7 @@ std::optional<Recipe> recipe(std::string_view name, std::optional<DataType> t, c
     r.unmapped_outputs = {{"ET", "the free block has no elapsed-time output"}};
     return r;
   }
-  if (n == "CTU" || n == "CTD" || n == "CTUD") return fail(why, fmt::format("{}: no free block counts", n));
+  if (n == "CTUD") return fail(why, "CTUD: not mapped yet; a CTU and a CTD give its two counts");
   if (conversion(n) || n.rfind("TO_", 0) == 0)
     return fail(why, fmt::format("{}: no free block makes this conversion (those there are: INT_TO_REAL, DINT_TO_REAL, "
                                  "INT_TO_DINT, DINT_TO_INT, REAL_TO_LREAL, LREAL_TO_REAL, TRUNC)",

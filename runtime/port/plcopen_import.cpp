@@ -292,7 +292,19 @@ struct Importer {
     if (base.k == Val::K::Param) return base;
     if (base.k == Val::K::Const) {
       std::string why;
-      starts_as(fbc::parse_literal(base.text, *t, "", &why).value_or(0), "the constant assigned to it");
+      const double value = fbc::parse_literal(base.text, *t, "", &why).value_or(0);
+      // A variable that starts at 0 and is assigned a constant later in the cycle (started :=
+      // TRUE): read through a copy taken at the assignment, which is 0 until it first runs.
+      if (const auto iv = fbc::parse_literal(init, *t, "", &why); iv && *iv == 0 && value != 0) {
+        const int copy = copy_node(b, expr, base, w->second, at);
+        if (copy < 0) return {};
+        Val out = base;
+        out.k = Val::K::Node;
+        out.node = copy;
+        out.pin = base.type == DataType::BOOL ? "Q" : "Y";
+        return out;
+      }
+      starts_as(value, "the constant assigned to it");
       return base;
     }
     if (base.k == Val::K::Node && b.chart->nodes[static_cast<std::size_t>(base.node)].rank >= reader && held) {
@@ -655,7 +667,7 @@ struct Importer {
         }
       return std::nullopt;
     }
-    if (iec::is_function_block(t)) return DataType::BOOL;  // Q, Q1 of RS, SR, triggers and timers
+    if (iec::is_function_block(t)) return f == "CV" ? DataType::INT : DataType::BOOL;  // a counter's CV; Q, Q1
     return iec::result_type(t, operand_type(b, e));
   }
 

@@ -295,7 +295,8 @@ TEST_CASE("plcopen import: each IEC function maps to blocks that compute it", "[
   CHECK(!recipe("AND", DataType::INT, {"IN1", "IN2"}, &why));
   CHECK_THAT(why, Catch::Contains("bitwise"));
   CHECK(!recipe("GT", DataType::REAL, {"IN1", "IN2", "IN3"}, &why));
-  CHECK(!recipe("CTU", std::nullopt, {"CU", "R", "PV"}, &why));
+  CHECK(recipe("CTU", std::nullopt, {"CU", "R", "PV"}, &why));
+  CHECK(!recipe("CTUD", std::nullopt, {"CU", "CD", "R", "LD", "PV"}, &why));
   CHECK(!recipe("SQRT", DataType::LREAL, {"IN"}, &why));
   CHECK(recipe("MOVE", DataType::REAL, {"IN"}, &why)->passthrough == "IN");
 }

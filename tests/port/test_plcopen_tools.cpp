@@ -4,6 +4,7 @@
 // from the tool's documented rule (the sample README says which), not from fbchart.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -164,4 +165,30 @@ TEST_CASE("plcopen import: the svghmi types Beremiz adds to a project are read a
   const auto o = run_fbchart("import plcopen " + quoted(dir.write("own.xml", own)));
   CHECK(o.exit_code == 0);
   CHECK_THAT(o.out, Catch::Contains("<param name=\"setpoint\" type=\"DINT\" value=\"21\"/>"));
+}
+
+TEST_CASE("plcopen import: CTU and CTD count as matiec's library does, a constant read before it is assigned starts "
+          "at the variable's value",
+          "[port][plcopen][issue34]") {
+  // beremiz_counters.xml: blink := NOT(blink); load := NOT(started), started := TRUE (load TRUE in
+  // cycle 1 only); CTU0(CU := blink, R := FALSE, PV := 5), CTD0(CD := blink, LD := load, PV := 3).
+  // matiec's lib/counter.txt, which Beremiz compiles with: CTU counts an edge while CV < PV, CTD while
+  // CV > 0, LD first. Edges of blink in cycles 1, 3, 5, ...: count = min((n+1)/2, 5), done from
+  // cycle 9; remaining = 3 loaded in cycle 1, then 2, 1, 0 in cycles 3, 5, 7, empty from cycle 7.
+  // (Beremiz's generator and matiec gave these 20 cycles too, docs/porting.md.)
+  TempDir dir;
+  const auto rows = imported_run(dir, "cnt", plcopen_sample("beremiz_counters.xml"), "", 20, "blink,count,done,remaining,empty");
+  REQUIRE(rows.size() == 20);
+  for (int n = 1; n <= 20; ++n) {
+    INFO("cycle " << n);
+    const int count = std::min((n + 1) / 2, 5), remaining = std::max(3 - (n - 1) / 2, 0);
+    CHECK(rows[n - 1] == std::vector<std::string>{n % 2 ? "1" : "0", std::to_string(count), count >= 5 ? "1" : "0",
+                                                  std::to_string(remaining), remaining <= 0 ? "1" : "0"});
+  }
+  // CTUD is not mapped, and says so.
+  std::string text = file_contents(plcopen_sample("beremiz_counters.xml"));
+  text.replace(text.find("typeName=\"CTD\""), 14, "typeName=\"CTUD\"");
+  const auto r = run_fbchart("import plcopen " + quoted(dir.write("ctud.xml", text)));
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("CTUD: not mapped yet; a CTU and a CTD give its two counts"));
 }
