@@ -270,6 +270,17 @@ struct Importer {
 
   // The value a block at place `reader` reads from variable `expr`: what was assigned to it, or
   // where the assignment comes later in the cycle, the previous cycle's.
+  // The value read through a copy of `base` (copy_node) taken at `place`; none if no block can hold it.
+  Val through_copy(Body& b, const std::string& var, const Val& base, int place, const SourceLoc& at) {
+    const int copy = copy_node(b, var, base, place, at);
+    if (copy < 0) return {};
+    Val out = base;
+    out.k = Val::K::Node;
+    out.node = copy;
+    out.pin = base.type == DataType::BOOL ? "Q" : "Y";
+    return out;
+  }
+
   // held: the reader is an assignment (out := cnt), whose variable holds the value as of its place
   // in the cycle; a block that writes it later must not be read directly then (a chart's output
   // shows a slot as the cycle ends), but through a copy taken at that place.
@@ -290,19 +301,22 @@ struct Importer {
                                     expr, init, what, start));
     };
     if (base.k == Val::K::Param) return base;
+    // Where a block output starts after reset: its connector's initial value.
+    const auto output_start = [](Body& bb, const Val& v) {
+      const Node& src = bb.chart->nodes[static_cast<std::size_t>(v.node)];
+      double start = 0;
+      if (src.bt)
+        for (const auto& ps : src.bt->pins)
+          if (ps.name == v.pin) start = ps.init;
+      return start;
+    };
     if (base.k == Val::K::Const) {
       std::string why;
       const double value = fbc::parse_literal(base.text, *t, "", &why).value_or(0);
       // A variable that starts at 0 and is assigned a constant later in the cycle (started :=
       // TRUE): read through a copy taken at the assignment, which is 0 until it first runs.
       if (const auto iv = fbc::parse_literal(init, *t, "", &why); iv && *iv == 0 && value != 0) {
-        const int copy = copy_node(b, expr, base, w->second, at);
-        if (copy < 0) return {};
-        Val out = base;
-        out.k = Val::K::Node;
-        out.node = copy;
-        out.pin = base.type == DataType::BOOL ? "Q" : "Y";
-        return out;
+        return through_copy(b, expr, base, w->second, at);
       }
       starts_as(value, "the constant assigned to it");
       return base;
@@ -310,50 +324,26 @@ struct Importer {
     if (base.k == Val::K::Node && b.chart->nodes[static_cast<std::size_t>(base.node)].rank >= reader && held) {
       // An assignment before its source block runs holds the previous cycle's value: a copy taken
       // at the assignment's place, which the block then overwrites only for later readers.
-      const Node& src = b.chart->nodes[static_cast<std::size_t>(base.node)];
-      double start = 0;
-      if (src.bt)
-        for (const auto& ps : src.bt->pins)
-          if (ps.name == base.pin) start = ps.init;
+      const double start = output_start(b, base);
       starts_as(start, "the block output assigned to it");
-      const int copy = copy_node(b, fmt::format("{}@{}", expr, reader), base, reader, at);
-      if (copy < 0) return {};
-      Val out = base;
-      out.node = copy;
-      out.pin = base.type == DataType::BOOL ? "Q" : "Y";
-      return out;
+      return through_copy(b, fmt::format("{}@{}", expr, reader), base, reader, at);
     }
     if (base.k == Val::K::Node && b.chart->nodes[static_cast<std::size_t>(base.node)].rank >= reader) {
       // Its block runs at or after the reader: reading that block is reading the previous cycle.
-      const Node& src = b.chart->nodes[static_cast<std::size_t>(base.node)];
-      double start = 0;
-      if (src.bt)
-        for (const auto& ps : src.bt->pins)
-          if (ps.name == base.pin) start = ps.init;
+      const double start = output_start(b, base);
       // A variable that starts at 0 where the block output starts elsewhere (osc := NOT(osc), osc
       // FALSE, NOT's Q starting at 1): the reader reads a copy taken where the assignment stands,
       // which starts at 0 as the variable does, so the first cycle sees the variable's initial value.
       std::string why;
       if (const auto iv = fbc::parse_literal(init, *t, "", &why); iv && *iv == 0 && start != 0) {
-        const int copy = copy_node(b, expr, base, w->second, at);
-        if (copy < 0) return {};
-        Val out = base;
-        out.node = copy;
-        out.pin = base.type == DataType::BOOL ? "Q" : "Y";
-        return out;
+        return through_copy(b, expr, base, w->second, at);
       }
       starts_as(start, "the block output assigned to it");
       return base;
     }
     // Its block ran before the reader: a copy taken where the assignment stands holds it over.
     starts_as(0, "the copy that holds it between cycles");
-    const int copy = copy_node(b, expr, base, w->second, at);
-    if (copy < 0) return {};
-    Val out = base;
-    out.k = Val::K::Node;
-    out.node = copy;
-    out.pin = base.type == DataType::BOOL ? "Q" : "Y";
-    return out;
+    return through_copy(b, expr, base, w->second, at);
   }
 
   // A select block with its switch at 0: Y is X0, bit for bit, run at place `place`.
