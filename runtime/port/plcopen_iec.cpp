@@ -83,7 +83,7 @@ const std::vector<Entry> kTable = {
     {"TP", "IN, PT -> Q", "MFP", "as TON; PT = 0 gives a one-cycle pulse where IEC gives none, so a constant PT = 0 is refused"},
     {"CTU", "CU, R, PV -> Q, CV", "MFP, NCM_I, AND, NSW_I, ADD_I, NSW_I, NCM_I, OR", "as matiec's library counts (lib/counter.txt, Beremiz's and the OpenPLC Editor's): CV counts the rising edges of CU while CV < PV (a first cycle with CU = 1 counts), R sets it to 0, Q = CV >= PV; INT only. CODESYS counts on to 32767"},
     {"CTD", "CD, LD, PV -> Q, CV", "MFP, NCM_I, AND, NSW_I, SUB_I, NSW_I, NCM_I, OR", "as matiec's library counts: CV counts the rising edges of CD down while CV > 0, LD loads PV, Q = CV <= 0; INT only. CODESYS counts on to -32768"},
-    {"CTUD", "", "(none)", "not mapped yet: use a CTU and a CTD", false},
+    {"CTUD", "CU, CD, R, LD, PV -> QU, QD, CV", "MFP, NCM_I, AND, NOT, NSW_I, ADD_I, SUB_I, OR", "as matiec's library counts: R first, then LD, then up on an edge of CU while CV < PV or down on one of CD while CV > 0, neither on both; QU = CV >= PV, QD = CV <= 0; INT only"},
     {"EXPT, LOG, ASIN, ACOS, SHL, SHR, ROL, ROR", "", "(none)", "no free block", false},
     {"string functions (LEN, CONCAT ...)", "", "(none)", "fbchart has no strings", false},
     {"other conversions (BOOL_TO_INT, REAL_TO_SINT, TO_REAL ...)", "", "(none)", "no free block; the types beyond BOOL, INT, DINT, REAL, LREAL have none", false},
@@ -351,7 +351,34 @@ std::optional<Recipe> recipe(std::string_view name, std::optional<DataType> t, c
     r.unmapped_outputs = {{"ET", "the free block has no elapsed-time output"}};
     return r;
   }
-  if (n == "CTUD") return fail(why, "CTUD: not mapped yet; a CTU and a CTD give its two counts");
+  if (n == "CTUD") {
+    // matiec's CTUD (lib/counter.txt): IF R THEN CV := 0 ELSIF LD THEN CV := PV ELSIF NOT (both
+    // edges) THEN up on CU's edge while CV < PV, else down on CD's while CV > 0; QU := CV >= PV,
+    // QD := CV <= 0.
+    Recipe r;
+    const int cv = 14;  // the main block, read back by the tests of the next cycle
+    r.blocks.push_back({"MFP", "up_edge", {{"I", iec("CU")}, {"T", constant("0")}}});                          // 0
+    r.blocks.push_back({"MFP", "down_edge", {{"I", iec("CD")}, {"T", constant("0")}}});                        // 1
+    r.blocks.push_back({"NCM_I", "room", {{"X1", node(cv, "Y", true)}, {"X2", iec("PV")}}});                   // 2
+    r.blocks.push_back({"NCM_I", "floor", {{"X1", node(cv, "Y", true)}, {"X2", constant("0")}}});              // 3
+    r.blocks.push_back({"AND", "both", {{"I1", node(0, "Q")}, {"I2", node(1, "Q")}}});                         // 4
+    r.blocks.push_back({"NOT", "not_both", {{"I", node(4, "Q")}}});                                           // 5
+    r.blocks.push_back({"AND", "inc", {{"I1", node(0, "Q")}, {"I2", node(2, "QL")}, {"I3", node(5, "Q")}}});   // 6
+    r.blocks.push_back({"NOT", "not_inc", {{"I", node(6, "Q")}}});                                            // 7
+    r.blocks.push_back({"AND", "dec", {{"I1", node(1, "Q")}, {"I2", node(3, "QU")}, {"I3", node(5, "Q")}, {"I4", node(7, "Q")}}});  // 8
+    r.blocks.push_back({"NSW_I", "up", {{"I", node(6, "Q")}, {"X0", constant("0")}, {"X1", constant("1")}}});  // 9
+    r.blocks.push_back({"NSW_I", "down", {{"I", node(8, "Q")}, {"X0", constant("0")}, {"X1", constant("1")}}});  // 10
+    r.blocks.push_back({"ADD_I", "plus", {{"X1", node(cv, "Y", true)}, {"X2", node(9, "Y")}}});                // 11
+    r.blocks.push_back({"SUB_I", "minus", {{"X1", node(11, "Y")}, {"X2", node(10, "Y")}}});                    // 12
+    r.blocks.push_back({"NSW_I", "load", {{"I", iec("LD")}, {"X0", node(12, "Y")}, {"X1", iec("PV")}}});        // 13
+    r.blocks.push_back({"NSW_I", "", {{"I", iec("R")}, {"X0", node(13, "Y")}, {"X1", constant("0")}}});        // 14
+    r.blocks.push_back({"NCM_I", "cmp", {{"X1", node(cv, "Y")}, {"X2", iec("PV")}}});                          // 15
+    r.blocks.push_back({"OR", "qu", {{"I1", node(15, "QU")}, {"I2", node(15, "QE")}}});                        // 16
+    r.blocks.push_back({"NCM_I", "cmp0", {{"X1", node(cv, "Y")}, {"X2", constant("0")}}});                     // 17
+    r.blocks.push_back({"OR", "qd", {{"I1", node(17, "QL")}, {"I2", node(17, "QE")}}});                        // 18
+    r.outputs = {{"QU", {16, "Q"}}, {"QD", {18, "Q"}}, {"CV", {cv, "Y"}}};
+    return r;
+  }
   if (conversion(n) || n.rfind("TO_", 0) == 0)
     return fail(why, fmt::format("{}: no free block makes this conversion (those there are: INT_TO_REAL, DINT_TO_REAL, "
                                  "INT_TO_DINT, DINT_TO_INT, REAL_TO_LREAL, LREAL_TO_REAL, TRUNC)",

@@ -296,7 +296,7 @@ TEST_CASE("plcopen import: each IEC function maps to blocks that compute it", "[
   CHECK_THAT(why, Catch::Contains("bitwise"));
   CHECK(!recipe("GT", DataType::REAL, {"IN1", "IN2", "IN3"}, &why));
   CHECK(recipe("CTU", std::nullopt, {"CU", "R", "PV"}, &why));
-  CHECK(!recipe("CTUD", std::nullopt, {"CU", "CD", "R", "LD", "PV"}, &why));
+  CHECK(recipe("CTUD", std::nullopt, {"CU", "CD", "R", "LD", "PV"}, &why));
   CHECK(!recipe("SQRT", DataType::LREAL, {"IN"}, &why));
   CHECK(recipe("MOVE", DataType::REAL, {"IN"}, &why)->passthrough == "IN");
 }

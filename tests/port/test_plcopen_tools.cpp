@@ -185,10 +185,21 @@ TEST_CASE("plcopen import: CTU and CTD count as matiec's library does, a constan
     CHECK(rows[n - 1] == std::vector<std::string>{n % 2 ? "1" : "0", std::to_string(count), count >= 5 ? "1" : "0",
                                                   std::to_string(remaining), remaining <= 0 ? "1" : "0"});
   }
-  // CTUD is not mapped, and says so.
-  std::string text = file_contents(plcopen_sample("beremiz_counters.xml"));
-  text.replace(text.find("typeName=\"CTD\""), 14, "typeName=\"CTUD\"");
-  const auto r = run_fbchart("import plcopen " + quoted(dir.write("ctud.xml", text)));
-  CHECK(r.exit_code == 2);
-  CHECK_THAT(r.err, Catch::Contains("CTUD: not mapped yet; a CTU and a CTD give its two counts"));
+}
+
+TEST_CASE("plcopen import: CTUD counts as matiec's library does: R, then LD, then up or down, neither on both edges",
+          "[port][plcopen][issue34]") {
+  // beremiz_ctud.xml: CU on fast (an edge every other cycle), CD on slow (every fourth), LD on first
+  // (TRUE in cycle 2 only: it is assigned after the call), PV 3. By matiec's lib/counter.txt: in
+  // cycle 1 both edges come together, so CV stays 0; cycle 2 loads 3; up is then blocked at PV, and
+  // each edge of slow takes one off until the next edge of fast puts it back. Beremiz's generator
+  // and matiec give this sequence of CV over 30 cycles (docs/porting.md).
+  const std::vector<int> level = {0,3,3,2,3,3,3,2,3,3,3,2,3,3,3,2,3,3,3,2,3,3,3,2,3,3,3,2,3,3};
+  TempDir dir;
+  const auto rows = imported_run(dir, "ctud", plcopen_sample("beremiz_ctud.xml"), "", 30, "level,full,none");
+  REQUIRE(rows.size() == 30);
+  for (std::size_t n = 0; n < 30; ++n) {
+    INFO("cycle " << n + 1);
+    CHECK(rows[n] == std::vector<std::string>{std::to_string(level[n]), level[n] >= 3 ? "1" : "0", level[n] <= 0 ? "1" : "0"});
+  }
 }
