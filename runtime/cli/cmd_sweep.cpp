@@ -167,10 +167,9 @@ struct Varied {
 
 // The factor that takes a parameter's value into another declaration's unit (the real-load chart's): 1
 // where they agree or one has none, nullopt where they measure different things.
-std::optional<double> unit_factor(const std::string& from, const std::string& to) {
+std::optional<double> param_factor(const std::string& from, const std::string& to) {
   if (from == to || from.empty() || to.empty()) return 1.0;
-  std::string why;
-  return convert_to(Quantity{1.0, from}, to, &why);
+  return unit_factor(from, to);
 }
 
 int sweep(const SweepArgs& a, std::ostream& out, std::ostream& err) {
@@ -290,7 +289,7 @@ int sweep(const SweepArgs& a, std::ostream& out, std::ostream& err) {
   if (real)
     for (std::size_t p = 0; p < varied.size(); ++p) {
       const ParamInfo* q = real->find_param(varied[p].name);
-      const auto f = q ? unit_factor(varied[p].unit, q->unit) : std::nullopt;
+      const auto f = q ? param_factor(varied[p].unit, q->unit) : std::nullopt;
       if (q && f) {
         real_param[p] = q;
         real_factor[p] = *f;

@@ -50,40 +50,13 @@ std::string fbc_data(const std::string& what, const std::string& attrs) {
                      what, what, attrs);
 }
 
-// IEC identifiers are case-insensitive: a name that is a keyword, a type or a standard function
-// in any case is taken, and gets a suffix (the original travels in addData).
-bool reserved(const std::string& name) {
-  const std::string u = iec::upper(name);
-  static const std::set<std::string> kWords = {
-      "ABS",      "ACOS",      "ACTION",   "ADD",      "AND",     "ANY",      "ARRAY",     "ASIN",    "AT",
-      "ATAN",     "BOOL",      "BY",       "BYTE",     "CASE",    "CONFIGURATION", "CONSTANT", "COS", "CTD",
-      "CTU",      "CTUD",      "DATE",     "DINT",     "DIV",     "DO",       "DT",        "DWORD",   "ELSE",
-      "ELSIF",    "END",       "EQ",       "EXIT",     "EXP",     "EXPT",     "FALSE",     "FOR",     "FUNCTION",
-      "F_TRIG",   "GE",        "GT",       "IF",       "INT",     "LE",       "LIMIT",     "LINT",    "LN",
-      "LOG",      "LREAL",     "LT",       "LWORD",    "MAX",     "MIN",      "MOD",       "MOVE",    "MUL",
-      "MUX",      "NE",        "NOT",      "OF",       "OR",      "PROGRAM",  "REAL",      "REPEAT",  "RESOURCE",
-      "RETURN",   "RS",        "R_TRIG",   "SEL",      "SIN",     "SINT",     "SQRT",      "SR",      "STEP",
-      "STRING",   "SUB",       "TAN",      "TASK",     "THEN",    "TIME",     "TO",        "TOD",     "TOF",
-      "TON",      "TP",        "TRUE",     "TRUNC",    "TYPE",    "UDINT",    "UINT",      "ULINT",   "UNTIL",
-      "USINT",    "VAR",       "WHILE",    "WITH",     "WORD",    "XOR",      "WSTRING",   "TRANSITION",
-      // EN and ENO are every call's; the blocks of IEC 61131-3's Annex F, which matiec's library has.
-      "EN",       "ENO",       "RAMP",     "HYSTERESIS", "INTEGRAL", "DERIVATIVE", "PID", "LIMITALARM",
-      "ANALOG_LIMITALARM", "RTC", "SEMA",  "SHL",      "SHR",     "ROL",      "ROR",       "LEN",     "LEFT",
-      "RIGHT",    "MID",       "CONCAT",   "INSERT",   "DELETE",  "REPLACE",  "FIND",      "BCD_TO_INT",
-      "INT_TO_BCD", "NOW",    "MUX",      "SET",      "RESET",   "INTERVAL", "PRIORITY",  "SINGLE",  "ON",
-      "READ_ONLY", "READ_WRITE", "RETAIN", "NON_RETAIN", "OVERLAP", "REF", "NULL", "THIS", "SUPER"};
-  return kWords.count(u) > 0 || u.rfind("END_", 0) == 0 || u.rfind("VAR_", 0) == 0;
-}
-
-// A name IEC reserves (a keyword, a standard function or block, EN) gets "_v": IEC allows no name
-// that ends in '_' (matiec refuses limit_); the chart's own name rides along in addData.
-std::string safe_name(const std::string& name) { return reserved(name) ? name + "_v" : name; }
+using iec::safe_name;
 
 std::string fb_type(const BlockType& t) { return fmt::format("DCC_{}", t.name); }
 
 // A DCC connector as a variable of its DCC_ function block: PIC's EN would be every call's enable
 // input, so it is EN_v (the import reads it back).
-std::string pin_var(std::string_view pin) { return safe_name(std::string(pin)); }
+std::string pin_var(std::string_view pin) { return safe_name(pin); }
 
 struct Var {
   std::string name;
@@ -142,40 +115,48 @@ struct StBody {
   bool uses_ta = false;  // reads TA_MS, its group's sampling time in ms
 };
 
-std::optional<StBody> st_body(std::string_view type) {
-  for (const auto& [name, text] : kStBodies) {
-    if (name != type) continue;
-    StBody b;
-    std::string_view rest = text;
-    const auto var = rest.find("\nVAR\n"), end = rest.find("\nEND_VAR\n");
-    if (var != std::string_view::npos && end != std::string_view::npos && var < end) {
-      std::istringstream decls{std::string(rest.substr(var + 5, end - var - 5))};
-      for (std::string line; std::getline(decls, line);) {
-        // name : TYPE;  or  name : TYPE := value;
-        const auto colon = line.find(':'), semi = line.find(';');
-        if (colon == std::string::npos || semi == std::string::npos) continue;
-        auto trim = [](std::string s) {
-          s.erase(0, s.find_first_not_of(' '));
-          s.erase(s.find_last_not_of(' ') + 1);
-          return s;
-        };
-        const auto assign = line.find(":=", colon + 1);
-        const std::string type = trim(line.substr(colon + 1, (assign == std::string::npos ? semi : assign) - colon - 1));
-        const std::string init =
-            assign == std::string::npos
-                ? std::string()
-                : fmt::format("<initialValue><simpleValue value=\"{}\"/></initialValue>", trim(line.substr(assign + 2, semi - assign - 2)));
-        b.locals += fmt::format("            <variable name=\"{}\"><type><{}/></type>{}</variable>\n",
-                                trim(line.substr(0, colon)), type, init);
-      }
-      b.text = std::string(rest.substr(0, var + 1)) + std::string(rest.substr(end + 9));
-    } else {
-      b.text = std::string(rest);
+// A body file as the export writes it: its VAR ... END_VAR as <variable> elements, the rest as text.
+StBody parse_body(std::string_view text) {
+  StBody b;
+  std::string_view rest = text;
+  const auto var = rest.find("\nVAR\n"), end = rest.find("\nEND_VAR\n");
+  if (var != std::string_view::npos && end != std::string_view::npos && var < end) {
+    std::istringstream decls{std::string(rest.substr(var + 5, end - var - 5))};
+    for (std::string line; std::getline(decls, line);) {
+      // name : TYPE;  or  name : TYPE := value;
+      const auto colon = line.find(':'), semi = line.find(';');
+      if (colon == std::string::npos || semi == std::string::npos) continue;
+      auto trim = [](std::string s) {
+        s.erase(0, s.find_first_not_of(' '));
+        s.erase(s.find_last_not_of(' ') + 1);
+        return s;
+      };
+      const auto assign = line.find(":=", colon + 1);
+      const std::string type = trim(line.substr(colon + 1, (assign == std::string::npos ? semi : assign) - colon - 1));
+      const std::string init =
+          assign == std::string::npos
+              ? std::string()
+              : fmt::format("<initialValue><simpleValue value=\"{}\"/></initialValue>", trim(line.substr(assign + 2, semi - assign - 2)));
+      b.locals += fmt::format("            <variable name=\"{}\"><type><{}/></type>{}</variable>\n",
+                              trim(line.substr(0, colon)), type, init);
     }
-    b.uses_ta = b.text.find("TA_MS") != std::string::npos;
-    return b;
+    b.text = std::string(rest.substr(0, var + 1)) + std::string(rest.substr(end + 9));
+  } else {
+    b.text = std::string(rest);
   }
-  return std::nullopt;
+  b.uses_ta = b.text.find("TA_MS") != std::string::npos;
+  return b;
+}
+
+// The body of `type`, parsed once for the whole process (the export asks per block instance).
+const StBody* st_body(std::string_view type) {
+  static const std::map<std::string_view, StBody> kParsed = [] {
+    std::map<std::string_view, StBody> m;
+    for (const auto& [name, text] : kStBodies) m.emplace(name, parse_body(text));
+    return m;
+  }();
+  const auto it = kParsed.find(type);
+  return it == kParsed.end() ? nullptr : &it->second;
 }
 
 std::string st_element(const std::string& text) {

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdlib>
+#include <set>
 
 namespace fbc::port::iec {
 
@@ -411,6 +412,35 @@ std::string upper(std::string_view s) {
   for (auto& ch : u) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
   return u;
 }
+
+// IEC identifiers are case-insensitive: a name that is a keyword, a type or a standard function
+// in any case is taken, and gets a suffix (the original travels in addData).
+bool reserved(std::string_view name) {
+  const std::string u = upper(name);
+  static const std::set<std::string> kWords = {
+      "ABS",      "ACOS",      "ACTION",   "ADD",      "AND",     "ANY",      "ARRAY",     "ASIN",    "AT",
+      "ATAN",     "BOOL",      "BY",       "BYTE",     "CASE",    "CONFIGURATION", "CONSTANT", "COS", "CTD",
+      "CTU",      "CTUD",      "DATE",     "DINT",     "DIV",     "DO",       "DT",        "DWORD",   "ELSE",
+      "ELSIF",    "END",       "EQ",       "EXIT",     "EXP",     "EXPT",     "FALSE",     "FOR",     "FUNCTION",
+      "F_TRIG",   "GE",        "GT",       "IF",       "INT",     "LE",       "LIMIT",     "LINT",    "LN",
+      "LOG",      "LREAL",     "LT",       "LWORD",    "MAX",     "MIN",      "MOD",       "MOVE",    "MUL",
+      "MUX",      "NE",        "NOT",      "OF",       "OR",      "PROGRAM",  "REAL",      "REPEAT",  "RESOURCE",
+      "RETURN",   "RS",        "R_TRIG",   "SEL",      "SIN",     "SINT",     "SQRT",      "SR",      "STEP",
+      "STRING",   "SUB",       "TAN",      "TASK",     "THEN",    "TIME",     "TO",        "TOD",     "TOF",
+      "TON",      "TP",        "TRUE",     "TRUNC",    "TYPE",    "UDINT",    "UINT",      "ULINT",   "UNTIL",
+      "USINT",    "VAR",       "WHILE",    "WITH",     "WORD",    "XOR",      "WSTRING",   "TRANSITION",
+      // EN and ENO are every call's; the blocks of IEC 61131-3's Annex F, which matiec's library has.
+      "EN",       "ENO",       "RAMP",     "HYSTERESIS", "INTEGRAL", "DERIVATIVE", "PID", "LIMITALARM",
+      "ANALOG_LIMITALARM", "RTC", "SEMA",  "SHL",      "SHR",     "ROL",      "ROR",       "LEN",     "LEFT",
+      "RIGHT",    "MID",       "CONCAT",   "INSERT",   "DELETE",  "REPLACE",  "FIND",      "BCD_TO_INT",
+      "INT_TO_BCD", "NOW",    "MUX",      "SET",      "RESET",   "INTERVAL", "PRIORITY",  "SINGLE",  "ON",
+      "READ_ONLY", "READ_WRITE", "RETAIN", "NON_RETAIN", "OVERLAP", "REF", "NULL", "THIS", "SUPER"};
+  return kWords.count(u) > 0 || u.rfind("END_", 0) == 0 || u.rfind("VAR_", 0) == 0;
+}
+
+// A name IEC reserves (a keyword, a standard function or block, EN) gets "_v": IEC allows no name
+// that ends in '_' (matiec refuses limit_); the chart's own name rides along in addData.
+std::string safe_name(std::string_view name) { return reserved(name) ? std::string(name) + "_v" : std::string(name); }
 
 namespace {
 

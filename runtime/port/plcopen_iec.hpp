@@ -73,6 +73,13 @@ struct Literal {
 // IEC names are case-insensitive: they compare in upper case ("In1" is "IN1", "add" is "ADD").
 std::string upper(std::string_view s);
 
+// A name IEC reserves in any case (a keyword, a type, a standard function or block, EN, ENO): it
+// cannot name a variable, an instance or a connector.
+bool reserved(std::string_view name);
+// name, or name + "_v" where IEC reserves it: IEC allows no name that ends in '_' (matiec refuses
+// limit_). fbchart's export names so, and its import reads the "_v" back.
+std::string safe_name(std::string_view name);
+
 // Whether `text` is written as a literal at all (rather than a variable name).
 bool looks_literal(std::string_view text);
 std::optional<Literal> parse_literal(std::string_view text, std::string* why);

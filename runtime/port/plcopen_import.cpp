@@ -758,10 +758,7 @@ struct Importer {
       iec::Recipe r;
       r.blocks.push_back({std::string(bt->name), "", {}});
       // fbchart's export writes a connector IEC reserves with "_v" (PIC's EN as EN_v).
-      const auto formal = [](std::string_view n) {
-        const std::string u = upper(n);
-        return u == "EN" || u == "ENO" || u == "ON" ? u + "_V" : u;
-      };
+      const auto formal = [](std::string_view n) { return upper(iec::safe_name(n)); };
       for (const auto& ps : bt->pins)
         if (ps.dir == PinDir::In)
           r.blocks[0].pins.push_back({std::string(ps.name), iec::Arg{iec::Arg::Kind::Iec, formal(ps.name), -1, {}, false, {}}});

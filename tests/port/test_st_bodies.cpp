@@ -53,8 +53,7 @@ TEST_CASE("ST bodies: each names only its block's connectors, its locals and IEC
     const std::string code = st_code(fbc::port::st_body_source(type));
     std::set<std::string> pins, outputs, locals;  // upper case
     for (const auto& p : bt->pins) {
-      std::string n = upper(p.name);
-      if (n == "EN" || n == "ENO" || n == "ON") n += "_V";  // as the export names them
+      const std::string n = upper(fbc::port::iec::safe_name(p.name));  // as the export names them
       pins.insert(n);
       if (p.dir == fbc::PinDir::Out) outputs.insert(n);
     }
