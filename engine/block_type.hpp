@@ -164,6 +164,16 @@ struct StateVar {
   std::size_t count = 1;
 };
 
+// Calls fn with each name of a space-separated list ("X1 X2 X3 X4", PinSpec::unit_from).
+template <class Fn> void for_each_name(std::string_view list, Fn fn) {
+  while (!list.empty()) {
+    const std::size_t sp = list.find(' ');
+    if (sp != 0) fn(list.substr(0, sp));
+    if (sp == std::string_view::npos) break;
+    list.remove_prefix(sp + 1);
+  }
+}
+
 struct BlockType {
   std::string_view name;        // DCC type name: "INT", "ADD_I", ...
   std::string_view family;      // "arithmetic", "closed-loop", "drive", ... (docs grouping)
@@ -198,14 +208,9 @@ struct BlockType {
 
   // True where input `pin` is one an output's unit follows (PinSpec::unit_from names it).
   bool unit_follows(std::string_view pin) const {
-    for (const auto& p : pins)
-      for (std::string_view list = p.unit_from; !list.empty();) {
-        const std::size_t sp = list.find(' ');
-        if (list.substr(0, sp) == pin) return true;
-        if (sp == std::string_view::npos) break;
-        list.remove_prefix(sp + 1);
-      }
-    return false;
+    bool found = false;
+    for (const auto& p : pins) for_each_name(p.unit_from, [&](std::string_view n) { found = found || n == pin; });
+    return found;
   }
 
   int pin_index(std::string_view pin) const {

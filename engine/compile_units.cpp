@@ -22,18 +22,6 @@ namespace {
 
 std::uint64_t slot_key(Slot s) { return (static_cast<std::uint64_t>(s.type) << 32) | s.index; }
 
-// The names in a space-separated list ("X1 X2 X3 X4").
-std::vector<std::string_view> words(std::string_view list) {
-  std::vector<std::string_view> out;
-  while (!list.empty()) {
-    const std::size_t sp = list.find(' ');
-    if (sp != 0) out.push_back(list.substr(0, sp));
-    if (sp == std::string_view::npos) break;
-    list.remove_prefix(sp + 1);
-  }
-  return out;
-}
-
 bool flows(const PinSpec& p) { return p.dir == PinDir::Out && p.unit.empty() && p.unit_flow != UnitFlow::None; }
 
 // "1 rpm = 0.10472 rad/s", or that the two measure different things.
@@ -73,13 +61,13 @@ void Compiler::infer_units() {
   // The inputs' distinct units; the output's unit is the one, if there is one.
   auto from_units = [&](const CompiledBlock& b, const PinSpec& p) {
     std::vector<std::pair<std::string_view, std::string_view>> seen;  // (input, unit)
-    for (const std::string_view in : words(p.unit_from)) {
+    for_each_name(p.unit_from, [&](std::string_view in) {
       const int j = b.type->pin_index(in);
-      if (j < 0) continue;
+      if (j < 0) return;
       const std::string_view u = unit_at(b, j);
       if (!u.empty() && std::none_of(seen.begin(), seen.end(), [&](const auto& s) { return s.second == u; }))
         seen.emplace_back(in, u);
-    }
+    });
     return seen;
   };
   auto at_one_second = [&](const CompiledBlock& b, std::string_view time_pin) {

@@ -82,8 +82,8 @@ std::string block_list_text() {
 // A connector's unit, or where an output's comes from (PinSpec::unit_flow).
 std::string unit_text(const PinSpec& p) {
   if (!p.unit.empty() || p.unit_flow == UnitFlow::None) return std::string(p.unit);
-  std::string from(p.unit_from);
-  for (std::size_t k = from.find(' '); k != std::string::npos; k = from.find(' ', k + 2)) from.replace(k, 1, ", ");
+  std::string from;
+  for_each_name(p.unit_from, [&](std::string_view n) { from += (from.empty() ? "" : ", ") + std::string(n); });
   switch (p.unit_flow) {
     case UnitFlow::Same: return fmt::format("as {}", from);
     case UnitFlow::Integral: return fmt::format("{}'s·s at {} = 1 s, else {}'s", from, p.unit_time, from);
