@@ -1485,9 +1485,30 @@ struct Importer {
   // A connector that takes a time: a DCC block's (ms) or a drive model's in s.
   static bool time_pin(const PinSpec& p) { return p.time || p.unit == "s"; }
 
+  // A function block's instance: a TIME literal keeps its unit (s) and a TIME variable is declared
+  // in ms where the function block's input is, since its chart holds the input in the unit the
+  // blocks inside read it in. Requires the function block's chart checked first.
+  void check_subchart_pins(Chart& c, Node& n) {
+    const auto it = subchart_of.find(n.fb->name);
+    if (it == subchart_of.end() || !it->second) return;
+    for (std::size_t k = 0; k < n.pins.size(); ++k) {
+      auto& [pin, v] = n.pins[k];
+      if (!v.time) continue;
+      const SourceLoc at = k < n.pin_locs.size() ? n.pin_locs[k] : n.loc;
+      for (const auto& in : it->second->inputs) {
+        if (in.name != pin) continue;
+        if (v.k == Val::K::Const && v.text.find_first_not_of("0123456789.eE+-") == std::string::npos) v.text += "s";
+        else if ((v.k == Val::K::Param || v.k == Val::K::Input) && in.unit == "ms") in_ms(c, v, at);
+      }
+    }
+  }
+
   void check_pins(Chart& c) {
     for (auto& n : c.nodes) {
-      if (!n.bt) continue;
+      if (!n.bt) {
+        if (n.fb) check_subchart_pins(c, n);
+        continue;
+      }
       for (std::size_t k = 0; k < n.pins.size(); ++k) {
         auto& [pin, v] = n.pins[k];
         const PinSpec* ps = nullptr;
@@ -1816,7 +1837,9 @@ struct Importer {
       }
       add_output(*w->second.first, g.original.empty() ? g.name : g.original, g, *t, time);
     }
-    for (auto& ch : charts) check_pins(*ch);
+    // A function block's chart is made after the chart that first calls it: backwards, each is
+    // checked before its callers read its inputs' units.
+    for (auto ch = charts.rbegin(); ch != charts.rend(); ++ch) check_pins(**ch);
     if (d.has_errors()) return result;
     for (auto& ch : charts) {
       auto [text, origins] = write(*ch);

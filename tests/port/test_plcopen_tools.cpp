@@ -203,3 +203,92 @@ TEST_CASE("plcopen import: CTUD counts as matiec's library does: R, then LD, the
     CHECK(rows[n] == std::vector<std::string>{std::to_string(level[n]), level[n] >= 3 ? "1" : "0", level[n] <= 0 ? "1" : "0"});
   }
 }
+
+namespace {
+
+// IEC 61131-3's standard function blocks as matiec's library computes them (lib/timer.txt,
+// lib/edge_detection.txt, lib/counter.txt), for the machine sample's reference run.
+struct IecTon {  // TON: Q once IN has been TRUE for PT, timed on the task's clock
+  int state = 0;
+  bool prev_in = false, q = false;
+  long start_ms = 0;
+  void call(bool in, long pt_ms, long now_ms) {
+    if (state == 0 && !prev_in && in) {
+      state = 1, q = false, start_ms = now_ms;
+    } else if (!in) {
+      q = false, state = 0;
+    } else if (state == 1 && start_ms + pt_ms <= now_ms) {
+      state = 2, q = true;
+    }
+    prev_in = in;
+  }
+};
+struct IecRTrig {
+  bool m = false, q = false;
+  void call(bool clk) { q = clk && !m, m = clk; }
+};
+struct IecFTrig {
+  bool m = false, q = false;
+  void call(bool clk) { q = !clk && !m, m = !clk; }
+};
+struct IecCtu {
+  IecRTrig cu_t;
+  int cv = 0;
+  bool q = false;
+  void call(bool cu, bool r, int pv) {
+    cu_t.call(cu);
+    if (r) cv = 0;
+    else if (cu_t.q && cv < pv) ++cv;
+    q = cv >= pv;
+  }
+};
+// The sample's function block STATION: TON0(IN, PT); R_TRIG0(TON0.Q); CTU0(R_TRIG0.Q, RST, 3).
+struct IecStation {
+  IecTon ton;
+  IecRTrig rise;
+  IecCtu ctu;
+  void call(bool in, long pt_ms, bool rst, long now_ms) {
+    ton.call(in, pt_ms, now_ms);
+    rise.call(ton.q);
+    ctu.call(rise.q, rst, 3);
+  }
+};
+
+}  // namespace
+
+TEST_CASE("plcopen import: a Beremiz machine with a user function block of TON, R_TRIG and CTU, F_TRIG, SEL and MUX "
+          "runs cycle for cycle as IEC's library computes it",
+          "[port][plcopen][issue34]") {
+  // beremiz_machine.xml, in today's Beremiz order (file order): tick := tick + 1; part := tick MOD 7
+  // > 2; st1(part, pt1 = T#40ms, reset), st2(part, T#60ms, FALSE) of the function block STATION;
+  // F_TRIG0(part); speed := SEL(st1.DONE, 10, 20); stage := MUX(st2.N, 0, 100, 200, 300); reset :=
+  // tick = 40, read by st1 one cycle later. The reference below runs the program's statements in
+  // that order on matiec's definitions of the standard blocks, with the clock of Beremiz's test
+  // mode (20 ms more each cycle). Beremiz's generator and matiec gave the same 60 cycles
+  // (docs/porting.md).
+  TempDir dir;
+  const auto rows = imported_run(dir, "machine", plcopen_sample("beremiz_machine.xml"), "", 60,
+                                 "tick,part,count1,full1,count2,drop,speed,stage,reset");
+  REQUIRE(rows.size() == 60);
+  IecStation st1, st2;
+  IecFTrig f_trig0;
+  int tick = 0;
+  bool reset = false;
+  for (int n = 1; n <= 60; ++n) {
+    INFO("cycle " << n);
+    const long now_ms = 20L * (n - 1);
+    tick += 1;
+    const bool part = tick % 7 > 2;
+    st1.call(part, 40, reset, now_ms);
+    st2.call(part, 60, false, now_ms);
+    f_trig0.call(part);
+    const int speed = st1.ctu.q ? 20 : 10;
+    const int k = st2.ctu.cv;
+    const int stage = k == 1 ? 100 : k == 2 ? 200 : k == 3 ? 300 : 0;
+    reset = tick == 40;
+    const auto b = [](bool x) { return std::string(x ? "1" : "0"); };
+    CHECK(rows[n - 1] == std::vector<std::string>{std::to_string(tick), b(part), std::to_string(st1.ctu.cv),
+                                                  b(st1.ctu.q), std::to_string(st2.ctu.cv), b(f_trig0.q),
+                                                  std::to_string(speed), std::to_string(stage), b(reset)});
+  }
+}
