@@ -242,6 +242,45 @@ struct IecCtu {
     q = cv >= pv;
   }
 };
+struct IecTp {  // TP: a pulse of PT from a rising edge of IN, not retriggered while it runs
+  int state = 0;
+  bool prev_in = false, q = false;
+  long start_ms = 0;
+  void call(bool in, long pt_ms, long now_ms) {
+    if (state == 0 && !prev_in && in) {
+      state = 1, q = true, start_ms = now_ms;
+    } else if (state == 1 && start_ms + pt_ms <= now_ms) {
+      state = 2, q = false;
+    }
+    if (state == 2 && !in) state = 0;
+    prev_in = in;
+  }
+};
+struct IecTof {  // TOF: Q while IN and for PT after its falling edge
+  int state = 0;
+  bool prev_in = false, q = false;
+  long start_ms = 0;
+  void call(bool in, long pt_ms, long now_ms) {
+    if (state == 0 && prev_in && !in) {
+      state = 1, start_ms = now_ms;
+    } else if (in) {
+      state = 0;
+    } else if (state == 1 && start_ms + pt_ms <= now_ms) {
+      state = 2;
+    }
+    q = in || state == 1;
+    prev_in = in;
+  }
+};
+struct IecCtd {
+  IecRTrig cd_t;
+  int cv = 0;
+  void call(bool cd, bool ld, int pv) {
+    cd_t.call(cd);
+    if (ld) cv = pv;
+    else if (cd_t.q && cv > 0) --cv;
+  }
+};
 // The sample's function block STATION: TON0(IN, PT); R_TRIG0(TON0.Q); CTU0(R_TRIG0.Q, RST, 3).
 struct IecStation {
   IecTon ton;
@@ -290,5 +329,51 @@ TEST_CASE("plcopen import: a Beremiz machine with a user function block of TON, 
     CHECK(rows[n - 1] == std::vector<std::string>{std::to_string(tick), b(part), std::to_string(st1.ctu.cv),
                                                   b(st1.ctu.q), std::to_string(st2.ctu.cv), b(f_trig0.q),
                                                   std::to_string(speed), std::to_string(stage), b(reset)});
+  }
+}
+
+TEST_CASE("plcopen import: Beremiz function blocks nested two deep, with TP, TOF, CTD, SR, LIMIT, MAX and a REAL "
+          "output fed back, run cycle for cycle as IEC's library computes them",
+          "[port][plcopen][issue34]") {
+  // beremiz_nested.xml: INNER(IN, PT) calls TP0 and TOF0; OUTER(GO, T1 := T#60ms, X, LOAD) calls
+  // in1 : INNER, then Y := Y + (X - Y) * K (K := 0.25, Y an output starting at 0.0), then CTD0(CD :=
+  // in1.F, LD := LOAD, PV := 4). The program: tick := tick + 1; go := tick MOD 9 < 6; o1(go, pt :=
+  // T#40ms, INT_TO_REAL(tick), tick = 1); TON0(go, pt); ylim := LIMIT(0.0, o1.Y, 10.0); SR0(S1 :=
+  // TON0.Q, R := o1.F); big := MAX(tick, o1.REST). The reference runs these statements, in the order
+  // Beremiz's generator writes them, on matiec's definitions, each REAL step rounded to float as the
+  // compiled C does; Beremiz's generator and matiec gave the same 60 cycles (docs/porting.md).
+  TempDir dir;
+  const auto rows = imported_run(dir, "nested", plcopen_sample("beremiz_nested.xml"), "", 60,
+                                 "tick,go,p,f,y,rest,tq,ylim,latch,big");
+  REQUIRE(rows.size() == 60);
+  IecTp tp0;
+  IecTof tof0;
+  IecCtd ctd0;
+  IecTon ton0;
+  bool latch = false;
+  float y = 0.0F;
+  const float k = 0.25F;
+  int tick = 0;
+  const auto b = [](bool x) { return std::string(x ? "1" : "0"); };
+  for (int n = 1; n <= 60; ++n) {
+    INFO("cycle " << n);
+    const long now_ms = 20L * (n - 1), pt_ms = 40;
+    tick += 1;
+    const bool go = tick % 9 < 6;
+    tp0.call(go, pt_ms, now_ms);
+    tof0.call(go, pt_ms, now_ms);
+    const float x = static_cast<float>(tick), dx = x - y, step = dx * k;
+    y = y + step;
+    ctd0.call(tof0.q, tick == 1, 4);
+    ton0.call(go, pt_ms, now_ms);
+    const float ylim = std::min(std::max(0.0F, y), 10.0F);
+    latch = ton0.q || (!tof0.q && latch);
+    const auto& r = rows[n - 1];
+    REQUIRE(r.size() == 10);
+    CHECK(std::vector<std::string>{r[0], r[1], r[2], r[3], r[5], r[6], r[8], r[9]} ==
+          std::vector<std::string>{std::to_string(tick), b(go), b(tp0.q), b(tof0.q), std::to_string(ctd0.cv),
+                                   b(ton0.q), b(latch), std::to_string(std::max(tick, ctd0.cv))});
+    CHECK(std::stof(r[4]) == y);
+    CHECK(std::stof(r[7]) == ylim);
   }
 }
