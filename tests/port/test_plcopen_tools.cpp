@@ -208,18 +208,23 @@ namespace {
 
 // IEC 61131-3's standard function blocks as matiec's library computes them (lib/timer.txt,
 // lib/edge_detection.txt, lib/counter.txt), for the machine sample's reference run.
-struct IecTon {  // TON: Q once IN has been TRUE for PT, timed on the task's clock
+// matiec's timers share one machine: idle (0), timing from an edge (1), elapsed (2); a cancelling
+// level returns it to idle.
+struct IecTimer {
   int state = 0;
-  bool prev_in = false, q = false;
+  bool prev_in = false;
   long start_ms = 0;
+  void advance(bool edge, bool cancel, long pt_ms, long now_ms) {
+    if (state == 0 && edge) state = 1, start_ms = now_ms;
+    else if (cancel) state = 0;
+    else if (state == 1 && start_ms + pt_ms <= now_ms) state = 2;
+  }
+};
+struct IecTon : IecTimer {  // TON: Q once IN has been TRUE for PT, timed on the task's clock
+  bool q = false;
   void call(bool in, long pt_ms, long now_ms) {
-    if (state == 0 && !prev_in && in) {
-      state = 1, q = false, start_ms = now_ms;
-    } else if (!in) {
-      q = false, state = 0;
-    } else if (state == 1 && start_ms + pt_ms <= now_ms) {
-      state = 2, q = true;
-    }
+    advance(!prev_in && in, !in, pt_ms, now_ms);
+    q = state == 2;
     prev_in = in;
   }
 };
@@ -242,32 +247,19 @@ struct IecCtu {
     q = cv >= pv;
   }
 };
-struct IecTp {  // TP: a pulse of PT from a rising edge of IN, not retriggered while it runs
-  int state = 0;
-  bool prev_in = false, q = false;
-  long start_ms = 0;
+struct IecTp : IecTimer {  // TP: a pulse of PT from a rising edge of IN, not retriggered while it runs
+  bool q = false;
   void call(bool in, long pt_ms, long now_ms) {
-    if (state == 0 && !prev_in && in) {
-      state = 1, q = true, start_ms = now_ms;
-    } else if (state == 1 && start_ms + pt_ms <= now_ms) {
-      state = 2, q = false;
-    }
+    advance(!prev_in && in, false, pt_ms, now_ms);
     if (state == 2 && !in) state = 0;
+    q = state == 1;
     prev_in = in;
   }
 };
-struct IecTof {  // TOF: Q while IN and for PT after its falling edge
-  int state = 0;
-  bool prev_in = false, q = false;
-  long start_ms = 0;
+struct IecTof : IecTimer {  // TOF: Q while IN and for PT after its falling edge
+  bool q = false;
   void call(bool in, long pt_ms, long now_ms) {
-    if (state == 0 && prev_in && !in) {
-      state = 1, start_ms = now_ms;
-    } else if (in) {
-      state = 0;
-    } else if (state == 1 && start_ms + pt_ms <= now_ms) {
-      state = 2;
-    }
+    advance(prev_in && !in, in, pt_ms, now_ms);
     q = in || state == 1;
     prev_in = in;
   }
