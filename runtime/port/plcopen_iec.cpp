@@ -37,7 +37,7 @@ std::string typed(std::string_view base, std::optional<DataType> t) {
 }
 
 const std::vector<Entry> kTable = {
-    {"ADD", "IN1, IN2, ... (extensible)", "ADD, ADD_I, ADD_D", "more than 4 inputs: a chain of blocks, summed left to right as IEC does; INT and DINT saturate at the type's range (DCC), where IEC tools wrap around"},
+    {"ADD", "IN1, IN2, ... (extensible)", "ADD, ADD_I, ADD_D", "more than 4 inputs: a chain of blocks, summed left to right as IEC does; INT and DINT saturate at the type's range (DCC), where IEC tools wrap around; REAL saturates at ±3.40282e38, where matiec's C gives ±inf"},
     {"MUL", "IN1, IN2, ... (extensible)", "MUL, MUL_I, MUL_D", "as ADD"},
     {"SUB", "IN1, IN2", "SUB, SUB_I, SUB_D", "INT and DINT saturate, as ADD"},
     {"DIV", "IN1, IN2", "DIV, DIV_I, DIV_D", "division by zero gives DCC's result (integers: the range limit and QF), where IEC leaves it to the implementation"},
@@ -79,8 +79,8 @@ const std::vector<Entry> kTable = {
     {"SR", "S1, R -> Q1", "NOT, AND, RSR", "set dominant: RSR reset by R AND NOT S1"},
     {"R_TRIG", "CLK -> Q", "MFP with T = 0", "a one-cycle pulse on a rising edge; a first cycle with CLK = 1 counts as an edge, as in IEC"},
     {"F_TRIG", "CLK -> Q", "NOT, NOT, OR, AND", "Q = NOT CLK AND (CLK of the previous cycle, TRUE before the first): a first cycle with CLK = 0 counts as an edge, as in IEC"},
-    {"TON", "IN, PT -> Q", "PDE", "PT in s on T; ET has no connector and cannot be read"},
-    {"TOF", "IN, PT -> Q", "PDF", "as TON"},
+    {"TON", "IN, PT -> Q", "PDE", "PT in s on T; ET has no connector and cannot be read; PT = 0 (or none) becomes T = 1 µs: matiec's TON, whose clock moves once a cycle, gives Q a cycle after IN there, as PDE does for any T up to one sampling time"},
+    {"TOF", "IN, PT -> Q", "PDF", "as TON: at PT = 0 matiec's Q falls a cycle after IN"},
     {"TP", "IN, PT -> Q", "MFP", "as TON; PT = 0 gives a one-cycle pulse where IEC gives none, so a constant PT = 0 is refused"},
     {"CTU", "CU, R, PV -> Q, CV", "MFP, NCM_I, AND, NSW_I, ADD_I, NSW_I, NCM_I, OR", "as matiec's library counts (lib/counter.txt, Beremiz's and the OpenPLC Editor's): CV counts the rising edges of CU while CV < PV (a first cycle with CU = 1 counts), R sets it to 0, Q = CV >= PV; INT only. CODESYS counts on to 32767"},
     {"CTD", "CD, LD, PV -> Q, CV", "MFP, NCM_I, AND, NSW_I, SUB_I, NSW_I, NCM_I, OR", "as matiec's library counts: CV counts the rising edges of CD down while CV > 0, LD loads PV, Q = CV <= 0; INT only. CODESYS counts on to -32768"},
@@ -149,6 +149,8 @@ bool conversion(std::string_view name) {
   if (k == std::string_view::npos) return false;
   return (k == 0 ? true : known(name.substr(0, k))) && known(name.substr(k + 4));
 }
+
+std::string typed_block(std::string_view base, DataType t) { return typed(base, t); }
 
 bool is_standard(std::string_view name) {
   if (conversion(name) || (name.rfind("TO_", 0) == 0 && conversion("_" + std::string(name)))) return true;

@@ -71,6 +71,10 @@ struct Literal {
   bool integer = false;            // a whole number with no type prefix (fits any integer type)
 };
 // IEC names are case-insensitive: they compare in upper case ("In1" is "IN1", "add" is "ADD").
+// The free block of `base`'s family for type t: LIM -> LIM (REAL), LIM_I (INT), LIM_D (DINT), LIM_SI
+// (SINT), LIM_US, LIM_UI, LIM_UD; empty for a type no block of the family takes (BOOL, LREAL).
+std::string typed_block(std::string_view base, DataType t);
+
 std::string upper(std::string_view s);
 
 // A name IEC reserves in any case (a keyword, a type, a standard function or block, EN, ENO): it

@@ -293,14 +293,6 @@ struct Importer {
     const auto t = v ? chart_type(*v, &time) : std::nullopt;
     if (!t) return base;
     const std::string init = initial_text(*v, *t, time);
-    auto starts_as = [&](double start, const char* what) {
-      std::string why;
-      const auto iv = fbc::parse_literal(init, *t, "", &why);
-      if (iv && *iv != start)
-        problem(v->loc, fmt::format("variable '{}' starts at {} and is read before it is assigned; {} starts at {}",
-                                    expr, init, what, start));
-    };
-    if (base.k == Val::K::Param) return base;
     // Where a block output starts after reset: its connector's initial value.
     const auto output_start = [](Body& bb, const Val& v) {
       const Node& src = bb.chart->nodes[static_cast<std::size_t>(v.node)];
@@ -310,40 +302,92 @@ struct Importer {
           if (ps.name == v.pin) start = ps.init;
       return start;
     };
+    std::string why;
+    const double init_value = fbc::parse_literal(init, *t, "", &why).value_or(0);
+    // What the reader sees, and what it sees in the first cycle, before any assignment ran.
+    Val seen = base;
+    double start = 0;
+    const int rank = base.k == Val::K::Node ? b.chart->nodes[static_cast<std::size_t>(base.node)].rank : -1;
     if (base.k == Val::K::Const) {
-      std::string why;
-      const double value = fbc::parse_literal(base.text, *t, "", &why).value_or(0);
-      // A variable that starts at 0 and is assigned a constant later in the cycle (started :=
-      // TRUE): read through a copy taken at the assignment, which is 0 until it first runs.
-      if (const auto iv = fbc::parse_literal(init, *t, "", &why); iv && *iv == 0 && value != 0) {
-        return through_copy(b, expr, base, w->second, at);
-      }
-      starts_as(value, "the constant assigned to it");
-      return base;
-    }
-    if (base.k == Val::K::Node && b.chart->nodes[static_cast<std::size_t>(base.node)].rank >= reader && held) {
+      // Assigned a constant later in the cycle (started := TRUE): read through a copy taken at the
+      // assignment, which is 0 until it first runs.
+      start = fbc::parse_literal(base.text, *t, "", &why).value_or(0);
+      if (start != init_value) seen = through_copy(b, expr, base, w->second, at), start = 0;
+    } else if (base.k == Val::K::Node && rank >= reader) {
+      // Its block runs after the reader: reading that block is reading the previous cycle. Where
+      // the variable starts elsewhere than the block's output (osc := NOT(osc), osc FALSE, NOT's Q
+      // starting at 1), a copy taken where the assignment stands starts at 0 as the variable does;
+      // at any other initial value a select reads the block from the second cycle on.
+      start = output_start(b, base);
+      if (start != init_value && init_value == 0 && !held) return through_copy(b, expr, base, w->second, at);
+      if (start != init_value) return from_initial(b, expr, base, init, reader, at);
       // An assignment before its source block runs holds the previous cycle's value: a copy taken
       // at the assignment's place, which the block then overwrites only for later readers.
-      const double start = output_start(b, base);
-      starts_as(start, "the block output assigned to it");
-      return through_copy(b, fmt::format("{}@{}", expr, reader), base, reader, at);
+      if (held) seen = through_copy(b, fmt::format("{}@{}", expr, reader), base, reader, at);
+    } else {
+      // Its block ran before the reader, or it is assigned a parameter or an input (i2 := i3): a
+      // copy taken where the assignment stands holds it over.
+      seen = through_copy(b, expr, base, w->second, at);
     }
-    if (base.k == Val::K::Node && b.chart->nodes[static_cast<std::size_t>(base.node)].rank >= reader) {
-      // Its block runs at or after the reader: reading that block is reading the previous cycle.
-      const double start = output_start(b, base);
-      // A variable that starts at 0 where the block output starts elsewhere (osc := NOT(osc), osc
-      // FALSE, NOT's Q starting at 1): the reader reads a copy taken where the assignment stands,
-      // which starts at 0 as the variable does, so the first cycle sees the variable's initial value.
-      std::string why;
-      if (const auto iv = fbc::parse_literal(init, *t, "", &why); iv && *iv == 0 && start != 0) {
-        return through_copy(b, expr, base, w->second, at);
-      }
-      starts_as(start, "the block output assigned to it");
-      return base;
+    if (seen.k == Val::K::None) return seen;
+    if (start != init_value) return from_initial(b, expr, seen, init, reader, at);
+    // An assignment (or an output) shows the variable as it is at the reader's place: a copy
+    // taken there of what runs later.
+    if (held && seen.k == Val::K::Node && b.chart->nodes[static_cast<std::size_t>(seen.node)].rank > reader)
+      return through_copy(b, fmt::format("{}@{}", expr, reader), seen, reader, at);
+    return seen;
+  }
+
+  // A variable with an initial value other than 0, read before it is assigned: the first cycle
+  // reads the initial value, the later ones what `seen` holds. A select at the reader's place
+  // switched by a flag that turns 1 at the end of the first cycle.
+  Val from_initial(Body& b, const std::string& var, const Val& seen, const std::string& init, int reader,
+                   const SourceLoc& at) {
+    const std::string key = fmt::format("{}@{}#initial", var, reader);
+    const DataType t = seen.type.value_or(DataType::REAL);
+    const std::string type = t == DataType::BOOL ? "BSW" : iec::typed_block("NSW", t);
+    if (type.empty()) {
+      problem(at, fmt::format("variable '{}' ({}) starts at {} and is read before it is assigned; keeping a {} over "
+                              "a cycle takes a block fbchart does not have",
+                              var, type_name(t), init, type_name(t)));
+      return {};
     }
-    // Its block ran before the reader: a copy taken where the assignment stands holds it over.
-    starts_as(0, "the copy that holds it between cycles");
-    return through_copy(b, expr, base, w->second, at);
+    auto select_of = [&](int n) {
+      Val out = seen;
+      out.k = Val::K::Node, out.node = n, out.pin = t == DataType::BOOL ? "Q" : "Y";
+      return out;
+    };
+    if (const auto it = b.copy_of.find(key); it != b.copy_of.end()) return select_of(it->second);
+    const int saved = b.current;
+    int started = -1;
+    if (const auto it = b.copy_of.find("#started"); it != b.copy_of.end()) {
+      started = it->second;
+    } else {
+      b.current = static_cast<int>(b.order.size());
+      started = add_node(b, "BSW", b.prefix + "started", at);
+      Node& flag = b.chart->nodes[static_cast<std::size_t>(started)];
+      Val one;
+      one.k = Val::K::Const, one.text = "true", one.type = DataType::BOOL;
+      flag.pins = {{"I0", one}};
+      flag.pin_locs = {at};
+      flag.comment = "0 in the first cycle, 1 from the second: the variables read before they are assigned start at "
+                     "their initial values";
+      b.copy_of["#started"] = started;
+      run_at(b, started, b.current);
+    }
+    b.current = reader;
+    const int n = add_node(b, type, b.prefix + var + "_init", at);
+    b.current = saved;
+    Node& node = b.chart->nodes[static_cast<std::size_t>(n)];
+    Val first, flag;
+    first.k = Val::K::Const, first.text = init, first.type = t;
+    flag.k = Val::K::Node, flag.node = started, flag.pin = "Q", flag.type = DataType::BOOL;
+    node.pins = {{"I", flag}, {t == DataType::BOOL ? "I0" : "X0", first}, {t == DataType::BOOL ? "I1" : "X1", seen}};
+    node.pin_locs = {at, at, at};
+    node.comment = fmt::format("'{}' as it is before this cycle's assignment: {} in the first cycle, as declared", var, init);
+    b.copy_of[key] = n;
+    run_at(b, n, reader);
+    return select_of(n);
   }
 
   // A select block with its switch at 0: Y is X0, bit for bit, run at place `place`.
@@ -371,6 +415,12 @@ struct Importer {
                                      "before its block runs",
                                      var.substr(0, var.find('@')));
     b.copy_of[var] = n;
+    run_at(b, n, place);
+    return n;
+  }
+
+  // A node made for an assignment runs at that assignment's place in the body's sequence.
+  void run_at(Body& b, int n, int place) {
     b.copies_at[place].push_back(n);
     if (const auto at_place = b.place_pos.find(place); at_place != b.place_pos.end()) {
       // Its place has run already: it goes where that place's nodes begin in the sequence.
@@ -379,7 +429,6 @@ struct Importer {
       b.emitted_copies.insert(n);
       for (auto it = std::next(at_place); it != b.place_pos.end(); ++it) ++it->second;
     }
-    return n;
   }
 
   void emit_copies(Body& b, int place) {
@@ -389,7 +438,43 @@ struct Importer {
       if (b.emitted_copies.insert(n).second) b.chart->sequence.push_back(n);
   }
 
+  // An enumeration's value named in an expression: TYPE#NAME, or NAME alone where no variable has
+  // that name and one enumeration of the POU's variables or the file's types has it.
+  std::optional<Val> enum_literal(const Body& b, const std::string& expr, const SourceLoc& at, bool quiet = false) {
+    const auto hash = expr.find('#');
+    const std::string type = hash == std::string::npos ? "" : upper(expr.substr(0, hash));
+    const std::string name = upper(hash == std::string::npos ? expr : expr.substr(hash + 1));
+    if (hash == std::string::npos && (!is_identifier(expr) || var_of(b, expr))) return std::nullopt;
+    std::vector<std::pair<std::string, std::int64_t>> found;  // (enumeration, number)
+    const auto look = [&](const std::string& enumeration, const std::vector<std::pair<std::string, std::int64_t>>& values) {
+      if (!type.empty() && upper(enumeration) != type) return;
+      for (const auto& [n, number] : values)
+        if (upper(n) == name && std::none_of(found.begin(), found.end(), [&](const auto& f) { return upper(f.first) == upper(enumeration); }))
+          found.emplace_back(enumeration, number);
+    };
+    for (const auto& [key, decl] : p.data_types)
+      if (decl.base == "enum") look(decl.name, decl.values);
+    for (const auto& v : b.pou->vars)
+      if (v.enumeration == "(anonymous)") look(v.enumeration, v.enum_values);
+    if (found.empty()) {
+      if (!quiet && !type.empty() && p.data_types.count(type) && p.data_types.at(type).base == "enum")
+        problem(at, fmt::format("'{}': enumeration {} has no value {}", expr, p.data_types.at(type).name, expr.substr(hash + 1)));
+      return type.empty() || !p.data_types.count(type) ? std::nullopt : std::optional<Val>(Val{});
+    }
+    if (found.size() > 1) {
+      if (!quiet) problem(at, fmt::format("'{}' is a value of enumerations {} and {}: say which ({}#{})", expr, found[0].first,
+                              found[1].first, found[0].first, expr));
+      return Val{};
+    }
+    Val v;
+    v.k = Val::K::Const;
+    v.text = std::to_string(found[0].second);
+    v.type = DataType::INT;
+    return v;
+  }
+
   Val var_value(Body& b, const std::string& expr, const SourceLoc& at) {
+    if (auto e = enum_literal(b, expr, at)) return *e;
     if (iec::looks_literal(expr)) {
       bool ok = true;
       return literal_val(expr, at, &ok);
@@ -505,7 +590,18 @@ struct Importer {
   }
 
   std::string initial_text(const Var& v, DataType t, bool time) {
+    // IEC: a subrange starts at its lower limit, an enumeration at its first value, unless told.
+    if (v.initial.empty() && !v.range_lower.empty()) return v.range_lower;
+    if (v.initial.empty() && !v.enum_values.empty()) return std::to_string(v.enum_values.front().second);
     if (v.initial.empty()) return t == DataType::BOOL ? "false" : "0";
+    if (!v.enum_values.empty()) {
+      const std::string name = upper(v.initial.substr(v.initial.find('#') == std::string::npos ? 0 : v.initial.find('#') + 1));
+      for (const auto& [n, number] : v.enum_values)
+        if (upper(n) == name) return std::to_string(number);
+      problem(v.loc, fmt::format("variable '{}': initial value '{}' is no value of enumeration {}", v.name, v.initial,
+                                 v.enumeration));
+      return "0";
+    }
     std::string why;
     const auto lit = iec::parse_literal(v.initial, &why);
     if (!lit) {
@@ -614,6 +710,7 @@ struct Importer {
     const Elem* e = it->second;
     if (e->kind == ElemKind::InVariable || (e->kind == ElemKind::InOutVariable && e->in.links.empty())) {
       const std::string& ex = e->expression;
+      if (const auto en = enum_literal(b, ex, e->loc, /*quiet=*/true)) return en->type;
       if (iec::looks_literal(ex)) {
         const auto lit = iec::parse_literal(ex, nullptr);
         if (lit && lit->integer) *integer_literal = true;
@@ -953,6 +1050,24 @@ struct Importer {
     return out;
   }
 
+  // matiec's TON and TOF time on the task's clock, which moves once a cycle: at PT = 0 TON's Q
+  // comes a cycle after IN rises and TOF's Q falls a cycle after IN (lib/timer.txt), as PDE and PDF
+  // count any T above 0 up to one sampling time. So PT = 0 (or none) becomes T = 1 µs.
+  void timer_at_zero(const Elem* e, const std::string& base, std::map<std::string, std::pair<Val, SourceLoc>>& in) {
+    const std::string t = upper(e->type_name);
+    if ((t != "TON" && t != "TOF") || p.pou(e->type_name)) return;
+    const auto pt = in.find("PT");
+    if (pt == in.end() || (pt->second.first.k == Val::K::Const && std::stod(pt->second.first.text) == 0)) {
+      Val tick;
+      tick.k = Val::K::Const, tick.text = "0.001ms", tick.type = DataType::REAL, tick.time = true;
+      in["PT"] = {tick, pt == in.end() ? e->loc : pt->second.second};
+    } else if (pt->second.first.k != Val::K::Const) {
+      d.warning(pt->second.second, fmt::format("{}.PT: where it is 0 at run time, matiec's {} takes one cycle and {} "
+                                               "none; give it at least one sampling time",
+                                               base, t, t == "TON" ? "PDE" : "PDF"));
+    }
+  }
+
   // Phase 2: in run sequence, each block's connectors.
   void emit(Body& b, const Elem* e) {
     auto& x = b.exp[e];
@@ -1009,6 +1124,7 @@ struct Importer {
       }
       in[f] = {v, pin.loc};
     }
+    timer_at_zero(e, base, in);
     for (const auto& pin : e->inouts)
       if (!pin.links.empty()) problem(pin.loc, fmt::format("{}.{}: VAR_IN_OUT connectors have no equivalent", base, pin.formal));
 
@@ -1077,6 +1193,7 @@ struct Importer {
 
   void expand_all(Body& b) {
     for (std::size_t j = 0; j < b.order.size(); ++j) {
+      if (b.order[j]->kind != ElemKind::Block) continue;  // an assignment's place
       b.current = static_cast<int>(j);
       expand(b, b.order[j]);
       // A block's documentation is the comment of the block it becomes (the first, where it takes several).
@@ -1091,7 +1208,7 @@ struct Importer {
     for (std::size_t j = 0; j < b.order.size(); ++j) {
       b.current = static_cast<int>(j);
       b.place_pos[static_cast<int>(j)] = b.chart->sequence.size();
-      emit(b, b.order[j]);
+      if (b.order[j]->kind == ElemKind::Block) emit(b, b.order[j]);
       emit_copies(b, static_cast<int>(j) + 1);
     }
     b.current = static_cast<int>(b.order.size());
@@ -1100,7 +1217,10 @@ struct Importer {
     expand_all(b);
     emit_all(b);
     finish_outputs(b);
+    end_of_cycle(b);
   }
+  // What the outputs' reads placed at the end of the cycle, after all else.
+  void end_of_cycle(Body& b) { emit_copies(b, static_cast<int>(b.order.size())); }
 
   // What a sub-chart reads from the including chart, made there too (and passed further up).
   void bind_outer(Body& b, const Chart& sub, const SourceLoc& at) {
@@ -1229,6 +1349,20 @@ struct Importer {
         d.note(v.loc, fmt::format("type {} of variable '{}' is not declared in the file: {} declares it as {}, and "
                                   "it is read so",
                                   v.alias, v.name, v.library, v.type));
+    // What an enumeration's names are as numbers, and how a subrange is kept: said once per variable.
+    for (const auto& v : pou.vars) {
+      if (!v.enum_values.empty()) {
+        std::string names;
+        for (const auto& [name, number] : v.enum_values) names += fmt::format("{}{} = {}", names.empty() ? "" : ", ", name, number);
+        d.note(v.loc, fmt::format("variable '{}' of enumeration {} is an INT in the chart, as matiec holds it: {}", v.name,
+                                  v.enumeration, names));
+      }
+      if (!v.range_lower.empty())
+        d.note(v.loc, fmt::format("variable '{}' ({} ({}..{})) is held as {} in the chart: a value outside {}..{} is kept "
+                                  "as matiec's code keeps it (it defines a range check and calls it on no assignment), "
+                                  "where IEC calls it an error",
+                                  v.name, v.type, v.range_lower, v.range_upper, v.type, v.range_lower, v.range_upper));
+    }
     // A type declared nowhere is neither a data type nor a function block: never guessed, never dropped.
     for (const auto& v : pou.vars)
       if (v.derived && !iec::is_standard(upper(v.type)) && !p.pou(v.type) && !b.instance_elem.count(v.name) &&
@@ -1365,6 +1499,9 @@ struct Importer {
           if (!numbered || s->exec_order < 0) pull(s);
       }
       if (!b.write_after.count(w->expression)) b.write_after[w->expression] = static_cast<int>(b.order.size());
+      // The assignment is a place of its own: two with no block between them keep their order
+      // (prev := m before m := 2 reads m's previous value).
+      b.order.push_back(w);
     };
     auto sheet = [](const Elem* x, const Elem* y) {
       return std::tie(x->y, x->x, x->order) < std::tie(y->y, y->x, y->order);
@@ -1837,6 +1974,7 @@ struct Importer {
       }
       add_output(*w->second.first, g.original.empty() ? g.name : g.original, g, *t, time);
     }
+    for (std::size_t k = 0; k < programs; ++k) end_of_cycle(*bodies[k]);
     // A function block's chart is made after the chart that first calls it: backwards, each is
     // checked before its callers read its inputs' units.
     for (auto ch = charts.rbegin(); ch != charts.rend(); ++ch) check_pins(**ch);

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <pugixml.hpp>
 
 #include "runtime/port/plcopen_iec.hpp"
@@ -134,6 +135,15 @@ struct Reader {
           v.library = it->second.library;
         }
         v.derived = false;
+        if (v.initial.empty()) v.initial = it->second.initial;  // the nearest declaration's initial value
+        if (v.range_lower.empty() && !it->second.lower.empty())
+          v.range_lower = it->second.lower, v.range_upper = it->second.upper;
+        if (it->second.base == "enum") {
+          v.type = "INT";  // as matiec's C enum, numbered in declaration order
+          v.enumeration = it->second.name;
+          v.enum_values = it->second.values;
+          break;
+        }
         if (it->second.elementary) {
           v.type = it->second.base;
           break;
@@ -148,8 +158,14 @@ struct Reader {
         }
         v.type = it->second.base;
       }
-    } else if (n == "array" || n == "struct" || n == "pointer" || n == "enum" || n == "subrangeSigned" ||
-               n == "subrangeUnsigned") {
+    } else if (n == "subrangeSigned" || n == "subrangeUnsigned") {
+      read_range(t, v.range_lower, v.range_upper);
+      v.type = std::string(local(child(t, "baseType").first_child()));
+    } else if (n == "enum") {
+      v.type = "INT";
+      v.enumeration = "(anonymous)";
+      v.enum_values = enum_values(t);
+    } else if (n == "array" || n == "struct" || n == "pointer") {
       v.type = std::string(n);
       v.array_or_struct = true;
     } else if (n == "string" || n == "wstring") {
@@ -157,6 +173,28 @@ struct Reader {
     } else {
       v.type = std::string(n);
     }
+  }
+
+  static void read_range(const pugi::xml_node& subrange, std::string& lower, std::string& upper) {
+    const auto r = child(subrange, "range");
+    lower = r.attribute("lower").value();
+    upper = r.attribute("upper").value();
+  }
+
+  // An enumeration's names, numbered from 0 in their order; a value= (CODESYS) sets a name's number
+  // and the next ones count on from it.
+  static std::vector<std::pair<std::string, std::int64_t>> enum_values(const pugi::xml_node& e) {
+    std::vector<std::pair<std::string, std::int64_t>> out;
+    std::int64_t next = 0;
+    for (const auto& v : children(child(e, "values"), "value")) {
+      if (const char* given = v.attribute("value").value(); *given) {
+        char* end = nullptr;
+        const long long n = std::strtoll(given, &end, 10);
+        if (end && *end == '\0') next = n;
+      }
+      out.emplace_back(v.attribute("name").value(), next++);
+    }
+    return out;
   }
 
   static std::string initial_value(const pugi::xml_node& var) {
@@ -176,7 +214,7 @@ struct Reader {
       x.constant = constant;
       x.loc = at(v);
       read_type(child(v, "type"), x);
-      x.initial = initial_value(v);
+      if (const std::string own = initial_value(v); !own.empty()) x.initial = own;
       x.doc = documentation(v);
       std::map<std::string, std::string> fbc;
       add_data(v, &fbc);
@@ -397,13 +435,18 @@ struct Reader {
     for (const auto& list : children(types, "dataTypes"))
       for (const auto& dt : children(list, "dataType")) {
         Project::DataTypeDecl decl{dt.attribute("name").value(), {}, false, at(dt)};
+        decl.initial = initial_value(dt);
         const auto base = child(dt, "baseType").first_child();
         const std::string_view kind = local(base);
         if (kind == "derived") decl.base = base.attribute("name").value();
         else if (kind == "subrangeSigned" || kind == "subrangeUnsigned") {
-          decl.base = local(child(base, "baseType").first_child());  // its range is not kept: a note says so
+          decl.base = local(child(base, "baseType").first_child());
           decl.elementary = true;
-        } else if (kind == "array" || kind == "struct" || kind == "enum" || kind == "pointer" || kind == "string" ||
+          read_range(base, decl.lower, decl.upper);
+        } else if (kind == "enum") {
+          decl.base = "enum";
+          decl.values = enum_values(base);
+        } else if (kind == "array" || kind == "struct" || kind == "pointer" || kind == "string" ||
                    kind == "wstring") {
           decl.base = std::string(kind);
         } else {

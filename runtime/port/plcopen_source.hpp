@@ -22,6 +22,9 @@ struct Var {
   bool derived = false; // type is a user or standard function block (<derived name="..."/>)
   bool array_or_struct = false;
   std::string alias;    // the <dataTypes> name it was declared with (HMI_INT), where `type` is its base (INT)
+  std::string range_lower, range_upper;  // a subrange's limits (INT (0..100)), empty for none
+  std::string enumeration;               // an enumeration's name (or "(anonymous)"); its `type` is INT
+  std::vector<std::pair<std::string, std::int64_t>> enum_values;  // its names and the INT each is
   std::string library;  // the library that declares that name, where the file does not
   std::string initial;  // the initial value's text, empty if none
   bool constant = false;
@@ -120,6 +123,9 @@ struct Project {
     bool elementary = false;
     SourceLoc loc;
     std::string library;  // where a type the file does not declare comes from ("Beremiz's svghmi library")
+    std::string lower, upper;  // a subrange's limits
+    std::vector<std::pair<std::string, std::int64_t>> values;  // an enumeration's names and numbers
+    std::string initial;       // the type's initial value, for variables that give none
   };
   std::map<std::string, DataTypeDecl> data_types;
   std::int64_t base_clock_ns = 0;  // fbchart's addData

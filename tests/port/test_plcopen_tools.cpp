@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -367,5 +368,47 @@ TEST_CASE("plcopen import: Beremiz function blocks nested two deep, with TP, TOF
                                    b(ton0.q), b(latch), std::to_string(std::max(tick, ctd0.cv))});
     CHECK(std::stof(r[4]) == y);
     CHECK(std::stof(r[7]) == ylim);
+  }
+}
+
+TEST_CASE("plcopen import: subranges, enumerations and initial values other than 0 read before the assignment, as "
+          "matiec runs them",
+          "[port][plcopen][issue34]") {
+  // beremiz_initial.xml, in file order: tick := tick + 1; fill : PCT (INT (0..100)) := 30 tick - 50;
+  // low : LEVEL (an alias of PCT) := fill - 7; prev := mode, then mode := OP_MODE#HALT, mode an
+  // enumeration (IDLE, RUN, HALT) starting at the type's RUN; osc := NOT(osc), osc TRUE; before :=
+  // cnt, then cnt := cnt + 3, cnt DINT 10; rprev := r, then r := r * 0.5, r 8.0; early := target,
+  // then target := sp, target -3, sp a parameter 4; pulse := TON0(osc, T#0s).Q and hold :=
+  // TOF0(osc, T#0s).Q, on matiec's timers (IecTon, IecTof above). matiec keeps a subrange's value unchecked (its
+  // range check is called on no assignment), numbers an enumeration from 0 and starts each variable
+  // at its initial value; Beremiz's generator and matiec gave these 10 cycles (docs/porting.md).
+  TempDir dir;
+  const auto imported = run_fbchart(fmt::format("import plcopen {} -o {}", quoted(plcopen_sample("beremiz_initial.xml")),
+                                                quoted(dir.file("notes.xml"))));
+  REQUIRE(imported.exit_code == 0);
+  CHECK_THAT(imported.err, Catch::Contains("variable 'mode' of enumeration OP_MODE is an INT in the chart, as matiec "
+                                           "holds it: IDLE = 0, RUN = 1, HALT = 2"));
+  CHECK_THAT(imported.err, Catch::Contains("variable 'low' (INT (0..100)) is held as INT in the chart"));
+  const auto rows = imported_run(dir, "initial", plcopen_sample("beremiz_initial.xml"), "", 10,
+                                 "tick,fill,low,mode,prev,osc,cnt,before,r,rprev,early,pulse,hold");
+  REQUIRE(rows.size() == 10);
+  IecTon ton0;
+  IecTof tof0;
+  for (int n = 1; n <= 10; ++n) {
+    INFO("cycle " << n);
+    const auto& r = rows[n - 1];
+    REQUIRE(r.size() == 13);
+    const bool osc = n % 2 == 0;
+    ton0.call(osc, 0, 20L * (n - 1));
+    tof0.call(osc, 0, 20L * (n - 1));
+    CHECK(r[11] == (ton0.q ? "1" : "0"));
+    CHECK(r[12] == (tof0.q ? "1" : "0"));
+    const int fill = 30 * n - 50;
+    CHECK(std::vector<std::string>{r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[10]} ==
+          std::vector<std::string>{std::to_string(n), std::to_string(fill), std::to_string(fill - 7), "2",
+                                   n == 1 ? "1" : "2", n % 2 == 0 ? "1" : "0", std::to_string(10 + 3 * n),
+                                   std::to_string(10 + 3 * (n - 1)), n == 1 ? "-3" : "4"});
+    CHECK(std::stod(r[8]) == std::ldexp(8.0, -n));
+    CHECK(std::stod(r[9]) == std::ldexp(8.0, 1 - n));
   }
 }
