@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <map>
 #include <optional>
 #include <set>
@@ -115,6 +116,17 @@ struct StBody {
   bool uses_ta = false;  // reads TA_MS, its group's sampling time in ms
 };
 
+// A local's ST type as TC6 writes it: <REAL/>, or ARRAY [0..128] OF REAL as <array> with its
+// dimension and base type.
+std::string tc6_type(const std::string& st) {
+  unsigned lower = 0, upper = 0;
+  char base[32] = {};
+  if (std::sscanf(st.c_str(), "ARRAY [%u..%u] OF %31s", &lower, &upper, base) == 3)
+    return fmt::format("<array><dimension lower=\"{}\" upper=\"{}\"/><baseType><{}/></baseType></array>", lower, upper,
+                       base);
+  return fmt::format("<{}/>", st);
+}
+
 // A body file as the export writes it: its VAR ... END_VAR as <variable> elements, the rest as text.
 StBody parse_body(std::string_view text) {
   StBody b;
@@ -137,8 +149,8 @@ StBody parse_body(std::string_view text) {
           assign == std::string::npos
               ? std::string()
               : fmt::format("<initialValue><simpleValue value=\"{}\"/></initialValue>", trim(line.substr(assign + 2, semi - assign - 2)));
-      b.locals += fmt::format("            <variable name=\"{}\"><type><{}/></type>{}</variable>\n",
-                              trim(line.substr(0, colon)), type, init);
+      b.locals += fmt::format("            <variable name=\"{}\"><type>{}</type>{}</variable>\n",
+                              trim(line.substr(0, colon)), tc6_type(type), init);
     }
     b.text = std::string(rest.substr(0, var + 1)) + std::string(rest.substr(end + 9));
   } else {

@@ -7,9 +7,11 @@
 #include <cctype>
 #include <regex>
 #include <set>
+#include <sstream>
 #include <string>
 
 #include "engine/registry.hpp"
+#include "tests/support/chart_fixture.hpp"
 #include "runtime/port/plcopen.hpp"
 #include "runtime/port/plcopen_iec.hpp"
 
@@ -35,7 +37,7 @@ bool iec_word(const std::string& u) {
   static const std::set<std::string> kWords = {
       "IF", "THEN", "ELSIF", "ELSE", "END_IF", "AND", "OR", "XOR", "NOT", "TRUE", "FALSE", "VAR", "END_VAR", "MOD",
       "ABS", "MAX", "MIN", "SIN", "COS", "TAN", "ATAN", "EXP", "LN", "SQRT", "TRUNC", "REAL", "LREAL", "BOOL", "INT", "DINT", "LINT", "SINT", "USINT",
-      "UINT", "UDINT", "DCC_FINITE", "TA_MS"};
+      "UINT", "UDINT", "DCC_FINITE", "TA_MS", "FOR", "TO", "DO", "END_FOR", "EXIT", "ARRAY", "OF"};
   return kWords.count(u) > 0 || u.find("_TO_") != std::string::npos;
 }
 
@@ -91,4 +93,51 @@ TEST_CASE("ST bodies: each names only its block's connectors, its locals and IEC
       CHECK(used.count(l));
     }
   }
+}
+
+TEST_CASE("ST bodies: every DCC type has one, and none computes a REAL with a literal operand", "[port][plcopen][issue34]") {
+  // A type without a body is exported without one, and no IEC tool can run the export.
+  const auto types = fbc::port::st_body_types();
+  const std::set<std::string_view> have(types.begin(), types.end());
+  for (const fbc::BlockType* bt : fbc::BlockRegistry::global().all()) {
+    if (!bt->dcc_standard) continue;
+    INFO(bt->name);
+    CHECK(have.count(bt->name));
+  }
+  // matiec writes a REAL literal as a C double (X * 0.5 becomes a double product), so an
+  // expression with one computes in double and rounds once, not in REAL step by step as fbchart's
+  // block does (PLI20 differed in the last bit in 809 of 3000 cycles that way). Allowed: LREAL
+  // expressions, comparisons, and the exact X + 0.0.
+  // A binary operator with a REAL literal on either side (a unary minus is a literal's sign).
+  const std::regex real_operand(
+      R"([A-Za-z0-9_)]\s*[-+*/]\s*\(?\s*[0-9]+\.[0-9]|[0-9]\.[0-9]+(E-?[0-9]+)?\s*\)?\s*[-+*/]\s*[A-Za-z0-9_(])");
+  for (const std::string_view type : types) {
+    INFO(type);
+    std::istringstream lines(st_code(fbc::port::st_body_source(type)));
+    for (std::string line; std::getline(lines, line);) {
+      if (line.find("LREAL") != std::string::npos || line.find("+ 0.0)") != std::string::npos) continue;
+      INFO(line);
+      CHECK_FALSE(std::regex_search(line, real_operand));
+    }
+  }
+}
+
+TEST_CASE("ST bodies: a body's array local is exported as TC6 writes an array", "[port][plcopen][issue34]") {
+  // DEL keeps the last 129 inputs in ARRAY [0..128] OF REAL; TC6 has no <ARRAY [0..128] OF REAL/>
+  // element (Beremiz's generator stops on it), but <array> with its dimension and base type.
+  fbc::testing::TempDir dir;
+  const std::string chart = dir.write("dead.xml", R"(<chart name="dead" baseClock="1ms">
+  <runtimeGroups><group number="1" sampling="1ms"/></runtimeGroups>
+  <interface><input name="x"/><output name="y" from="d.Y"/></interface>
+  <blocks><block type="DEL" name="d"><pin name="X" input="x"/><pin name="N" value="3"/></block></blocks>
+</chart>
+)");
+  const auto r = fbc::testing::run_fbchart("export --to plcopen " + fbc::testing::quoted(chart) + " -o " +
+                                           fbc::testing::quoted(dir.file("dead.plc.xml")));
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const std::string xml = fbc::testing::file_contents(dir.file("dead.plc.xml"));
+  CHECK_THAT(xml, Catch::Contains("<variable name=\"ring\"><type><array><dimension lower=\"0\" upper=\"128\"/>"
+                                  "<baseType><REAL/></baseType></array></type></variable>"));
+  CHECK_THAT(xml, !Catch::Contains("<ARRAY"));
 }
