@@ -1342,6 +1342,20 @@ struct Importer {
                                    "equivalent in a chart",
                                    e.tag));
     }
+    // v := v, the variable wired straight back to itself, changes nothing: it is as if unwritten.
+    for (auto& [var, ws] : b.writers)
+      std::erase_if(ws, [&, name = var](const Elem* w) {
+        if (w->in.links.size() != 1) return false;
+        const auto src = b.by_id.find(w->in.links[0].ref);
+        if (src == b.by_id.end() || src->second->kind != ElemKind::InVariable || upper(src->second->expression) != upper(name))
+          return false;
+        d.note(w->loc, fmt::format("'{} := {}' keeps '{}' as it is: unless something else writes it, it stays at its "
+                                   "initial value",
+                                   name, name, name));
+        if (const auto g = global_writer.find(name); g != global_writer.end() && g->second.second == w) global_writer.erase(g);
+        return true;
+      });
+    std::erase_if(b.writers, [](const auto& kv) { return kv.second.empty(); });
     // Only a call can compute something; an instance never called is an unused declaration.
     // A type the file takes from a tool's library, said once.
     for (const auto& v : pou.vars)

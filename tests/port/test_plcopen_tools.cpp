@@ -379,7 +379,7 @@ TEST_CASE("plcopen import: subranges, enumerations and initial values other than
   // enumeration (IDLE, RUN, HALT) starting at the type's RUN; osc := NOT(osc), osc TRUE; before :=
   // cnt, then cnt := cnt + 3, cnt DINT 10; rprev := r, then r := r * 0.5, r 8.0; early := target,
   // then target := sp, target -3, sp a parameter 4; pulse := TON0(osc, T#0s).Q and hold :=
-  // TOF0(osc, T#0s).Q, on matiec's timers (IecTon, IecTof above). matiec keeps a subrange's value unchecked (its
+  // TOF0(osc, T#0s).Q, on matiec's timers (IecTon, IecTof above); keep := keep. matiec keeps a subrange's value unchecked (its
   // range check is called on no assignment), numbers an enumeration from 0 and starts each variable
   // at its initial value; Beremiz's generator and matiec gave these 10 cycles (docs/porting.md).
   TempDir dir;
@@ -389,6 +389,9 @@ TEST_CASE("plcopen import: subranges, enumerations and initial values other than
   CHECK_THAT(imported.err, Catch::Contains("variable 'mode' of enumeration OP_MODE is an INT in the chart, as matiec "
                                            "holds it: IDLE = 0, RUN = 1, HALT = 2"));
   CHECK_THAT(imported.err, Catch::Contains("variable 'low' (INT (0..100)) is held as INT in the chart"));
+  // keep := keep, which matiec compiles and runs as a no-op (keep stays 7).
+  CHECK_THAT(imported.err, Catch::Contains("'keep := keep' keeps 'keep' as it is"));
+  CHECK_THAT(imported.err, !Catch::Contains(": error:"));
   const auto rows = imported_run(dir, "initial", plcopen_sample("beremiz_initial.xml"), "", 10,
                                  "tick,fill,low,mode,prev,osc,cnt,before,r,rprev,early,pulse,hold");
   REQUIRE(rows.size() == 10);

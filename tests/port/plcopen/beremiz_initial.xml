@@ -17,6 +17,7 @@
 <variable name="sp"><type><INT/></type><initialValue><simpleValue value="4"/></initialValue></variable>
 <variable name="target"><type><INT/></type><initialValue><simpleValue value="-3"/></initialValue></variable>
 <variable name="early"><type><INT/></type></variable>
+<variable name="keep"><type><INT/></type><initialValue><simpleValue value="7"/></initialValue></variable>
 <variable name="pulse"><type><BOOL/></type></variable>
 <variable name="hold"><type><BOOL/></type></variable>
 <variable name="TON0"><type><derived name="TON"/></type></variable>
@@ -64,6 +65,8 @@
 <outVariable localId="52" height="30" width="50"><position x="300" y="520"/><connectionPointIn><relPosition x="0" y="15"/><connection refLocalId="51" formalParameter="Q"><position x="300" y="535"/><position x="200" y="535"/></connection></connectionPointIn><expression>pulse</expression></outVariable>
 <block localId="53" typeName="TOF" instanceName="TOF0" height="60" width="60"><position x="100" y="530"/><inputVariables><variable formalParameter="IN"><connectionPointIn><relPosition x="0" y="30"/><connection refLocalId="49"><position x="100" y="560"/><position x="60" y="560"/></connection></connectionPointIn></variable><variable formalParameter="PT"><connectionPointIn><relPosition x="0" y="50"/><connection refLocalId="50"><position x="100" y="580"/><position x="60" y="580"/></connection></connectionPointIn></variable></inputVariables><inOutVariables/><outputVariables><variable formalParameter="Q"><connectionPointOut><relPosition x="60" y="30"/></connectionPointOut></variable><variable formalParameter="ET"><connectionPointOut><relPosition x="60" y="50"/></connectionPointOut></variable></outputVariables></block>
 <outVariable localId="54" height="30" width="50"><position x="300" y="540"/><connectionPointIn><relPosition x="0" y="15"/><connection refLocalId="53" formalParameter="Q"><position x="300" y="555"/><position x="200" y="555"/></connection></connectionPointIn><expression>hold</expression></outVariable>
+<inVariable localId="55" height="30" width="50"><position x="10" y="550"/><connectionPointOut><relPosition x="50" y="15"/></connectionPointOut><expression>keep</expression></inVariable>
+<outVariable localId="56" height="30" width="50"><position x="300" y="560"/><connectionPointIn><relPosition x="0" y="15"/><connection refLocalId="55"><position x="300" y="575"/><position x="200" y="575"/></connection></connectionPointIn><expression>keep</expression></outVariable>
   </FBD></body></pou></pous></types>
   <instances><configurations><configuration name="config"><resource name="resource1"><task name="task0" priority="0" interval="T#20ms"><pouInstance name="instance0" typeName="program0"/></task></resource></configuration></configurations></instances>
 </project>
