@@ -570,6 +570,16 @@ struct Importer {
           }
           // The variable's own declaration decides the type of what it carries.
           if (out.k == Val::K::Const) out.type = t, out.time = time, out.integer = false;
+          if (out.k == Val::K::Node && out.type && *out.type != *t) {
+            const std::string_view given = type_name(*out.type);
+            const char* a = std::string_view("AEIOU").find(given.front()) != std::string_view::npos ? "an" : "a";
+            problem(w->loc, fmt::format("'{}' is {} and is assigned {} {} ({}): IEC would need a conversion here, and "
+                                        "fbchart's blocks compute this in {}; declare '{}' {}",
+                                        expr, type_name(*t), a, given,
+                                        wb.chart->nodes[static_cast<std::size_t>(out.node)].name, type_name(*out.type),
+                                        expr, type_name(*out.type)));
+            out = {};
+          }
         }
       }
     } else if (v->kind == VarKind::Output) {
@@ -1125,6 +1135,14 @@ struct Importer {
       in[f] = {v, pin.loc};
     }
     timer_at_zero(e, base, in);
+    // CODESYS's Standard library names the counters' reset and load RESET and LOAD, IEC's R and LD
+    // (helpme-codesys.com, Standard, Counter: CTU, CTD, CTUD).
+    if (const std::string t = upper(e->type_name); (t == "CTU" || t == "CTD" || t == "CTUD") && !p.pou(e->type_name))
+      for (const auto& [codesys, iec_name] : {std::pair{"RESET", "R"}, std::pair{"LOAD", "LD"}})
+        if (const auto it = in.find(codesys); it != in.end() && !in.count(iec_name)) {
+          in[iec_name] = it->second;
+          in.erase(it);
+        }
     for (const auto& pin : e->inouts)
       if (!pin.links.empty()) problem(pin.loc, fmt::format("{}.{}: VAR_IN_OUT connectors have no equivalent", base, pin.formal));
 

@@ -415,3 +415,32 @@ TEST_CASE("plcopen import: subranges, enumerations and initial values other than
     CHECK(std::stod(r[9]) == std::ldexp(8.0, 1 - n));
   }
 }
+
+TEST_CASE("plcopen import: CODESYS's counters, with its RESET and LOAD for IEC's R and LD", "[port][plcopen][issue34]") {
+  // codesys_counters.xml, CODESYS's form (networks in file order): blink := NOT(blink); first :=
+  // NOT(started), then started := TRUE; CTU0(CU := blink, RESET := FALSE, PV := 3), CTD0(CD :=
+  // blink, LOAD := first, PV := 2). CODESYS's Standard library names the inputs RESET and LOAD
+  // (helpme-codesys.com, Standard, Counter); its pages do not say whether CTU stops at PV, Beckhoff's
+  // Tc2_Standard CTU page (its CODESYS-based library) says CV counts while CV < PV, as matiec's
+  // does, which is what is expected here (assumed for CODESYS). Edges of blink in cycles 1, 3, 5, ...
+  TempDir dir;
+  const auto rows = imported_run(dir, "cc", plcopen_sample("codesys_counters.xml"), "", 12, "ups,full,downs,empty");
+  REQUIRE(rows.size() == 12);
+  for (int n = 1; n <= 12; ++n) {
+    INFO("cycle " << n);
+    const int ups = std::min((n + 1) / 2, 3);
+    const int downs = std::max(2 - (n - 1) / 2, 0);  // loaded in cycle 1, whose edge LOAD overrides
+    CHECK(rows[n - 1] == std::vector<std::string>{std::to_string(ups), ups >= 3 ? "1" : "0", std::to_string(downs),
+                                                  downs <= 0 ? "1" : "0"});
+  }
+  // CV into a WORD, as CODESYS's own CV is typed: refused at the assignment, saying why.
+  std::string word = file_contents(plcopen_sample("codesys_counters.xml"));
+  const std::string ups_int = "<variable name=\"ups\"><type><INT/>";
+  REQUIRE(word.find(ups_int) != std::string::npos);
+  word.replace(word.find(ups_int), ups_int.size(), "<variable name=\"ups\"><type><WORD/>");
+  const auto r = run_fbchart("import plcopen " + quoted(dir.write("word.xml", word)) + " -o " + quoted(dir.file("w.xml")));
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Matches("(.|\n)*word\\.xml:[0-9]+:[0-9]+: error: 'ups' is WORD and is assigned an INT \\(CTU0\\): "
+                                   "IEC would need a conversion here(.|\n)*"));
+  CHECK_THAT(r.err, !Catch::Contains("importer fault"));
+}
