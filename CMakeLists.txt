@@ -84,6 +84,7 @@ target_link_libraries(blocks PUBLIC engine Eigen3::Eigen)
 # tests. Commands register themselves too, hence OBJECT.
 file(GLOB_RECURSE RUNTIME_SOURCES CONFIGURE_DEPENDS runtime/*.cpp)
 list(FILTER RUNTIME_SOURCES EXCLUDE REGEX "runtime/cli/main\\.cpp$")
+list(FILTER RUNTIME_SOURCES EXCLUDE REGEX "runtime/fmi/fmu_slave\\.cpp$")
 add_library(runtime OBJECT ${RUNTIME_SOURCES})
 target_link_libraries(runtime PUBLIC engine CLI11::CLI11 Eigen3::Eigen PRIVATE pugixml::pugixml PkgConfig::MATIO)
 target_include_directories(runtime SYSTEM PRIVATE ${RSVG_INCLUDE_DIRS})
@@ -122,6 +123,24 @@ set_property(SOURCE runtime/io/version.cpp APPEND PROPERTY COMPILE_DEFINITIONS
 
 add_executable(fbchart runtime/cli/main.cpp)
 target_link_libraries(fbchart PRIVATE runtime blocks)
+
+# The binary of the FMUs fbchart exports (runtime/fmi, docs/fmi.md): the FMI 2.0 functions over the
+# engine and the blocks, compiled again as position-independent code with fmt header-only and
+# pugixml, libstdc++ and libgcc linked in statically, so the FMU needs nothing outside itself but
+# the C library. Only the fmi2 functions are exported. It is put beside the fbchart binary.
+add_library(fbchart_fmu SHARED ${ENGINE_SOURCES} ${BLOCK_SOURCES} runtime/fmi/fmu_slave.cpp
+            runtime/fmi/fmu_model.cpp runtime/io/sha256.cpp)
+set_target_properties(fbchart_fmu PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden
+                      VISIBILITY_INLINES_HIDDEN ON LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+target_include_directories(fbchart_fmu PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(fbchart_fmu PRIVATE FMT_HEADER_ONLY FBCHART_VERSION="${PROJECT_VERSION}")
+find_library(FBCHART_PUGIXML_STATIC NAMES libpugixml.a REQUIRED)
+target_link_libraries(fbchart_fmu PRIVATE ${FBCHART_PUGIXML_STATIC} Eigen3::Eigen ${CMAKE_DL_LIBS}
+                      -static-libstdc++ -static-libgcc -Wl,--no-undefined -Wl,--exclude-libs,ALL
+                      -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/runtime/fmi/fmu_exports.map)
+set_property(TARGET fbchart_fmu APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/runtime/fmi/fmu_exports.map)
+add_dependencies(fbchart_fmu native_pch)
+add_dependencies(fbchart fbchart_fmu)
 
 # cmake --install BUILD --prefix PREFIX (make install): the binary, the headers its --native
 # builds include, the shipped charts and the docs. The installed fbchart needs neither tree.

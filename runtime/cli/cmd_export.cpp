@@ -6,10 +6,12 @@
 
 #include "engine/compiler.hpp"
 #include "engine/loader.hpp"
+#include "engine/text.hpp"
 #include "runtime/cli/chart_args.hpp"
 #include "runtime/cli/command.hpp"
 #include "runtime/cli/lint_args.hpp"
 #include "runtime/cli/emit.hpp"
+#include "runtime/fmi/fmu_export.hpp"
 #include "runtime/port/lint_options.hpp"
 #include "runtime/port/openness.hpp"
 #include "runtime/port/openness_reader.hpp"
@@ -31,7 +33,41 @@ struct ExportArgs {
   std::string target, basic_clock;
   int hw_times = -1;
   bool force = false;
+  std::vector<std::string> fmu_locals;  // --to fmu: signals shown as local variables
 };
+
+// An FMI 2.0 co-simulation FMU of the chart (docs/fmi.md): a binary archive, so only to a file.
+int export_fmu(const ExportArgs& a, std::ostream& out, std::ostream& err) {
+  if (a.out.empty()) {
+    err << "error: --to fmu: give the FMU's file with -o (chart.fmu): it is a ZIP archive, not text\n";
+    return kExitInvalid;
+  }
+  const auto c = build_chart(a.chart, err);
+  if (!c) return kExitInvalid;
+  Diagnostics d;  // compiled just now: the load succeeds, its messages were shown
+  const auto doc = load_chart_file(a.chart.chart, d);
+  if (!doc) return kExitInvalid;
+  const std::string runtime_so = fmi::fmu_runtime_path();
+  if (runtime_so.empty()) {
+    err << "error: --to fmu: fbchart's FMU binary (libfbchart_fmu.so) is neither beside the fbchart binary nor in "
+           "../lib/fbchart/ from it; build or install fbchart whole\n";
+    return kExitInvalid;
+  }
+  fmi::FmuExportOptions o;
+  o.locals = comma_list(a.fmu_locals);
+  fmi::FmuFiles f;
+  try {
+    f = fmi::build_fmu(*c, *doc, runtime_so, o);
+  } catch (const std::exception& e) {
+    err << fmt::format("error: --to fmu: {}\n", e.what());
+    return kExitInvalid;
+  }
+  for (const std::string& n : f.notes) err << fmt::format("note: not in the FMU: {}\n", n);
+  return port::emit(a.out, fmi::zip_archive(f.files), a.force,
+                    fmt::format("wrote FMU '{}' (FMI 2.0 co-simulation, GUID {}) of chart '{}' to {}",
+                                f.model_identifier, f.guid, c->name, a.out),
+                    out, err);
+}
 
 int export_chart(const ExportArgs& a, std::ostream& out, std::ostream& err) {
   if (a.to == "openness-reader") {
@@ -49,6 +85,7 @@ int export_chart(const ExportArgs& a, std::ostream& out, std::ostream& err) {
     err << fmt::format("error: --to {}: which chart? give its file\n", a.to);
     return kExitInvalid;
   }
+  if (a.to == "fmu") return export_fmu(a, out, err);
   port::LintOptions lo;
   if (!lint_options(a.target, a.basic_clock, a.hw_times, lo, err)) return kExitInvalid;
   std::map<std::string, std::string> bico;
@@ -116,7 +153,7 @@ int export_chart(const ExportArgs& a, std::ostream& out, std::ostream& err) {
     text = port::plcopen_export(pc, doc.get(), &note);
     if (!note.empty()) err << "note: " << note << '\n';
   } else {
-    err << fmt::format("error: --to {}: choose port-sheet, openness, openness-reader or plcopen\n", a.to);
+    err << fmt::format("error: --to {}: choose port-sheet, openness, openness-reader, plcopen or fmu\n", a.to);
     return kExitInvalid;
   }
   return port::emit(a.out, text, a.force, fmt::format("wrote {} of chart '{}' to {}", a.to, pc.name, a.out), out, err);
@@ -128,12 +165,14 @@ const CommandRegistration reg{
        add_chart_options(cmd, a->chart);
        cmd.get_option("chart").required(false);  // openness-reader takes none; the others say so
        cmd.add_option("--to", a->to,
-                      "port-sheet (Markdown or HTML), openness (C#), plcopen (TC6 XML 2.01); openness-reader (C#, "
-                      "no chart: reads DCC charts into chart files)")
+                      "port-sheet (Markdown or HTML), openness (C#), plcopen (TC6 XML 2.01), fmu (FMI 2.0 "
+                      "co-simulation); openness-reader (C#, no chart: reads DCC charts into chart files)")
            .required();
        cmd.add_option("-o,--out,--output", a->out, "output file (default: standard output)");
        cmd.add_option("--format", a->format, "port sheet: md or html (default: from the -o extension)");
        add_bico_option(cmd, a->bico);
+       cmd.add_option("--fmu-local", a->fmu_locals,
+                      "--to fmu: a signal (block.PIN) the FMU shows as a local variable; repeat or comma-separate");
        cmd.add_option("--subchart", a->subchart,
                       "export this sub-chart instance (e.g. bench.dyn) as a chart of its own, with the values the "
                       "chart gives it");

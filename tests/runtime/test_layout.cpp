@@ -20,7 +20,8 @@ const std::map<std::string, std::set<std::string>> kMayUse = {
     {"runtime/io", {"engine"}},
     {"runtime/sim", {"runtime/io", "engine"}},
     {"runtime/port", {"runtime/io", "engine"}},
-    {"runtime/cli", {"runtime/sim", "runtime/port", "runtime/io", "engine"}},
+    {"runtime/fmi", {"runtime/io", "engine"}},
+    {"runtime/cli", {"runtime/sim", "runtime/port", "runtime/fmi", "runtime/io", "engine"}},
 };
 
 // The room of a path relative to the source tree: its longest prefix in kMayUse.
@@ -71,7 +72,8 @@ TEST_CASE("each room of runtime/ opens its main header with what it owns and may
        std::map<std::string, std::string>{{"runtime/cli/command.hpp", "runtime/cli"},
                                           {"runtime/sim/simulation.hpp", "runtime/sim"},
                                           {"runtime/io/output.hpp", "runtime/io"},
-                                          {"runtime/port/port_model.hpp", "runtime/port"}}) {
+                                          {"runtime/port/port_model.hpp", "runtime/port"},
+                                          {"runtime/fmi/fmu_export.hpp", "runtime/fmi"}}) {
     std::ifstream in(root / header);
     std::string first;
     std::getline(in, first);
