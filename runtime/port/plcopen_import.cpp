@@ -294,12 +294,12 @@ struct Importer {
     if (!t) return base;
     const std::string init = initial_text(*v, *t, time);
     // Where a block output starts after reset: its connector's initial value.
-    const auto output_start = [](Body& bb, const Val& v) {
-      const Node& src = bb.chart->nodes[static_cast<std::size_t>(v.node)];
+    const auto output_start = [](Body& bb, const Val& out) {
+      const Node& src = bb.chart->nodes[static_cast<std::size_t>(out.node)];
       double start = 0;
       if (src.bt)
         for (const auto& ps : src.bt->pins)
-          if (ps.name == v.pin) start = ps.init;
+          if (ps.name == out.pin) start = ps.init;
       return start;
     };
     std::string why;
@@ -872,14 +872,14 @@ struct Importer {
         else
           r.outputs.push_back({formal(ps.name), {0, std::string(ps.name)}});
       x.nodes.push_back(add_node(b, std::string(bt->name), base, e->loc));
-      for (const auto& [formal, where] : r.outputs) {
+      for (const auto& [iec_output, where] : r.outputs) {
         Val o;
         o.k = Val::K::Node;
         o.node = x.nodes[0];
         o.pin = where.second;
         for (const auto& ps : bt->pins)
           if (ps.name == o.pin) o.type = ps.type;
-        x.outputs[formal] = o;
+        x.outputs[iec_output] = o;
       }
       x.recipe = std::move(r);
       return;
@@ -2025,7 +2025,7 @@ struct Importer {
 
 PlcopenImport plcopen_import(std::string_view xml, const std::string& path, const PlcopenImportOptions& options,
                              Diagnostics& diags) {
-  return Importer{xml, path, options, diags, {}, {}, {}, {}, {}}.run();
+  return Importer{xml, path, options, diags, {}, {}, {}, {}, {}, {}, false, {}, {}}.run();
 }
 
 }  // namespace fbc::port

@@ -430,11 +430,11 @@ struct Reader {
                                      {"HMI_LINT", "LINT"}, {"HMI_USINT", "USINT"}, {"HMI_UINT", "UINT"},
                                      {"HMI_UDINT", "UDINT"}, {"HMI_ULINT", "ULINT"}, {"HMI_REAL", "REAL"},
                                      {"HMI_BOOL", "BOOL"}, {"HMI_NODE", "BOOL"}})
-      p.data_types[name] = {name, base, true, {}, "Beremiz's svghmi library (svghmi/pous.xml)"};
-    p.data_types["HMI_STRING"] = {"HMI_STRING", "string", false, {}, "Beremiz's svghmi library (svghmi/pous.xml)"};
+      p.data_types[name] = {name, base, true, {}, "Beremiz's svghmi library (svghmi/pous.xml)", {}, {}, {}, {}};
+    p.data_types["HMI_STRING"] = {"HMI_STRING", "string", false, {}, "Beremiz's svghmi library (svghmi/pous.xml)", {}, {}, {}, {}};
     for (const auto& list : children(types, "dataTypes"))
       for (const auto& dt : children(list, "dataType")) {
-        Project::DataTypeDecl decl{dt.attribute("name").value(), {}, false, at(dt)};
+        Project::DataTypeDecl decl{dt.attribute("name").value(), {}, false, at(dt), {}, {}, {}, {}, {}};
         decl.initial = initial_value(dt);
         const auto base = child(dt, "baseType").first_child();
         const std::string_view kind = local(base);
@@ -478,10 +478,10 @@ struct Reader {
     for (auto& pou : p.pous) {
       std::map<std::string, std::string> names = global_names;
       for (const auto& v : pou.vars) names[iec::upper(v.name)] = v.name;  // its own hide the globals
-      auto declared = [&](std::string& text) {
-        const std::size_t end = std::min(text.find_first_of(".["), text.size());
-        const auto it = names.find(iec::upper(text.substr(0, end)));
-        if (it != names.end()) text.replace(0, end, it->second);
+      auto declared = [&](std::string& written) {
+        const std::size_t end = std::min(written.find_first_of(".["), written.size());
+        const auto it = names.find(iec::upper(written.substr(0, end)));
+        if (it != names.end()) written.replace(0, end, it->second);
       };
       for (auto& e : pou.elems) {
         if (!e.expression.empty()) declared(e.expression);

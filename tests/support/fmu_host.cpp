@@ -71,7 +71,9 @@ std::filesystem::path unpack_fmu(const std::string& fmu, const std::filesystem::
 
 FmuHost::FmuHost(const std::filesystem::path& dir, const std::string& id) {
   const auto so = dir / "binaries" / "linux64" / (id + ".so");
-  library = dlopen(so.c_str(), RTLD_NOW | RTLD_LOCAL);
+  // RTLD_NODELETE: the FMU's statically linked libstdc++ keeps its exception-handling pool for the
+  // life of the library, by design; unmapped at dlclose, LeakSanitizer would call it a leak.
+  library = dlopen(so.c_str(), RTLD_NOW | RTLD_LOCAL | RTLD_NODELETE);
   if (!library) throw std::runtime_error(std::string("dlopen: ") + dlerror());
   const auto bind = [&](auto& fn, const char* name) {
     fn = reinterpret_cast<std::remove_reference_t<decltype(fn)>>(dlsym(library, name));
