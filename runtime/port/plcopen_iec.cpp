@@ -37,7 +37,7 @@ std::string typed(std::string_view base, std::optional<DataType> t) {
 }
 
 const std::vector<Entry> kTable = {
-    {"ADD", "IN1, IN2, ... (extensible)", "ADD, ADD_I, ADD_D", "more than 4 inputs: a chain of blocks, summed left to right as IEC does; INT and DINT saturate at the type's range (DCC), where IEC tools wrap around; REAL saturates at ±3.40282e38, where matiec's C gives ±inf"},
+    {"ADD", "IN1, IN2, ... (extensible)", "ADD, ADD_I, ADD_D", "more than 4 inputs: a chain of blocks, summed left to right as IEC does; INT and DINT saturate at the type's range (DCC), where IEC tools wrap around; REAL saturates at ±3.40282e38, where matiec's C gives ±inf; −0 + −0 is +0 (the unused inputs add +0)"},
     {"MUL", "IN1, IN2, ... (extensible)", "MUL, MUL_I, MUL_D", "as ADD"},
     {"SUB", "IN1, IN2", "SUB, SUB_I, SUB_D", "INT and DINT saturate, as ADD"},
     {"DIV", "IN1, IN2", "DIV, DIV_I, DIV_D", "division by zero gives DCC's result (integers: the range limit and QF), where IEC leaves it to the implementation"},
