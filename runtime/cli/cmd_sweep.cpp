@@ -489,8 +489,8 @@ int sweep(const SweepArgs& a, std::ostream& out, std::ostream& err) {
         break;
       }
       std::ostringstream plan_err;
-      const auto plan = plan_run(*c, a.duration, untraced(*c), watched, plan_err);
-      if (!plan) {
+      const auto run_plan = plan_run(*c, a.duration, untraced(*c), watched, plan_err);
+      if (!run_plan) {
         failures[j] = fmt::format("variant {}: {}", k, plan_err.str());
         failed = true;
         break;

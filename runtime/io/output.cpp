@@ -157,6 +157,14 @@ bool exists_no_follow(const std::string& path) {
   return lstat(path.c_str(), &st) == 0;
 }
 
+// A folder where the set has a file (out/trace.csv/ holding the user's files): never replaced,
+// with --force or without, nor anything in it.
+std::string folder_in_the_way_text(const std::string& f) {
+  return fmt::format("'{}' is a folder, not a file of an earlier run: fbchart replaces only the files it writes, "
+                     "never a folder or what is in it; move it, or choose another --out",
+                     f);
+}
+
 // Writes all of `content` to `fd`; errors name `shown`, the path the user knows.
 bool write_whole(int fd, std::string_view content, const std::string& shown, std::string* why) {
   for (std::size_t done = 0; done < content.size();) {
@@ -270,6 +278,10 @@ std::unique_ptr<OutputSet> OutputSet::open(const std::string& dir_arg, const Out
         *why = fmt::format("output folder '{}' is not writable", dir);
         return nullptr;
       }
+      if (const std::string f = s->folder_in_the_way(); !f.empty()) {
+        *why = folder_in_the_way_text(f);
+        return nullptr;
+      }
       if (!force)
         for (const auto& f : s->family_)
           if (exists_no_follow(s->path(f))) {
@@ -337,6 +349,12 @@ std::FILE* OutputSet::open_new(const std::string& name, bool scratch, std::strin
   return f;
 }
 
+std::string OutputSet::folder_in_the_way() const {
+  for (const auto& f : family_)
+    if (kind_of(path(f)) == Kind::Folder) return path(f);
+  return {};
+}
+
 std::FILE* OutputSet::create(const std::string& name, std::string* why) { return open_new(name, false, why); }
 
 std::FILE* OutputSet::scratch(const std::string& name, std::string* why) { return open_new(name, true, why); }
@@ -358,6 +376,10 @@ bool OutputSet::publish(std::string* why) {
   if (k == Kind::Link || k == Kind::Other || k == Kind::Error) {
     *why = fmt::format("output folder '{}' was replaced by {} while this run ran; nothing of it was published", dir_,
                        k == Kind::Link ? "a symbolic link" : "something that is not a folder");
+    return false;
+  }
+  if (const std::string f = folder_in_the_way(); !f.empty()) {
+    *why = folder_in_the_way_text(f) + "; nothing of this run was published";
     return false;
   }
   if (!force_)

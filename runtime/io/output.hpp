@@ -76,6 +76,8 @@ class OutputSet {
   bool publish(std::string* why);
 
  private:
+  // The first of the set's names that is a folder in the output folder, or empty.
+  std::string folder_in_the_way() const;
   OutputSet() = default;
   std::FILE* open_new(const std::string& name, bool scratch, std::string* why);
   std::string dir_, stage_;

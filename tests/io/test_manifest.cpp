@@ -139,23 +139,24 @@ TEST_CASE("manifest: a changed, missing or linked file of a set is named, with w
   CHECK(set_mismatch((dir / "elsewhere").string(), "x").empty());  // no manifest lists it
 }
 
-TEST_CASE("output set beside the user's files: a publish cut half-way leaves no manifest, old or new",
+TEST_CASE("output set beside the user's files: a folder in the way of one file stops the publish before any file moves",
           "[output][manifest]") {
+  // b.csv became a folder holding a file. This once cut the publish half-way (a.csv new, no
+  // manifest); a folder where the set has a file is now refused before anything moves (issue 37),
+  // so the old set stays whole and its manifest still speaks for it.
   TempDir tmp;
   const fs::path dir = tmp.path() / "out";
   std::string why;
   tmp.write("out/mine.txt", "the user's");
   REQUIRE(write_output_set(dir.string(), "run.manifest", {{"a.csv", "old"}, {"b.csv", "old"}}, false, &why));
-  // b.csv becomes a folder holding a file: renaming the new b.csv onto it fails, after a.csv is in place.
   fs::remove(dir / "b.csv");
   tmp.write("out/b.csv/inside", "x");
   CHECK(!write_output_set(dir.string(), "run.manifest", {{"a.csv", "new"}, {"b.csv", "new"}}, true, &why));
-  CHECK(why.find("no 'run.manifest', so no reader takes them for a whole set") != std::string::npos);
-  CHECK(testing::file_contents((dir / "a.csv").string()) == "new");
-  CHECK(!fs::exists(dir / "run.manifest"));  // the old one went first: it no longer speaks for the folder
-  std::vector<std::string> names;
-  CHECK(check_manifest((dir / "run.manifest").string(), &names) ==
-        std::vector<std::string>{(dir / "run.manifest").string() + ": there is no manifest"});
+  CHECK_THAT(why, Catch::Contains("b.csv' is a folder, not a file of an earlier run"));
+  CHECK(testing::file_contents((dir / "a.csv").string()) == "old");
+  CHECK(testing::file_contents((dir / "b.csv" / "inside").string()) == "x");
+  CHECK(testing::file_contents((dir / "mine.txt").string()) == "the user's");
+  CHECK(fs::exists(dir / "run.manifest"));
 }
 
 TEST_CASE("output set beside the user's files: a reader that checks the manifest never takes a mix of two runs",

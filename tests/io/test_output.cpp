@@ -117,6 +117,40 @@ TEST_CASE("output set: the user's own files in the folder are kept", "[output]")
   CHECK(file_contents((dir / "trace.csv").string()) == "new");
 }
 
+TEST_CASE("output set: a folder where the set has a file is the user's, with --force too: refused, kept whole",
+          "[output][issue37]") {
+  // Issue 37: out/trace.csv/ holding the user's files was swapped out with the old set and removed.
+  TempDir tmp;
+  const fs::path dir = tmp.path() / "out";
+  tmp.write("out/trace.csv/data.txt", "precious");
+  const std::string expected = "'" + (dir / "trace.csv").string() +
+                               "' is a folder, not a file of an earlier run: fbchart replaces only the files it writes, "
+                               "never a folder or what is in it; move it, or choose another --out";
+  for (const bool force : {false, true}) {
+    std::string why;
+    CHECK(!OutputSet::open(dir.string(), {"run.manifest", {"trace.csv", "plot.svg"}}, force, &why));
+    CHECK(why == expected);
+  }
+  // One that appears while a run runs is refused at publishing, and nothing is published.
+  fs::remove_all(dir / "trace.csv");
+  std::string why;
+  auto set = OutputSet::open(dir.string(), {"run.manifest", {"trace.csv", "plot.svg"}}, true, &why);
+  REQUIRE(set);
+  CHECK(set->add("plot.svg", "new plot", &why));
+  tmp.write("out/trace.csv/data.txt", "precious");
+  CHECK_FALSE(set->publish(&why));
+  CHECK(why == expected + "; nothing of this run was published");
+  set.reset();
+  CHECK(file_contents((dir / "trace.csv" / "data.txt").string()) == "precious");
+  CHECK(listing(dir) == "trace.csv ");
+  // fbchart run --force, end to end: exit 1, the folder and its file as they were.
+  const auto r = run_fbchart("run " + quoted(source_dir() + "/charts/deml/deml.xml") + " --duration 5ms --force -o " +
+                             quoted(dir.string()));
+  CHECK(r.exit_code == 1);
+  CHECK_THAT(r.err, Catch::Contains("is a folder, not a file of an earlier run"));
+  CHECK(file_contents((dir / "trace.csv" / "data.txt").string()) == "precious");
+}
+
 TEST_CASE("output set: two sets into one folder: without --force the second is refused, with it the last wins whole",
           "[output]") {
   TempDir tmp;
