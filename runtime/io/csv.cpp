@@ -21,7 +21,9 @@ char separator_of(std::string_view header) {
   return ',';
 }
 
-void split(std::string_view line, CsvRow& row) {
+// Empty, or why the line is no CSV: a quoted field must end at its closing quote ("2"9 would
+// silently be 2, a header "u"junk would name column u).
+std::string split(std::string_view line, CsvRow& row) {
   row.fields.clear();
   row.columns.clear();
   for (std::size_t f = 0;;) {
@@ -29,9 +31,15 @@ void split(std::string_view line, CsvRow& row) {
     std::string_view field;
     if (f < line.size() && line[f] == '"') {
       const std::size_t close = line.find('"', f + 1);
-      end = close == std::string_view::npos ? line.size() : close + 1;
-      field = line.substr(f + 1, (close == std::string_view::npos ? line.size() : close) - f - 1);
-      end = line.find(row.separator, end);
+      if (close == std::string_view::npos)
+        return fmt::format("{}: a quoted field without its closing quote", f + 1);
+      field = line.substr(f + 1, close - f - 1);
+      end = close + 1;
+      if (end < line.size() && line[end] != row.separator)
+        return fmt::format("{}: '{}' after the closing quote of \"{}\": a quoted field ends at its quote, then "
+                           "comes the separator '{}'",
+                           end + 1, line.substr(end, line.find(row.separator, end) - end), field, row.separator);
+      end = end < line.size() ? end : std::string_view::npos;
     } else {
       end = line.find(row.separator, f);
       field = line.substr(f, end == std::string_view::npos ? std::string_view::npos : end - f);
@@ -41,6 +49,7 @@ void split(std::string_view line, CsvRow& row) {
     if (end == std::string_view::npos) break;
     f = end + 1;
   }
+  return {};
 }
 
 }  // namespace
@@ -67,7 +76,7 @@ std::string read_csv(std::string_view text, const std::string& path,
     }
     if (line.empty()) continue;
     if (header) row.separator = separator_of(line);
-    split(line, row);
+    if (const std::string bad = split(line, row); !bad.empty()) return fmt::format("{}:{}:{}", path, row.line, bad);
     if (header)
       width = row.fields.size();
     else if (row.fields.size() != width)

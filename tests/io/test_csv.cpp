@@ -83,6 +83,13 @@ TEST_CASE("read_trace_csv: what it refuses, with file:line:column", "[io][csv]")
         "r.csv:4:1: the time does not increase: 0.1 s after 0.1 s on line 3");
   CHECK(error("time [s],n\n0,0\n0.1\n") == "r.csv:3: 1 fields, the header has 2");
   CHECK(error("# only a comment\n") == "r.csv: empty: no header line");
+  // Issue 37, item 8: text after a closing quote was dropped ("2"9 read as 2, "u"junk named u).
+  CHECK(error("time [s],n\n0,\"2\"9\n") ==
+        "r.csv:2:6: '9' after the closing quote of \"2\": a quoted field ends at its quote, then comes the separator ','");
+  CHECK(error("time [s],\"n\"junk\n0,1\n") ==
+        "r.csv:1:13: 'junk' after the closing quote of \"n\": a quoted field ends at its quote, then comes the separator "
+        "','");
+  CHECK(error("time [s],n\n0,\"2\n") == "r.csv:2:3: a quoted field without its closing quote");
 }
 
 TEST_CASE("error_line: a reader's message written as a chart's errors are", "[io][csv]") {
