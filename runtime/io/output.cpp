@@ -244,6 +244,11 @@ void set_stop_note(const std::string& note) {
 
 std::unique_ptr<OutputSet> OutputSet::open(const std::string& dir_arg, const OutputFamily& family, bool force,
                                            std::string* why) {
+  if (dir_arg.empty()) {
+    // An empty --out is a slip (an unset shell variable), not the current folder.
+    *why = "the output folder is empty (--out ''): name a folder, or '.' for the current one";
+    return nullptr;
+  }
   std::unique_ptr<OutputSet> s(new OutputSet);
   s->dir_ = normal_dir(dir_arg);
   s->manifest_ = family.manifest;

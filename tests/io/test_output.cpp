@@ -117,6 +117,15 @@ TEST_CASE("output set: the user's own files in the folder are kept", "[output]")
   CHECK(file_contents((dir / "trace.csv").string()) == "new");
 }
 
+TEST_CASE("output set: an empty --out is refused, not taken for the current folder", "[output][issue37]") {
+  std::string why;
+  CHECK(!OutputSet::open("", {"run.manifest", {"trace.csv"}}, true, &why));
+  CHECK(why == "the output folder is empty (--out ''): name a folder, or '.' for the current one");
+  const auto r = run_fbchart("run " + quoted(source_dir() + "/charts/deml/deml.xml") + " --duration 5ms -o ''");
+  CHECK(r.exit_code == 1);
+  CHECK_THAT(r.err, Catch::Contains("the output folder is empty (--out '')"));
+}
+
 TEST_CASE("output set: a folder where the set has a file is the user's, with --force too: refused, kept whole",
           "[output][issue37]") {
   // Issue 37: out/trace.csv/ holding the user's files was swapped out with the old set and removed.
