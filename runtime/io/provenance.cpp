@@ -35,8 +35,16 @@ std::vector<std::string> provenance(const CompiledChart& c, const std::vector<st
 std::string comment_safe(std::string_view line) {
   std::string s;
   s.reserve(line.size());
-  for (const char ch : line) {
+  for (std::size_t k = 0; k < line.size(); ++k) {
+    const char ch = line[k];
     const auto u = static_cast<unsigned char>(ch);
+    // U+0085, U+2028 and U+2029 end a line in C# (and in JavaScript): escaped as the others.
+    if (line.substr(k).starts_with("\xC2\x85") || line.substr(k).starts_with("\xE2\x80\xA8") ||
+        line.substr(k).starts_with("\xE2\x80\xA9")) {
+      s += u == 0xC2 ? "\\u0085" : line[k + 2] == '\xA8' ? "\\u2028" : "\\u2029";
+      k += u == 0xC2 ? 1 : 2;
+      continue;
+    }
     if (u >= 0x20 && u != 0x7F) s += ch;
     else if (ch == '\n') s += "\\n";
     else if (ch == '\r') s += "\\r";

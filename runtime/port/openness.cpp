@@ -1,3 +1,4 @@
+#include "runtime/io/provenance.hpp"
 #include "runtime/port/openness.hpp"
 
 #include <fmt/format.h>
@@ -113,8 +114,8 @@ class Writer {
         "// whole, else the number of problems, each reported on the standard error.\n"
         "//\n"
         "// Manual steps after the script:\n",
-        source, c_.name, cs::kApiSurface, steps_.size(), c_.name);
-    for (std::size_t k = 0; k < manual.size(); ++k) o += fmt::format("//   {}. {}\n", k + 1, manual[k]);
+        comment_safe(source), c_.name, cs::kApiSurface, steps_.size(), c_.name);
+    for (std::size_t k = 0; k < manual.size(); ++k) o += fmt::format("//   {}. {}\n", k + 1, comment_safe(manual[k]));
     o += cs::usings(false);
     o += fmt::format("public static class FbchartPort_{}\n{{\n", c_.name);
     o += "    // Every block's runtime group and sampling time (the manual steps, as data): chart path, block,\n"

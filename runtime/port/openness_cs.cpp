@@ -6,10 +6,21 @@ namespace fbc::port::cs {
 
 std::string string_literal(const std::string& s) {
   std::string o = "\"";
-  for (char c : s) {
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    const char c = s[k];
+    const auto u = static_cast<unsigned char>(c);
+    // Every character C# takes for a line's end (control characters, U+0085, U+2028, U+2029) as
+    // an escape: a regular string literal may hold none of them.
+    const std::string_view rest = std::string_view(s).substr(k);
+    if (rest.starts_with("\xC2\x85") || rest.starts_with("\xE2\x80\xA8") || rest.starts_with("\xE2\x80\xA9")) {
+      o += u == 0xC2 ? "\\u0085" : s[k + 2] == '\xA8' ? "\\u2028" : "\\u2029";
+      k += u == 0xC2 ? 1 : 2;
+      continue;
+    }
     if (c == '"' || c == '\\') o += '\\';
-    if (c == '\n') {
-      o += "\\n";
+    if (u < 0x20 || u == 0x7F) {
+      o += c == '\n' ? std::string("\\n") : c == '\r' ? std::string("\\r") : c == '\t' ? std::string("\\t")
+                                                                           : fmt::format("\\u{:04X}", u);
       continue;
     }
     o += c;

@@ -18,6 +18,32 @@ TEST_CASE("comment_safe: control characters escaped, safe text unchanged", "[pro
   CHECK(comment_safe("N·m and --") == "N·m and --");                 // UTF-8 and dashes stay
   CHECK(comment_safe(comment_safe("x\ny")) == comment_safe("x\ny"));  // written again unchanged
   CHECK(comment_head({"one", "two\nthree"}) == "# one\n# two\\nthree\n");
+  // U+0085, U+2028 and U+2029 end a line in C#: a path holding one ended the Openness script's
+  // header comment, the rest of it compiled as code (issue 37, item 3).
+  CHECK(comment_safe("a\u2028#warning x\u2029b\u0085c") == "a\\u2028#warning x\\u2029b\\u0085c");
+}
+
+TEST_CASE("openness export: a chart path with a newline or U+2028 stays inside the header comment", "[provenance][issue37]") {
+  TempDir tmp;
+  for (const std::string& name : {std::string("x\n#warning injected\n"), std::string("y\u2028#warning injected\u2029")}) {
+    const std::string dir = tmp.file(name);
+    std::filesystem::create_directory(dir);
+    const std::string chart = dir + "/ramp.xml";
+    { std::ofstream(chart) << kRampChart; }
+    const std::string out = tmp.file("ramp.cs");
+    std::filesystem::remove(out);
+    const std::string list = tmp.write("args.txt", chart);
+    // The path reaches fbchart as one argument, through a file (the shell keeps every byte).
+    const auto r = run_fbchart("export --to openness \"$(cat " + quoted(list) + ")\" -o " + quoted(out));
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    const std::string cs = file_contents(out);
+    std::istringstream lines(cs);
+    for (std::string line; std::getline(lines, line);) CHECK(line.rfind("#warning", 0) == std::string::npos);
+    CHECK(cs.find("\u2028") == std::string::npos);
+    CHECK(cs.find("\u2029") == std::string::npos);
+    CHECK(cs.find("#warning injected") != std::string::npos);  // there, escaped inside the comment
+  }
 }
 
 TEST_CASE("a chart path with '--', a newline and a control character: outputs stay well-formed", "[provenance][cli]") {
