@@ -8,6 +8,7 @@
 
 #include "engine/text.hpp"
 #include "engine/units.hpp"
+#include "runtime/io/input_file.hpp"
 #include "runtime/io/csv.hpp"
 #include "runtime/cli/command.hpp"
 #include "runtime/io/manifest.hpp"
@@ -65,9 +66,10 @@ int compare(const CompareArgs& a, std::ostream& out, std::ostream& err) {
   std::optional<TraceTable> tables[2];
   for (int k = 0; k < 2; ++k) {
     const std::string& path = k ? a.b : a.a;
-    const auto text = read_file(path);
+    std::string read_why;
+    const auto text = read_input_file(path, kMaxTraceBytes, "trace", &read_why);
     if (!text) {
-      err << fmt::format("error: cannot read trace '{}'\n", path);
+      err << fmt::format("error: trace: {}\n", read_why);
       return kExitInvalid;
     }
     if (const std::string w = set_mismatch(path, *text); !w.empty()) err << "warning: " << w << '\n';

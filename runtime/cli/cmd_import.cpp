@@ -8,6 +8,7 @@
 
 #include "engine/compiler.hpp"
 #include "engine/text.hpp"
+#include "runtime/io/input_file.hpp"
 #include "runtime/cli/command.hpp"
 #include "runtime/io/output.hpp"
 #include "runtime/port/plcopen.hpp"
@@ -50,9 +51,10 @@ int import_chart(const ImportArgs& a, std::ostream& out, std::ostream& err) {
     err << "error: import plcopen: the PLCopen file is required\n";
     return kExitInvalid;
   }
-  const auto text = read_file(a.file);
+  std::string read_why;
+  const auto text = read_input_file(a.file, kMaxProjectBytes, "PLCopen project", &read_why);
   if (!text) {
-    err << fmt::format("error: cannot read '{}'\n", a.file);
+    err << fmt::format("error: {}\n", read_why);
     return kExitInvalid;
   }
   port::PlcopenImportOptions opt = a.opt;

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "engine/text.hpp"
+#include "runtime/io/input_file.hpp"
 #include "runtime/io/csv.hpp"
 #include "runtime/cli/command.hpp"
 #include "runtime/sim/experiment_report.hpp"
@@ -26,9 +27,10 @@ struct PlotArgs {
 };
 
 int plot_trace(const PlotArgs& a, std::ostream& out, std::ostream& err) {
-  const auto text = read_file(a.trace);
+  std::string read_why;
+  const auto text = read_input_file(a.trace, kMaxTraceBytes, "trace", &read_why);
   if (!text) {
-    err << fmt::format("error: cannot read trace '{}'\n", a.trace);
+    err << fmt::format("error: trace: {}\n", read_why);
     return kExitInvalid;
   }
   // A trace of a set that is not the one its manifest lists: say so, and leave the manifest be.

@@ -17,6 +17,7 @@
 
 #include "engine/loader.hpp"
 #include "engine/text.hpp"
+#include "runtime/io/input_file.hpp"
 #include "runtime/cli/command.hpp"
 #include "runtime/cli/run_self.hpp"
 #include "runtime/io/output.hpp"
@@ -66,7 +67,8 @@ struct Figure {
 
 // summary.csv: '#' lines, the header "figure,value,unit,meaning", a figure a line.
 std::optional<std::vector<Figure>> read_summary(const std::string& path) {
-  const auto text = read_file(path);
+  std::string ignored;  // a summary that cannot be read is reported by the caller as missing
+  const auto text = read_input_file(path, kMaxPageBytes, "summary", &ignored);
   if (!text) return std::nullopt;
   std::vector<Figure> figs;
   bool header = true;
@@ -288,9 +290,10 @@ int docs_report(const ReportArgs& a, std::ostream& out, std::ostream& err) {
     }
   }
   for (const auto& path : a.docs) {
-    const auto text = read_file(path);
+    std::string read_why;
+    const auto text = read_input_file(path, kMaxPageBytes, "documentation page", &read_why);
     if (!text) {
-      err << fmt::format("error: cannot read '{}'\n", path);
+      err << fmt::format("error: {}\n", read_why);
       return kExitFailure;
     }
     std::string why;

@@ -14,4 +14,11 @@ namespace fbc {
 std::optional<std::string> read_input_file(const std::string& path, std::uintmax_t max_bytes, const char* what,
                                            std::string* why);
 
+// The caps of the inputs the commands read whole: a trace or recording may be as large as a long
+// run writes (it is read into memory all the same); a PLCopen project or a documentation page is
+// text a person or a tool wrote.
+inline constexpr std::uintmax_t kMaxTraceBytes = std::uintmax_t{16} << 30;
+inline constexpr std::uintmax_t kMaxProjectBytes = std::uintmax_t{256} << 20;
+inline constexpr std::uintmax_t kMaxPageBytes = std::uintmax_t{64} << 20;
+
 }  // namespace fbc

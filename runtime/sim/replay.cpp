@@ -1,3 +1,4 @@
+#include "runtime/io/input_file.hpp"
 #include "runtime/io/csv.hpp"
 #include "runtime/sim/replay.hpp"
 
@@ -221,9 +222,10 @@ std::vector<std::string> Replay::inputs() const {
 std::shared_ptr<const Replay> load_replay(const CompiledChart& c, const std::string& path, const ReplayOptions& o,
                                           std::ostream& err, bool* io_failure) {
   *io_failure = false;
-  const auto text = read_file(path);
+  std::string read_why;
+  const auto text = read_input_file(path, kMaxTraceBytes, "recording", &read_why);
   if (!text) {
-    err << fmt::format("error: cannot read recording '{}'\n", path);
+    err << fmt::format("error: recording: {}\n", read_why);
     *io_failure = true;
     return nullptr;
   }

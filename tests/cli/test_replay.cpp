@@ -189,7 +189,7 @@ TEST_CASE("run --inputs: each error with file:line:column and exit code", "[cli]
   SECTION("a file that cannot be read: a wrong input, exit 2 as for every command") {
     const auto r = run_fbchart("run " + inner + " --inputs " + quoted(dir.file("none.csv")) + " --out " + quoted(dir.file("o")));
     CHECK(r.exit_code == 2);
-    CHECK_THAT(r.err, Catch::Contains("error: cannot read recording"));
+    CHECK_THAT(r.err, Catch::Contains("error: recording: cannot read"));
   }
 }
 
