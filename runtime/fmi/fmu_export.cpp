@@ -9,14 +9,13 @@
 #include <cstdint>
 #include <ctime>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <numbers>
-#include <sstream>
 #include <stdexcept>
 
 #include "engine/context.hpp"
 #include "engine/loader.hpp"
+#include "engine/text.hpp"
 #include "runtime/fmi/fmu_model.hpp"
 #include "runtime/io/plot.hpp"
 
@@ -27,11 +26,9 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(fmt::format("cannot read {}", path));
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  auto text = read_file(path);
+  if (!text) throw std::runtime_error(fmt::format("cannot read {}", path));
+  return std::move(*text);
 }
 
 // The 8 SI base units FMI's <BaseUnit> has, and a factor to them.

@@ -6,7 +6,6 @@
 #include <cmath>
 #include <cstdarg>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -16,6 +15,8 @@
 
 #include "engine/compiler.hpp"
 #include "engine/loader.hpp"
+#include "engine/text.hpp"
+#include "engine/types.hpp"
 #include "runtime/fmi/fmi2.h"
 #include "runtime/fmi/fmu_model.hpp"
 
@@ -57,14 +58,6 @@ struct FmuState {
   std::int64_t ticks = 0;
 };
 
-std::string read_text(const std::string& path, bool* ok) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  *ok = static_cast<bool>(in) || in.eof();
-  return s.str();
-}
-
 // file:///a/b%20c/ or file:/a/b -> /a/b c/ (RFC 3986 percent-decoding); empty if not a file URI.
 std::string local_folder(const char* uri) {
   std::string u = uri ? uri : "";
@@ -92,9 +85,8 @@ std::string local_folder(const char* uri) {
 
 // Loads the chart from resources/, checks the GUID, compiles it and makes the context.
 bool load(Instance& in, const char* guid) {
-  bool ok = false;
-  const std::string listing = read_text(in.resources + kTopChartFile, &ok);
-  if (!ok || listing.empty()) {
+  const std::string listing = read_file(in.resources + kTopChartFile).value_or("");
+  if (listing.empty()) {
     in.error(fmt::format("resources/{} is missing: this is no FMU fbchart wrote, or its resources are not at '{}'",
                          kTopChartFile, in.resources));
     return false;
@@ -116,7 +108,7 @@ bool load(Instance& in, const char* guid) {
   chart_files_of(*doc, read);
   for (const std::string& f : read) {
     const auto rel = std::filesystem::absolute(f).lexically_normal().lexically_relative(root);
-    files.emplace_back(rel.generic_string(), read_text(f, &ok));
+    files.emplace_back(rel.generic_string(), read_file(f).value_or(""));
   }
   const std::string own = fmu_guid(files);
   if (!guid || own != guid) {
@@ -183,10 +175,7 @@ fmi2Status set_values(fmi2Component c, const fmi2ValueReference vr[], size_t n, 
       if (want == FmiType::Real && !std::isfinite(x))
         return in.error(fmt::format("{}: {} = {}: a chart takes finite values only", fn, v->name, x));
       if (want == FmiType::Integer) {
-        const double lo = v->slot.type == DataType::SINT ? -128 : v->slot.type == DataType::USINT ? 0
-                        : v->slot.type == DataType::INT ? -32768 : v->slot.type == DataType::UINT ? 0 : -2147483648.0;
-        const double hi = v->slot.type == DataType::SINT ? 127 : v->slot.type == DataType::USINT ? 255
-                        : v->slot.type == DataType::INT ? 32767 : v->slot.type == DataType::UINT ? 65535 : 2147483647.0;
+        const double lo = type_min(v->slot.type), hi = type_max(v->slot.type);
         if (x < lo || x > hi)
           return in.error(fmt::format("{}: {} = {} is outside {}'s range {} ... {}", fn, v->name, value[k],
                                       type_name(v->slot.type), lo, hi));

@@ -1631,13 +1631,18 @@ struct Importer {
     }
   }
 
+  // A literal without its unit (0.04, not 0.04s or 40ms): the importer writes a TIME's in s.
+  static bool bare_number(const std::string& text) {
+    return text.find_first_not_of("0123456789.eE+-") == std::string::npos;
+  }
+
   // A TIME variable (held in s) that feeds a DCC time connector (ms): the parameter or input is
   // declared in ms, its value keeping its unit (0.1s), so the chart converts it. One that feeds a
   // connector in s as well cannot be both: an error at the second.
   void in_ms(Chart& c, const Val& v, const SourceLoc& at) {
     const auto retime = [&](std::string& unit, std::string& value) {
       if (unit == "ms") return;
-      if (unit == "s" && value.find_first_not_of("0123456789.eE+-") == std::string::npos) {
+      if (unit == "s" && bare_number(value)) {
         unit = "ms";
         if (!value.empty()) value += "s";  // an input without default stays without
         return;
@@ -1666,7 +1671,7 @@ struct Importer {
       const SourceLoc at = k < n.pin_locs.size() ? n.pin_locs[k] : n.loc;
       for (const auto& in : it->second->inputs) {
         if (in.name != pin) continue;
-        if (v.k == Val::K::Const && v.text.find_first_not_of("0123456789.eE+-") == std::string::npos) v.text += "s";
+        if (v.k == Val::K::Const && bare_number(v.text)) v.text += "s";
         else if ((v.k == Val::K::Param || v.k == Val::K::Input) && in.unit == "ms") in_ms(c, v, at);
       }
     }
@@ -1692,7 +1697,7 @@ struct Importer {
           }
           // On a time connector a value carries its unit: a TIME's text is in s, a number on a DCC_ block's
           // time connector is in ms, as fbchart's export writes it (DCC's unit).
-          if (ps->time && v.text.find_first_not_of("0123456789.eE+-") == std::string::npos) v.text += v.time ? "s" : "ms";
+          if (ps->time && bare_number(v.text)) v.text += v.time ? "s" : "ms";
           std::string why;
           if (!fbc::parse_literal(v.text, ps->type, ps->unit, &why))
             problem(at, fmt::format("{}.{} ({} {}): {}", n.name, pin, n.type, type_name(ps->type), why));

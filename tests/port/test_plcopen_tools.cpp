@@ -274,6 +274,9 @@ struct IecCtd {
     else if (cd_t.q && cv > 0) --cv;
   }
 };
+// A BOOL as the trace writes it.
+std::string trace_bit(bool x) { return x ? "1" : "0"; }
+
 // The sample's function block STATION: TON0(IN, PT); R_TRIG0(TON0.Q); CTU0(R_TRIG0.Q, RST, 3).
 struct IecStation {
   IecTon ton;
@@ -318,10 +321,9 @@ TEST_CASE("plcopen import: a Beremiz machine with a user function block of TON, 
     const int k = st2.ctu.cv;
     const int stage = k == 1 ? 100 : k == 2 ? 200 : k == 3 ? 300 : 0;
     reset = tick == 40;
-    const auto b = [](bool x) { return std::string(x ? "1" : "0"); };
-    CHECK(rows[n - 1] == std::vector<std::string>{std::to_string(tick), b(part), std::to_string(st1.ctu.cv),
-                                                  b(st1.ctu.q), std::to_string(st2.ctu.cv), b(f_trig0.q),
-                                                  std::to_string(speed), std::to_string(stage), b(reset)});
+    CHECK(rows[n - 1] == std::vector<std::string>{std::to_string(tick), trace_bit(part), std::to_string(st1.ctu.cv),
+                                                  trace_bit(st1.ctu.q), std::to_string(st2.ctu.cv), trace_bit(f_trig0.q),
+                                                  std::to_string(speed), std::to_string(stage), trace_bit(reset)});
   }
 }
 
@@ -347,7 +349,6 @@ TEST_CASE("plcopen import: Beremiz function blocks nested two deep, with TP, TOF
   float y = 0.0F;
   const float k = 0.25F;
   int tick = 0;
-  const auto b = [](bool x) { return std::string(x ? "1" : "0"); };
   for (int n = 1; n <= 60; ++n) {
     INFO("cycle " << n);
     const long now_ms = 20L * (n - 1), pt_ms = 40;
@@ -364,8 +365,8 @@ TEST_CASE("plcopen import: Beremiz function blocks nested two deep, with TP, TOF
     const auto& r = rows[n - 1];
     REQUIRE(r.size() == 10);
     CHECK(std::vector<std::string>{r[0], r[1], r[2], r[3], r[5], r[6], r[8], r[9]} ==
-          std::vector<std::string>{std::to_string(tick), b(go), b(tp0.q), b(tof0.q), std::to_string(ctd0.cv),
-                                   b(ton0.q), b(latch), std::to_string(std::max(tick, ctd0.cv))});
+          std::vector<std::string>{std::to_string(tick), trace_bit(go), trace_bit(tp0.q), trace_bit(tof0.q), std::to_string(ctd0.cv),
+                                   trace_bit(ton0.q), trace_bit(latch), std::to_string(std::max(tick, ctd0.cv))});
     CHECK(std::stof(r[4]) == y);
     CHECK(std::stof(r[7]) == ylim);
   }
@@ -404,8 +405,8 @@ TEST_CASE("plcopen import: subranges, enumerations and initial values other than
     const bool osc = n % 2 == 0;
     ton0.call(osc, 0, 20L * (n - 1));
     tof0.call(osc, 0, 20L * (n - 1));
-    CHECK(r[11] == (ton0.q ? "1" : "0"));
-    CHECK(r[12] == (tof0.q ? "1" : "0"));
+    CHECK(r[11] == trace_bit(ton0.q));
+    CHECK(r[12] == trace_bit(tof0.q));
     const int fill = 30 * n - 50;
     CHECK(std::vector<std::string>{r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[10]} ==
           std::vector<std::string>{std::to_string(n), std::to_string(fill), std::to_string(fill - 7), "2",
